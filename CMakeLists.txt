@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.20)
+# C is enabled because FindHDF5 probes the C compiler wrapper.
+project(vesph LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+option(VESPH_NATIVE "Tune for the build machine (-march=native)" OFF)
+if(VESPH_NATIVE)
+  add_compile_options(-march=native)
+endif()
+add_compile_options(-Wall -Wextra)
+# sqrt without the errno branch: the pair loop takes one per pair.
+add_compile_options(-fno-math-errno)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+add_subdirectory(engine)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,116 @@
+// vesph command line: a thin layer over the engine.
+#include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <unistd.h>
+
+#include "engine/io/run_file.hpp"
+#include "engine/run/simulation.hpp"
+#include "engine/scene/scene_error.hpp"
+#include "engine/step/instability.hpp"
+#include "engine/system/build_particles.hpp"
+
+namespace {
+
+void print_scene(const vesph::SceneSpec& spec) {
+  const auto t = vesph::automatic_time_step(spec);
+  const auto p = vesph::build_particles(spec);
+  const double steps = std::ceil(spec.run.duration / t.chosen);
+  std::printf("scene: box %g x %g x %g, dx %g, cutoff %g (%s)\n", spec.box.length.x(), spec.box.length.y(),
+              spec.box.length.z(), spec.dx, spec.cutoff,
+              spec.boundaries == vesph::Boundaries::walls ? "walls" : "periodic");
+  std::printf("  particles: %zu fluid + %zu wall\n", p.fluid_count, p.size() - p.fluid_count);
+  std::printf("  matrix: %s, eta_s %g%s\n", spec.fluid.polymer ? "Oldroyd-B" : "Newtonian",
+              spec.fluid.solvent_viscosity,
+              spec.fluid.polymer ? (", eta_p " + std::to_string(spec.fluid.polymer->viscosity) +
+                                    ", lambda " + std::to_string(spec.fluid.polymer->relaxation_time) +
+                                    ", De " + std::to_string(spec.deborah()))
+                                       .c_str()
+                                 : "");
+  std::printf("  time step %.4g (%s; acoustic %.4g, viscous %.4g), about %.0f steps, cost %.3g particle-steps\n",
+              t.chosen, t.limited_by.c_str(), t.acoustic, t.viscous, steps, steps * p.fluid_count);
+}
+
+void print_value(const vesph::RunResult& r, const char* name, const char* label, double exact, bool has_exact) {
+  const auto it = r.steady.find(name);
+  if (it == r.steady.end()) return;
+  std::printf("  %-34s %12.6g +/- %-10.3g", label, it->second.mean, it->second.stderr_);
+  if (has_exact) std::printf("  exact %-12.6g (%+.2f %%)", exact, 100.0 * (it->second.mean / exact - 1.0));
+  std::printf("\n");
+}
+
+int run_scene(const std::string& scene_file, const std::string& out_dir, bool quiet) {
+  const vesph::SceneSpec spec = vesph::parse_scene_file(scene_file);
+  if (!quiet) print_scene(spec);
+  vesph::Simulation sim(spec);
+  const bool tty = !quiet && ::isatty(STDERR_FILENO);
+  const auto result = sim.run([&](double f) {
+    if (tty) std::fprintf(stderr, "\r  running: %5.1f %%", 100.0 * f);
+  });
+  if (tty) std::fprintf(stderr, "\n");
+  vesph::write_run_file(out_dir + "/run.h5", sim.system(), result);
+  vesph::write_summary_file(out_dir + "/summary.json", sim.system(), result);
+
+  const double eta_s = spec.fluid.solvent_viscosity, eta_t = spec.fluid.total_viscosity();
+  std::printf("steady state over strain %.3g..%.3g (%lld steps, dt %.4g, %.1f s wall):\n",
+              result.window_begin * spec.shear_rate, result.window_end * spec.shear_rate,
+              static_cast<long long>(result.steps), result.time_step, result.wall_seconds);
+  (void)eta_s;
+  print_value(result, "viscosity", "viscosity eta", eta_t, spec.shear_rate > 0);
+  print_value(result, "relative_viscosity", "relative viscosity eta_r", 1.0, spec.shear_rate > 0);
+  if (spec.fluid.polymer) {
+    const double lambda = spec.fluid.polymer->relaxation_time, de = spec.deborah();
+    const double n1 = 2.0 * spec.fluid.polymer->viscosity * lambda * spec.shear_rate * spec.shear_rate;
+    print_value(result, "first_normal_stress_difference", "N1", n1, spec.shear_rate > 0);
+    print_value(result, "second_normal_stress_difference", "N2 (exact 0)", 0.0, false);
+    print_value(result, "mean_trace_c", "<Tr c>", 3.0 + 2.0 * de * de, true);
+  }
+  std::printf("wrote %s/summary.json and %s/run.h5\n", out_dir.c_str(), out_dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vesph: SPH rheology of suspensions in viscoelastic (Boger) fluids"};
+  app.require_subcommand(1);
+  int threads = 0;
+  app.add_option("--threads", threads, "cap the number of TBB threads (default: all cores)")->check(CLI::PositiveNumber);
+
+  std::string scene_file, out_dir = "out";
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "run a scene and write DIR/summary.json and DIR/run.h5");
+  run->add_option("scene", scene_file, "scene JSON file")->required();
+  run->add_option("--out", out_dir, "output directory")->required();
+  run->add_flag("--quiet", quiet, "print nothing but errors");
+  run->add_option("--threads", threads, "cap the number of TBB threads")->check(CLI::PositiveNumber);
+
+  auto* validate = app.add_subcommand("validate", "check a scene file and print what it would run");
+  validate->add_option("scene", scene_file, "scene JSON file")->required();
+
+  CLI11_PARSE(app, argc, argv);
+  std::unique_ptr<tbb::global_control> cap;
+  if (threads > 0) cap = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+
+  try {
+    if (*validate) {
+      print_scene(vesph::parse_scene_file(scene_file));
+      std::printf("valid\n");
+      return 0;
+    }
+    return run_scene(scene_file, out_dir, quiet);
+  } catch (const vesph::SceneError& e) {
+    std::fprintf(stderr, "vesph: invalid scene %s: %s\n", scene_file.c_str(), e.what());
+    return 2;
+  } catch (const vesph::InstabilityError& e) {
+    std::fprintf(stderr, "vesph: run stopped, %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vesph: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,26 @@
+add_library(vesph_engine
+  scene/json_reader.cpp
+  scene/scene_parse.cpp
+  scene/scene_json.cpp
+  system/particles.cpp
+  system/build_particles.cpp
+  system/system.cpp
+  neighbour/neighbour_list.cpp
+  fluid/oldroyd_b.cpp
+  step/density_phase.cpp
+  step/force_phase.cpp
+  step/time_step.cpp
+  step/stability_check.cpp
+  step/velocity_verlet.cpp
+  observe/state_averages.cpp
+  observe/block_average.cpp
+  run/simulation.cpp
+  io/atomic_file.cpp
+  io/hdf5_writer.cpp
+  io/run_file.cpp
+)
+target_include_directories(vesph_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vesph_engine
+  PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json
+  PRIVATE ${HDF5_C_LIBRARIES})
+target_include_directories(vesph_engine PRIVATE ${HDF5_C_INCLUDE_DIRS})

@@ -1,0 +1,84 @@
+#include "engine/io/hdf5_writer.hpp"
+
+#include <hdf5.h>
+
+#include <stdexcept>
+
+namespace vesph {
+namespace {
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw std::runtime_error("HDF5: failed to " + what);
+}
+hid_t checked(hid_t id, const std::string& what) {
+  if (id < 0) throw std::runtime_error("HDF5: failed to " + what);
+  return id;
+}
+}  // namespace
+
+Hdf5Writer::Hdf5Writer(const std::string& path)
+    : file_(checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + path)) {}
+
+Hdf5Writer::~Hdf5Writer() { H5Fclose(file_); }
+
+void Hdf5Writer::group(const std::string& path) {
+  check(H5Gclose(checked(H5Gcreate2(file_, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create group " + path)),
+        "close group");
+}
+
+void Hdf5Writer::dataset(const std::string& path, const std::vector<double>& data,
+                         const std::vector<std::size_t>& shape) {
+  std::vector<hsize_t> dims(shape.begin(), shape.end());
+  const hid_t space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace");
+  const hid_t set = checked(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                            "create dataset " + path);
+  if (!data.empty()) check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + path);
+  H5Dclose(set);
+  H5Sclose(space);
+}
+
+void Hdf5Writer::dataset(const std::string& path, const std::vector<std::uint8_t>& data) {
+  const hsize_t dims[1] = {data.size()};
+  const hid_t space = checked(H5Screate_simple(1, dims, nullptr), "dataspace");
+  const hid_t set = checked(H5Dcreate2(file_, path.c_str(), H5T_STD_U8LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                            "create dataset " + path);
+  if (!data.empty()) check(H5Dwrite(set, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + path);
+  H5Dclose(set);
+  H5Sclose(space);
+}
+
+void Hdf5Writer::string_dataset(const std::string& path, const std::string& text) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, text.size() + 1);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t set = checked(H5Dcreate2(file_, path.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                            "create dataset " + path);
+  check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.c_str()), "write " + path);
+  H5Dclose(set);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+void Hdf5Writer::attribute(const std::string& object, const std::string& name, double value) {
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = checked(H5Acreate_by_name(file_, object.c_str(), name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT,
+                                               H5P_DEFAULT, H5P_DEFAULT),
+                             "create attribute " + name);
+  check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "write attribute " + name);
+  H5Aclose(attr);
+  H5Sclose(space);
+}
+
+void Hdf5Writer::attribute(const std::string& object, const std::string& name, const std::string& value) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.size() + 1);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = checked(
+      H5Acreate_by_name(file_, object.c_str(), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      "create attribute " + name);
+  check(H5Awrite(attr, type, value.c_str()), "write attribute " + name);
+  H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+}  // namespace vesph

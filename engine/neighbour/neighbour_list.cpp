@@ -1,0 +1,163 @@
+#include "engine/neighbour/neighbour_list.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace vesph {
+namespace {
+
+struct CellGrid {
+  std::array<int, 3> count{};
+  std::array<bool, 3> periodic{};
+  Vec3 origin, size;
+  std::vector<std::size_t> cell_start;  // CSR over cells
+  std::vector<std::uint32_t> members;
+
+  [[nodiscard]] int coordinate(double x, int d) const {
+    const int c = static_cast<int>(std::floor((x - origin[d]) / size[d]));
+    return std::clamp(c, 0, count[d] - 1);
+  }
+  [[nodiscard]] std::size_t flat(int cx, int cy, int cz) const {
+    return (static_cast<std::size_t>(cz) * count[1] + cy) * count[0] + cx;
+  }
+};
+
+CellGrid make_grid(const std::vector<Vec3>& x, const Box& box, double reach) {
+  CellGrid g;
+  Vec3 lo = Vec3::Zero(), hi = box.length;
+  if (!box.periodic_z) {
+    lo.z() = hi.z() = x.empty() ? 0.0 : x[0].z();
+    for (const auto& p : x) { lo.z() = std::min(lo.z(), p.z()); hi.z() = std::max(hi.z(), p.z()); }
+    hi.z() += 1e-9 * (1.0 + std::abs(hi.z()));
+  }
+  g.origin = lo;
+  for (int d = 0; d < 3; ++d) {
+    g.periodic[d] = d < 2 || box.periodic_z;
+    const double extent = hi[d] - lo[d];
+    g.count[d] = std::max(1, static_cast<int>(std::floor(extent / reach)));
+    g.size[d] = std::max(extent, reach) / g.count[d];
+  }
+  const std::size_t cells = static_cast<std::size_t>(g.count[0]) * g.count[1] * g.count[2];
+  std::vector<std::size_t> cell_of(x.size());
+  g.cell_start.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    cell_of[i] = g.flat(g.coordinate(x[i].x(), 0), g.coordinate(x[i].y(), 1), g.coordinate(x[i].z(), 2));
+    ++g.cell_start[cell_of[i] + 1];
+  }
+  std::partial_sum(g.cell_start.begin(), g.cell_start.end(), g.cell_start.begin());
+  g.members.resize(x.size());
+  std::vector<std::size_t> fill(g.cell_start.begin(), g.cell_start.end() - 1);
+  for (std::size_t i = 0; i < x.size(); ++i) g.members[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  return g;
+}
+
+}  // namespace
+
+void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, const Box& box,
+                          double cutoff, double skin) {
+  if (x.size() > index_mask) throw std::length_error("too many particles for the neighbour list");
+  skin_ = skin;
+  reach_ = cutoff + skin;
+  const double reach = cutoff + skin;
+  const double reach2 = reach * reach;
+  const CellGrid grid = make_grid(x, box, reach);
+
+  for (int sz = -1; sz <= 1; ++sz)
+    for (int sy = -1; sy <= 1; ++sy)
+      for (int sx = -1; sx <= 1; ++sx)
+        shifts_[(sx + 1) + 3 * (sy + 1) + 9 * (sz + 1)] =
+            Vec3(sx * box.length.x(), sy * box.length.y(), sz * box.length.z());
+
+  // Visits every partner of i once: neighbour cells are deduplicated so that a
+  // periodic direction with fewer than three cells does not count a cell twice.
+  auto visit = [&](std::size_t i, auto&& emit) {
+    const Vec3& xi = x[i];
+    const int c[3] = {grid.coordinate(xi.x(), 0), grid.coordinate(xi.y(), 1), grid.coordinate(xi.z(), 2)};
+    std::array<std::pair<int, int>, 3> offsets_seen[3];  // (cell, image) per axis
+    int n_axis[3] = {0, 0, 0};
+    for (int d = 0; d < 3; ++d) {
+      for (int o = -1; o <= 1; ++o) {
+        int cell = c[d] + o, image = 0;
+        if (cell < 0 || cell >= grid.count[d]) {
+          if (!grid.periodic[d]) continue;
+          image = cell < 0 ? -1 : 1;
+          cell = (cell + grid.count[d]) % grid.count[d];
+        }
+        bool duplicate = false;
+        for (int k = 0; k < n_axis[d]; ++k)
+          duplicate |= offsets_seen[d][k].first == cell && offsets_seen[d][k].second == image;
+        if (!duplicate) offsets_seen[d][n_axis[d]++] = {cell, image};
+      }
+    }
+    for (int a = 0; a < n_axis[2]; ++a)
+      for (int b = 0; b < n_axis[1]; ++b)
+        for (int e = 0; e < n_axis[0]; ++e) {
+          const auto [cx, ix] = offsets_seen[0][e];
+          const auto [cy, iy] = offsets_seen[1][b];
+          const auto [cz, iz] = offsets_seen[2][a];
+          const std::size_t cell = grid.flat(cx, cy, cz);
+          const std::uint32_t image = static_cast<std::uint32_t>((ix + 1) + 3 * (iy + 1) + 9 * (iz + 1));
+          const Vec3& shift = shifts_[image];
+          for (std::size_t m = grid.cell_start[cell]; m < grid.cell_start[cell + 1]; ++m) {
+            const std::uint32_t j = grid.members[m];
+            if (j == i) continue;
+            // Images are checked one by one: in a box of 2–3 cutoffs a partner can
+            // sit in the next cell through the boundary and also directly.
+            if ((xi - x[j] - shift).squaredNorm() < reach2) emit(j, image);
+          }
+        }
+  };
+
+  std::vector<std::size_t> counts(fluid_count + 1, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, fluid_count), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      std::size_t n = 0;
+      visit(i, [&](std::uint32_t, std::uint32_t) { ++n; });
+      counts[i + 1] = n;
+    }
+  });
+  offsets_.resize(fluid_count + 1);
+  std::partial_sum(counts.begin(), counts.end(), offsets_.begin());
+  entries_.resize(offsets_.back());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, fluid_count), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      std::size_t k = offsets_[i];
+      visit(i, [&](std::uint32_t j, std::uint32_t image) { entries_[k++] = j | (image << index_bits); });
+    }
+  });
+  reference_positions_ = x;
+  ++builds_;
+}
+
+bool NeighbourList::needs_rebuild(const std::vector<Vec3>& x, double elapsed) const {
+  if (reference_positions_.size() != x.size()) return true;
+  // A pair stays covered while 2·max|non-affine displacement| + γ̇ reach t < skin.
+  const double budget = 0.5 * (skin_ - std::abs(shear_rate_) * reach_ * elapsed);
+  if (budget <= 0.0) return true;
+  const double limit2 = budget * budget;
+  const double gamma_t = shear_rate_ * elapsed;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, x.size()), false,
+      [&](const auto& r, bool found) {
+        for (std::size_t i = r.begin(); i < r.end() && !found; ++i) {
+          Vec3 moved = x[i] - reference_positions_[i];
+          moved.x() -= gamma_t * (reference_positions_[i].z() - z_mid_);
+          found = moved.squaredNorm() > limit2;
+        }
+        return found;
+      },
+      [](bool a, bool b) { return a || b; });
+}
+
+std::size_t NeighbourList::bytes() const {
+  return offsets_.capacity() * sizeof(std::size_t) + entries_.capacity() * sizeof(std::uint32_t) +
+         reference_positions_.capacity() * sizeof(Vec3);
+}
+
+}  // namespace vesph

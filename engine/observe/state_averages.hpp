@@ -1,0 +1,23 @@
+#pragma once
+#include "engine/system/system.hpp"
+
+namespace vesph {
+
+// Volume averages over the fluid (particle volume 1/d_i) and extremes used for
+// the observables and the stability report.
+struct StateAverages {
+  double kinetic_energy = 0.0;
+  Vec3 momentum = Vec3::Zero();
+  double min_density = 0.0, max_density = 0.0;  // ρ = m d
+  // Only meaningful when the scene has a polymer:
+  Mat3 mean_conformation = Mat3::Zero();   // ⟨c⟩
+  double mean_conformation_excess = 0.0;   // ⟨Tr c + Tr c⁻¹ − 6⟩
+  double mean_elastic_dissipation = 0.0;   // ⟨θ^elast⟩ (3.2)
+  double min_conformation_eigenvalue = 0.0;
+
+  [[nodiscard]] double mean_trace_c() const { return mean_conformation.trace(); }
+};
+
+StateAverages average_state(const System& system, bool with_eigenvalues);
+
+}  // namespace vesph

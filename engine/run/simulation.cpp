@@ -1,0 +1,129 @@
+#include "engine/run/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "engine/observe/state_averages.hpp"
+#include "engine/step/instability.hpp"
+#include "engine/step/pair_loop.hpp"
+#include "engine/step/stability_check.hpp"
+
+namespace vesph {
+namespace {
+
+std::vector<std::string> column_names(const System& s) {
+  std::vector<std::string> names = {"time", "strain", "wall_force_bottom_x", "wall_force_top_x",
+                                    "shear_stress", "kinetic_energy", "min_density", "max_density"};
+  if (s.spec.shear_rate > 0.0) {
+    names.push_back("viscosity");
+    names.push_back("relative_viscosity");
+  }
+  if (s.polymer) {
+    for (const char* n : {"polymer_shear_stress", "first_normal_stress_difference",
+                          "second_normal_stress_difference", "mean_trace_c", "mean_conformation_excess",
+                          "mean_elastic_dissipation", "min_conformation_eigenvalue"})
+      names.emplace_back(n);
+  }
+  return names;
+}
+
+double max_acceleration(const Particles& p) {
+  struct Max {
+    double value = 0.0;
+    Max& operator+=(const Max& o) { value = std::max(value, o.value); return *this; }
+  };
+  return std::sqrt(parallel_sum_over<Max>(p.fluid_count, [&](std::size_t i) {
+                     return Max{p.acceleration[i].squaredNorm()};
+                   }).value);
+}
+
+}  // namespace
+
+Simulation::Simulation(const SceneSpec& spec) : system_(make_system(spec)), limits_(automatic_time_step(spec)) {
+  const RunSpec& run = spec.run;
+  samples_ = std::max<std::int64_t>(1, std::llround(run.duration / run.sample_interval));
+  const double interval = run.duration / samples_;
+  steps_per_sample_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(interval / limits_.chosen - 1e-9)));
+  dt_ = interval / steps_per_sample_;
+  last_wall_forces_ = integrator_.prepare(system_);
+  check_stability(system_);
+}
+
+void Simulation::step_once() {
+  last_wall_forces_ = integrator_.step(system_, dt_);
+  check_stability(system_);
+  const double limit = force_time_step_limit(system_.spec, max_acceleration(system_.particles));
+  if (dt_ > limit && !system_.spec.numerics.time_step)
+    throw InstabilityError("acceleration", 0, system_.step, max_acceleration(system_.particles),
+                           "the force limit 0.25 sqrt(h/|a|) = " + std::to_string(limit) +
+                               " fell below the time step " + std::to_string(dt_));
+}
+
+void Simulation::advance(std::int64_t steps) {
+  for (std::int64_t k = 0; k < steps; ++k) step_once();
+}
+
+RunResult Simulation::run(const std::function<void(double)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const SceneSpec& spec = system_.spec;
+  const double area = spec.box.length.x() * spec.box.length.y();
+  const double gamma = spec.shear_rate;
+  const double eta_t = spec.fluid.total_viscosity();
+  RunResult result;
+  result.series = TimeSeries(column_names(system_));
+  result.limits = limits_;
+  result.time_step = dt_;
+
+  for (std::int64_t sample = 0; sample < samples_; ++sample) {
+    WallForces mean_forces;
+    for (std::int64_t k = 0; k < steps_per_sample_; ++k) {
+      step_once();
+      mean_forces += last_wall_forces_;
+    }
+    mean_forces.bottom /= static_cast<double>(steps_per_sample_);
+    mean_forces.top /= static_cast<double>(steps_per_sample_);
+    // The top wall pushes the fluid along +x, the bottom one along −x: their
+    // average with sign is the shear force F_x = σ_xz L_x L_y.
+    const double shear_stress = 0.5 * (mean_forces.top.x() - mean_forces.bottom.x()) / area;
+    const StateAverages avg = average_state(system_, true);
+    std::vector<double> row = {system_.time,     gamma * system_.time, mean_forces.bottom.x(),
+                               mean_forces.top.x(), shear_stress,      avg.kinetic_energy,
+                               avg.min_density,  avg.max_density};
+    if (gamma > 0.0) {
+      row.push_back(shear_stress / gamma);
+      row.push_back(shear_stress / gamma / eta_t);
+    }
+    if (system_.polymer) {
+      const double g = system_.polymer->modulus();
+      const Mat3& c = avg.mean_conformation;
+      row.insert(row.end(), {g * c(0, 2), g * (c(0, 0) - c(2, 2)), g * (c(2, 2) - c(1, 1)), avg.mean_trace_c(),
+                             avg.mean_conformation_excess, avg.mean_elastic_dissipation,
+                             avg.min_conformation_eigenvalue});
+    }
+    result.series.append(row);
+    if (progress) progress(static_cast<double>(sample + 1) / samples_);
+  }
+
+  // Steady window: the samples whose averaging interval lies after average_from.
+  const double interval = dt_ * steps_per_sample_;
+  const auto& time = result.series.column("time");
+  std::size_t first = 0;
+  while (first < time.size() && time[first] - interval < spec.run.average_from - 1e-9 * interval) ++first;
+  result.window_begin = first < time.size() ? time[first] - interval : spec.run.duration;
+  result.window_end = time.empty() ? 0.0 : time.back();
+  for (const auto& name : result.series.names()) {
+    if (name == "time" || name == "strain") continue;
+    const auto& col = result.series.column(name);
+    result.steady[name] = block_average(std::vector<double>(col.begin() + first, col.end()));
+  }
+  result.steps = system_.step;
+  result.particles = system_.particles.size();
+  result.fluid_particles = system_.particles.fluid_count;
+  result.bytes_per_fluid_particle = system_.particles.bytes() / std::max<std::size_t>(1, result.fluid_particles);
+  result.neighbour_builds = system_.neighbours.builds();
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace vesph

@@ -1,0 +1,57 @@
+#pragma once
+// One run of one scene: the time loop, sampling of the observables, and the
+// steady-state statistics over the averaging window.
+#include <functional>
+#include <map>
+#include <string>
+
+#include "engine/observe/block_average.hpp"
+#include "engine/observe/time_series.hpp"
+#include "engine/step/time_step.hpp"
+#include "engine/step/velocity_verlet.hpp"
+#include "engine/system/system.hpp"
+
+namespace vesph {
+
+struct RunResult {
+  TimeSeries series;
+  std::map<std::string, MeanError> steady;  // quantity → mean ± stderr over the window
+  std::int64_t steps = 0;
+  double time_step = 0.0;
+  TimeStepLimits limits;
+  std::size_t particles = 0, fluid_particles = 0;
+  std::size_t bytes_per_fluid_particle = 0;
+  std::size_t neighbour_builds = 0;
+  double wall_seconds = 0.0;
+  double window_begin = 0.0, window_end = 0.0;  // times
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const SceneSpec& spec);
+
+  // Runs to the end of the scene; progress(time fraction done) after each sample.
+  RunResult run(const std::function<void(double)>& progress = {});
+
+  // Advances `steps` steps of the chosen Δt without sampling (for tests and benchmarks).
+  void advance(std::int64_t steps);
+
+  [[nodiscard]] System& system() { return system_; }
+  [[nodiscard]] const System& system() const { return system_; }
+  [[nodiscard]] double time_step() const { return dt_; }
+  [[nodiscard]] const TimeStepLimits& limits() const { return limits_; }
+  [[nodiscard]] const WallForces& wall_forces() const { return last_wall_forces_; }
+
+ private:
+  void step_once();
+
+  System system_;
+  VelocityVerlet integrator_;
+  TimeStepLimits limits_;
+  double dt_ = 0.0;
+  std::int64_t steps_per_sample_ = 1;
+  std::int64_t samples_ = 0;
+  WallForces last_wall_forces_;
+};
+
+}  // namespace vesph

@@ -1,0 +1,119 @@
+#include "engine/scene/json_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace vesph {
+
+JsonReader::JsonReader(const nlohmann::json& object, std::string path)
+    : json_(object), path_(std::move(path)) {
+  if (!json_.is_object()) throw SceneError(path_, "expected a JSON object");
+}
+
+bool JsonReader::has(const std::string& key) const { return json_.contains(key); }
+
+std::string JsonReader::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+const nlohmann::json& JsonReader::lookup(const std::string& key) {
+  if (!json_.contains(key)) throw SceneError(key_path(key), "required key is missing");
+  consumed_.insert(key);
+  return json_.at(key);
+}
+
+double JsonReader::number(const std::string& key) {
+  const auto& v = lookup(key);
+  if (!v.is_number()) throw SceneError(key_path(key), "expected a number, got " + v.dump());
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw SceneError(key_path(key), "must be finite");
+  return x;
+}
+
+std::optional<double> JsonReader::optional_number(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  return number(key);
+}
+
+double JsonReader::positive(const std::string& key) {
+  const double x = number(key);
+  if (!(x > 0.0)) throw SceneError(key_path(key), "must be positive, got " + std::to_string(x));
+  return x;
+}
+
+double JsonReader::non_negative(const std::string& key) {
+  const double x = number(key);
+  if (x < 0.0) throw SceneError(key_path(key), "must not be negative, got " + std::to_string(x));
+  return x;
+}
+
+std::optional<double> JsonReader::optional_positive(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  return positive(key);
+}
+
+std::string JsonReader::string(const std::string& key) {
+  const auto& v = lookup(key);
+  if (!v.is_string()) throw SceneError(key_path(key), "expected a string, got " + v.dump());
+  return v.get<std::string>();
+}
+
+std::optional<std::string> JsonReader::optional_string(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  return string(key);
+}
+
+std::string JsonReader::choice(const std::string& key, const std::vector<std::string>& allowed,
+                               const std::string& fallback) {
+  if (!has(key)) return fallback;
+  const std::string s = string(key);
+  for (const auto& a : allowed)
+    if (a == s) return s;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+  throw SceneError(key_path(key), "unknown value \"" + s + "\"; expected one of " + list);
+}
+
+std::vector<double> JsonReader::numbers(const std::string& key, std::size_t count) {
+  const auto& v = lookup(key);
+  if (!v.is_array() || v.size() != count)
+    throw SceneError(key_path(key),
+                     "expected an array of " + std::to_string(count) + " numbers, got " + v.dump());
+  std::vector<double> out;
+  for (const auto& e : v) {
+    if (!e.is_number()) throw SceneError(key_path(key), "expected numbers, got " + e.dump());
+    out.push_back(e.get<double>());
+  }
+  return out;
+}
+
+JsonReader JsonReader::object(const std::string& key) {
+  const auto& v = lookup(key);
+  if (!v.is_object()) throw SceneError(key_path(key), "expected an object, got " + v.dump());
+  return JsonReader(v, key_path(key));
+}
+
+std::optional<JsonReader> JsonReader::optional_object(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  return object(key);
+}
+
+void JsonReader::finish() const {
+  for (auto it = json_.begin(); it != json_.end(); ++it)
+    if (!consumed_.count(it.key())) throw SceneError(key_path(it.key()), "unknown key");
+}
+
+nlohmann::json read_json_file(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw SceneError("", "cannot open file '" + file + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw SceneError("", "'" + file + "' is not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace vesph

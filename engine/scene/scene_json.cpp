@@ -1,0 +1,35 @@
+#include "engine/scene/scene_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace vesph {
+
+std::string resolved_scene_json(const SceneSpec& spec) {
+  nlohmann::json j;
+  j["box"] = {spec.box.length.x(), spec.box.length.y(), spec.box.length.z()};
+  j["dx"] = spec.dx;
+  j["cutoff"] = spec.cutoff;
+  j["boundaries"] = spec.boundaries == Boundaries::walls ? "walls" : "periodic";
+  auto& f = j["fluid"];
+  f["density"] = spec.fluid.density;
+  f["solvent_viscosity"] = spec.fluid.solvent_viscosity;
+  f["sound_speed"] = spec.fluid.sound_speed;
+  f["reference_density"] = spec.fluid.reference_density;
+  if (spec.fluid.polymer)
+    f["polymer"] = {{"viscosity", spec.fluid.polymer->viscosity},
+                    {"relaxation_time", spec.fluid.polymer->relaxation_time}};
+  j["shear_rate"] = spec.shear_rate;
+  j["initial_velocity"] = spec.initial_velocity == InitialVelocity::couette ? "couette" : "rest";
+  j["run"] = {{"time", spec.run.duration},
+              {"average_from_time", spec.run.average_from},
+              {"sample_every_time", spec.run.sample_interval}};
+  auto& n = j["numerics"];
+  n["integrator"] = "velocity-verlet";
+  n["conformation"] = spec.numerics.conformation == ConformationScheme::log ? "log" : "direct";
+  n["time_step_safety"] = spec.numerics.time_step_safety;
+  if (spec.numerics.time_step) n["time_step"] = *spec.numerics.time_step;
+  n["neighbour_skin"] = spec.numerics.neighbour_skin;
+  return j.dump(2);
+}
+
+}  // namespace vesph

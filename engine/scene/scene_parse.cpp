@@ -1,0 +1,165 @@
+#include <cmath>
+
+#include "engine/scene/json_reader.hpp"
+#include "engine/scene/scene_spec.hpp"
+
+namespace vesph {
+namespace {
+
+// dx must tile the box: the lattice and the periodic images depend on it.
+void require_divides(double length, double dx, const std::string& key) {
+  const double n = length / dx;
+  if (std::abs(n - std::round(n)) > 1e-6 * n || std::round(n) < 1)
+    throw SceneError(key, "dx = " + std::to_string(dx) + " does not divide the box length " +
+                              std::to_string(length) + " (ratio " + std::to_string(n) + ")");
+}
+
+// Converts a run length given either as strain or as time into time.
+std::optional<double> run_time(JsonReader& run, const std::string& name, double shear_rate,
+                               bool required) {
+  const std::string strain_key = name.empty() ? "strain" : name + "_strain";
+  const std::string time_key = name.empty() ? "time" : name + "_time";
+  const bool by_strain = run.has(strain_key), by_time = run.has(time_key);
+  if (by_strain && by_time)
+    throw SceneError(run.key_path(strain_key), "give either " + strain_key + " or " + time_key +
+                                                   ", not both");
+  if (by_strain) {
+    if (shear_rate <= 0.0)
+      throw SceneError(run.key_path(strain_key),
+                       "a strain needs a positive shear_rate; give " + time_key + " instead");
+    const double s = name == "average_from" ? run.non_negative(strain_key) : run.positive(strain_key);
+    return s / shear_rate;
+  }
+  if (by_time) return name == "average_from" ? run.non_negative(time_key) : run.positive(time_key);
+  if (required) throw SceneError(run.key_path(strain_key), "required key is missing");
+  return std::nullopt;
+}
+
+SceneSpec parse_scene_json(const nlohmann::json& root) {
+  JsonReader scene(root, "");
+  SceneSpec spec;
+
+  const auto box = scene.numbers("box", 3);
+  for (int d = 0; d < 3; ++d)
+    if (!(box[d] > 0.0)) throw SceneError("box", "every box length must be positive");
+  spec.box.length = Vec3(box[0], box[1], box[2]);
+  spec.dx = scene.positive("dx");
+  spec.cutoff = scene.has("cutoff") ? scene.positive("cutoff") : 4.0 * spec.dx;
+  if (spec.cutoff < 2.0 * spec.dx)
+    throw SceneError("cutoff", "must be at least 2 dx so that the kernel spans neighbours");
+
+  spec.boundaries = scene.choice("boundaries", {"walls", "periodic"}, "walls") == "walls"
+                        ? Boundaries::walls
+                        : Boundaries::periodic;
+  spec.box.periodic_z = spec.boundaries == Boundaries::periodic;
+
+  const char* axis_key[3] = {"box[0] (L_x)", "box[1] (L_y)", "box[2] (L_z)"};
+  for (int d = 0; d < 3; ++d) {
+    require_divides(spec.box.length[d], spec.dx, "dx");
+    const bool periodic = d < 2 || spec.box.periodic_z;
+    if (periodic && spec.box.length[d] < 2.0 * spec.cutoff)
+      throw SceneError("box", std::string(axis_key[d]) + " = " + std::to_string(spec.box.length[d]) +
+                                  " is thinner than 2·cutoff = " + std::to_string(2 * spec.cutoff) +
+                                  " in a periodic direction");
+    if (!periodic && spec.box.length[d] < spec.cutoff)
+      throw SceneError("box", "L_z must be at least one cutoff between the walls");
+  }
+
+  std::optional<double> deborah;  // resolved into λ once the shear rate is known
+  {
+    auto fluid = scene.object("fluid");
+    spec.fluid.density = fluid.positive("density");
+    spec.fluid.solvent_viscosity = fluid.positive("solvent_viscosity");
+    spec.fluid.sound_speed = fluid.positive("sound_speed");
+    spec.fluid.reference_density =
+        fluid.has("reference_density") ? fluid.positive("reference_density")
+                                       : 0.9 * spec.fluid.density;
+    if (spec.fluid.reference_density > spec.fluid.density)
+      throw SceneError("fluid.reference_density",
+                       "must not exceed density (a negative background pressure is tensile-unstable)");
+    if (auto polymer = fluid.optional_object("polymer")) {
+      PolymerSpec p;
+      p.viscosity = polymer->positive("viscosity");
+      const bool has_lambda = polymer->has("relaxation_time"), has_de = polymer->has("deborah");
+      if (has_lambda == has_de)
+        throw SceneError("fluid.polymer", "give exactly one of relaxation_time or deborah");
+      if (has_lambda) {
+        p.relaxation_time = polymer->positive("relaxation_time");
+      } else {
+        const double de = polymer->number("deborah");
+        if (de < 0.0) throw SceneError("fluid.polymer.deborah", "De must not be negative");
+        if (de == 0.0)
+          throw SceneError("fluid.polymer.deborah",
+                           "De = 0 is a Newtonian matrix: leave out 'polymer' (and add its viscosity to "
+                           "solvent_viscosity)");
+        deborah = de;
+      }
+      polymer->finish();
+      spec.fluid.polymer = p;
+    }
+    fluid.finish();
+  }
+
+  spec.shear_rate = scene.has("shear_rate") ? scene.non_negative("shear_rate") : 0.0;
+  if (spec.boundaries == Boundaries::periodic && spec.shear_rate != 0.0)
+    throw SceneError("shear_rate", "a fully periodic box has no walls to shear it; use boundaries \"walls\"");
+  if (deborah) {
+    if (spec.shear_rate <= 0.0)
+      throw SceneError("fluid.polymer.deborah", "needs a positive shear_rate (λ = De/γ̇)");
+    spec.fluid.polymer->relaxation_time = *deborah / spec.shear_rate;
+  }
+  spec.initial_velocity =
+      scene.choice("initial_velocity", {"rest", "couette"}, "rest") == "couette"
+          ? InitialVelocity::couette
+          : InitialVelocity::rest;
+  if (spec.initial_velocity == InitialVelocity::couette && spec.boundaries != Boundaries::walls)
+    throw SceneError("initial_velocity", "a Couette profile needs walls");
+
+  {
+    auto run = scene.object("run");
+    spec.run.duration = *run_time(run, "", spec.shear_rate, true);
+    spec.run.average_from = run_time(run, "average_from", spec.shear_rate, false)
+                                .value_or(0.5 * spec.run.duration);
+    if (spec.run.average_from >= spec.run.duration)
+      throw SceneError(run.key_path("average_from_strain"), "must be before the end of the run");
+    spec.run.sample_interval = run_time(run, "sample_every", spec.shear_rate, false)
+                                   .value_or(spec.run.duration / 200.0);
+    if (spec.run.sample_interval > spec.run.duration - spec.run.average_from)
+      throw SceneError(run.key_path("sample_every_strain"), "longer than the averaging window");
+    run.finish();
+  }
+
+  if (auto numerics = scene.optional_object("numerics")) {
+    numerics->choice("integrator", {"velocity-verlet"}, "velocity-verlet");
+    spec.numerics.conformation =
+        numerics->choice("conformation", {"direct", "log"}, "direct") == "log" ? ConformationScheme::log
+                                                                              : ConformationScheme::direct;
+    if (numerics->has("time_step_safety")) {
+      spec.numerics.time_step_safety = numerics->positive("time_step_safety");
+      if (spec.numerics.time_step_safety > 1.0)
+        throw SceneError("numerics.time_step_safety", "must not exceed 1 (it scales the stability limits)");
+    }
+    spec.numerics.time_step = numerics->optional_positive("time_step");
+    if (numerics->has("neighbour_skin")) spec.numerics.neighbour_skin = numerics->non_negative("neighbour_skin");
+    numerics->finish();
+  }
+
+  scene.finish();
+  return spec;
+}
+
+}  // namespace
+
+SceneSpec parse_scene_file(const std::string& file) { return parse_scene_json(read_json_file(file)); }
+
+SceneSpec parse_scene_text(const std::string& json_text) {
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw SceneError("", std::string("not valid JSON: ") + e.what());
+  }
+  return parse_scene_json(root);
+}
+
+}  // namespace vesph

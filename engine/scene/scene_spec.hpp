@@ -1,0 +1,68 @@
+#pragma once
+// The resolved, validated description of one simulation (units are the user's;
+// the paper's are a = 1, ρ0 = 1). Built only by parse_scene(), so every field
+// has been range-checked.
+#include <optional>
+#include <string>
+
+#include "engine/core/box.hpp"
+
+namespace vesph {
+
+struct PolymerSpec {
+  double viscosity = 0.0;        // η_p
+  double relaxation_time = 0.0;  // λ
+  [[nodiscard]] double modulus() const { return viscosity / relaxation_time; }  // G = η_p/λ
+};
+
+struct FluidSpec {
+  double density = 1.0;            // ρ0
+  double solvent_viscosity = 0.0;  // η_s
+  double sound_speed = 0.0;        // c_s
+  double reference_density = 0.9;  // ρ_ref in P = c_s²(ρ − ρ_ref)
+  std::optional<PolymerSpec> polymer;  // absent ⇒ Newtonian matrix
+
+  [[nodiscard]] double total_viscosity() const {  // η_t = η_s + η_p
+    return solvent_viscosity + (polymer ? polymer->viscosity : 0.0);
+  }
+};
+
+enum class Boundaries { walls, periodic };
+enum class InitialVelocity { rest, couette };
+enum class ConformationScheme { direct, log };
+
+struct RunSpec {
+  double duration = 0.0;         // simulated time
+  double average_from = 0.0;     // start of the steady-state window (time)
+  double sample_interval = 0.0;  // time between samples
+};
+
+struct NumericsSpec {
+  ConformationScheme conformation = ConformationScheme::direct;
+  double time_step_safety = 1.0;     // multiplies every automatic Δt limit
+  std::optional<double> time_step;   // fixed Δt overriding the automatic choice
+  double neighbour_skin = 0.1;       // Verlet-list skin as a fraction of the cutoff
+};
+
+struct SceneSpec {
+  Box box;
+  double dx = 0.0;      // lattice spacing
+  double cutoff = 0.0;  // r_cut = 3h
+  FluidSpec fluid;
+  Boundaries boundaries = Boundaries::walls;
+  double shear_rate = 0.0;  // γ̇ = 2V_w/L_z
+  InitialVelocity initial_velocity = InitialVelocity::rest;
+  RunSpec run;
+  NumericsSpec numerics;
+
+  [[nodiscard]] double wall_speed() const { return 0.5 * shear_rate * box.length.z(); }  // V_w
+  [[nodiscard]] double particle_mass() const { return fluid.density * dx * dx * dx; }
+  [[nodiscard]] double deborah() const {  // De = λγ̇
+    return fluid.polymer ? fluid.polymer->relaxation_time * shear_rate : 0.0;
+  }
+};
+
+SceneSpec parse_scene_file(const std::string& file);
+SceneSpec parse_scene_text(const std::string& json_text);
+
+}  // namespace vesph

@@ -1,0 +1,7 @@
+#pragma once
+#include "engine/system/system.hpp"
+
+namespace vesph {
+// d_i = Σ_j W_ij over fluid and wall partners, self term included (MODEL.md §2).
+void compute_number_density(System& system);
+}  // namespace vesph

@@ -1,0 +1,29 @@
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace vesph {
+
+// A run that went unstable: names the quantity, the particle and the step.
+class InstabilityError : public std::runtime_error {
+ public:
+  InstabilityError(std::string quantity, std::size_t particle, std::int64_t step, double value,
+                   const std::string& detail)
+      : std::runtime_error("unstable: " + quantity + " of fluid particle " + std::to_string(particle) +
+                           " at step " + std::to_string(step) + " is " + std::to_string(value) +
+                           " (" + detail + ")"),
+        quantity_(std::move(quantity)),
+        particle_(particle),
+        step_(step) {}
+  [[nodiscard]] const std::string& quantity() const { return quantity_; }
+  [[nodiscard]] std::size_t particle() const { return particle_; }
+  [[nodiscard]] std::int64_t step() const { return step_; }
+
+ private:
+  std::string quantity_;
+  std::size_t particle_;
+  std::int64_t step_;
+};
+
+}  // namespace vesph

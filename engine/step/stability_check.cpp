@@ -1,0 +1,54 @@
+#include "engine/step/stability_check.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/step/instability.hpp"
+#include "engine/step/pair_loop.hpp"
+
+namespace vesph {
+namespace {
+
+enum Failure : int { none = 0, not_finite, density, conformation };
+
+struct FirstFailure {
+  std::size_t particle = std::numeric_limits<std::size_t>::max();
+  int kind = none;
+  FirstFailure& operator+=(const FirstFailure& o) {
+    if (o.particle < particle) *this = o;
+    return *this;
+  }
+};
+
+}  // namespace
+
+void check_stability(const System& system) {
+  const Particles& p = system.particles;
+  const double rho0 = system.spec.fluid.density, m = system.spec.particle_mass();
+  const FirstFailure f = parallel_sum_over<FirstFailure>(p.fluid_count, [&](std::size_t i) {
+    FirstFailure out;
+    if (!p.velocity[i].allFinite() || !p.position[i].allFinite()) out = {i, not_finite};
+    else if (std::abs(m * p.number_density[i] / rho0 - 1.0) > kDensityTolerance) out = {i, density};
+    else if (p.has_polymer() && (!p.conformation[i].allFinite() || !is_positive_definite(p.conformation[i])))
+      out = {i, conformation};
+    return out;
+  });
+  if (f.kind == none) return;
+  const std::size_t i = f.particle;
+  switch (f.kind) {
+    case not_finite:
+      throw InstabilityError("velocity", i, system.step, p.velocity[i].norm(), "not finite");
+    case density:
+      throw InstabilityError("density", i, system.step, m * p.number_density[i],
+                             "outside rho0 (1 +/- " + std::to_string(kDensityTolerance) + ")");
+    default: {
+      const Mat3& c = p.conformation[i];
+      throw InstabilityError("conformation tensor", i, system.step, c.determinant(),
+                             "det c; c lost positive definiteness — try numerics.conformation = \"log\"");
+    }
+  }
+}
+
+}  // namespace vesph

@@ -1,0 +1,41 @@
+#include "engine/step/time_step.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace vesph {
+
+TimeStepLimits automatic_time_step(const SceneSpec& spec) {
+  const double h = spec.cutoff / 3.0;
+  const double rho = spec.fluid.density;
+  const double safety = spec.numerics.time_step_safety;
+  double wave2 = spec.fluid.sound_speed * spec.fluid.sound_speed;
+  const double tau_s = 0.125 * h * h * rho / spec.fluid.solvent_viscosity;
+  double eta = spec.fluid.solvent_viscosity;
+  if (const auto& p = spec.fluid.polymer) {
+    const double de = spec.deborah();
+    wave2 += p->modulus() * (1.0 + 2.0 * de * de) / rho;
+    eta += p->viscosity / (1.0 + p->relaxation_time / tau_s);
+  }
+  TimeStepLimits t;
+  t.acoustic = safety * 0.25 * h / std::sqrt(wave2);
+  t.viscous = safety * 0.125 * h * h * rho / eta;
+  if (spec.numerics.time_step) {
+    t.chosen = *spec.numerics.time_step;
+    t.limited_by = "fixed";
+  } else if (t.acoustic < t.viscous) {
+    t.chosen = t.acoustic;
+    t.limited_by = "acoustic";
+  } else {
+    t.chosen = t.viscous;
+    t.limited_by = "viscous";
+  }
+  return t;
+}
+
+double force_time_step_limit(const SceneSpec& spec, double max_acceleration) {
+  if (!(max_acceleration > 0.0)) return std::numeric_limits<double>::infinity();
+  return spec.numerics.time_step_safety * 0.25 * std::sqrt(spec.cutoff / 3.0 / max_acceleration);
+}
+
+}  // namespace vesph

@@ -1,0 +1,31 @@
+#pragma once
+// Automatic Δt (MODEL.md §6). The three classical limits, each times the safety
+// factor, plus what they miss for a viscoelastic matrix:
+//  - acoustic:  0.25 h / c, with c² = c_s² + G(1 + 2De²)/ρ0 — the shear wave that
+//               the polymer's elastic modulus carries, stiffened by the steady
+//               stretch c_xx = 1 + 2De²;
+//  - viscous:   0.125 h² ρ0 / η_eff, η_eff = η_s + η_p/(1 + λ/τ_s): the polymer acts as
+//               extra viscosity when it relaxes faster than the viscous time
+//               τ_s = 0.125 h² ρ0/η_s, and as an elastic solid (covered above) otherwise;
+//  - force:     0.25 √(h / |a|max), checked every step against the forces present.
+// Relaxation stiffness (λ ≪ Δt) needs no limit: the relaxation is integrated
+// implicitly (OldroydB::advance).
+#include <string>
+
+#include "engine/scene/scene_spec.hpp"
+
+namespace vesph {
+
+struct TimeStepLimits {
+  double acoustic = 0.0;
+  double viscous = 0.0;
+  double chosen = 0.0;
+  std::string limited_by;  // "acoustic", "viscous" or "fixed"
+};
+
+TimeStepLimits automatic_time_step(const SceneSpec& spec);
+
+// 0.25 √(h/|a|max) times the safety factor; infinity when nothing accelerates.
+double force_time_step_limit(const SceneSpec& spec, double max_acceleration);
+
+}  // namespace vesph

@@ -1,0 +1,47 @@
+#include "engine/system/build_particles.hpp"
+
+#include <cmath>
+
+namespace vesph {
+
+int wall_layer_count(const SceneSpec& spec) {
+  return static_cast<int>(std::ceil(spec.cutoff / spec.dx - 1e-9)) + 1;
+}
+
+Particles build_particles(const SceneSpec& spec) {
+  const double dx = spec.dx;
+  const int nx = static_cast<int>(std::lround(spec.box.length.x() / dx));
+  const int ny = static_cast<int>(std::lround(spec.box.length.y() / dx));
+  const int nz = static_cast<int>(std::lround(spec.box.length.z() / dx));
+  const bool walls = spec.boundaries == Boundaries::walls;
+  const int layers = walls ? wall_layer_count(spec) : 0;
+
+  Particles p;
+  auto add_layer_range = [&](int z_begin, int z_end) {
+    for (int iz = z_begin; iz < z_end; ++iz)
+      for (int iy = 0; iy < ny; ++iy)
+        for (int ix = 0; ix < nx; ++ix)
+          p.position.emplace_back((ix + 0.5) * dx, (iy + 0.5) * dx, (iz + 0.5) * dx);
+  };
+  add_layer_range(0, nz);
+  p.fluid_count = p.position.size();
+  add_layer_range(-layers, 0);
+  p.bottom_wall_count = p.position.size() - p.fluid_count;
+  add_layer_range(nz, nz + layers);
+  p.top_wall_count = p.position.size() - p.fluid_count - p.bottom_wall_count;
+
+  const std::size_t n = p.fluid_count;
+  p.velocity.assign(n, Vec3::Zero());
+  if (spec.initial_velocity == InitialVelocity::couette)
+    for (std::size_t i = 0; i < n; ++i)
+      p.velocity[i].x() = spec.shear_rate * (p.position[i].z() - 0.5 * spec.box.length.z());
+  p.acceleration.assign(n, Vec3::Zero());
+  p.number_density.assign(n, 0.0);
+  if (spec.fluid.polymer) {
+    p.conformation.assign(n, Mat3::Identity());
+    p.velocity_gradient.assign(n, Mat3::Zero());
+  }
+  return p;
+}
+
+}  // namespace vesph

@@ -1,0 +1,11 @@
+#include "engine/system/particles.hpp"
+
+namespace vesph {
+
+std::size_t Particles::bytes() const {
+  auto b = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
+  return b(position) + b(velocity) + b(acceleration) + b(number_density) + b(conformation) +
+         b(velocity_gradient);
+}
+
+}  // namespace vesph

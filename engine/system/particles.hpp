@@ -1,0 +1,41 @@
+#pragma once
+// All particle data as structure-of-arrays. Fluid particles occupy [0, fluid_count);
+// wall particles follow, bottom wall first: each kind is a contiguous range so the
+// hot loop needs no per-particle kind field.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "engine/core/box.hpp"
+
+namespace vesph {
+
+struct Particles {
+  std::size_t fluid_count = 0;
+  std::size_t bottom_wall_count = 0;
+  std::size_t top_wall_count = 0;
+
+  std::vector<Vec3> position;        // all particles
+  std::vector<Vec3> velocity;        // fluid particles (walls move rigidly, see Walls)
+  std::vector<Vec3> acceleration;    // fluid
+  std::vector<double> number_density;  // fluid: d_i = Σ_j W_ij
+  // Present only when the matrix is viscoelastic (empty otherwise):
+  std::vector<Mat3> conformation;       // c_i
+  std::vector<Mat3> velocity_gradient;  // κ_i, κ_αβ ≈ ∂v_α/∂x_β
+
+  [[nodiscard]] std::size_t size() const { return position.size(); }
+  [[nodiscard]] std::size_t first_bottom_wall() const { return fluid_count; }
+  [[nodiscard]] std::size_t first_top_wall() const { return fluid_count + bottom_wall_count; }
+  [[nodiscard]] bool has_polymer() const { return !conformation.empty(); }
+  [[nodiscard]] std::size_t bytes() const;
+};
+
+// Two planar walls z = 0 and z = L_z moving along x with −V_w and +V_w.
+struct Walls {
+  double speed = 0.0;  // V_w
+  double top = 0.0;    // L_z
+  [[nodiscard]] Vec3 bottom_velocity() const { return Vec3(-speed, 0.0, 0.0); }
+  [[nodiscard]] Vec3 top_velocity() const { return Vec3(speed, 0.0, 0.0); }
+};
+
+}  // namespace vesph

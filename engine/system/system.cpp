@@ -1,0 +1,25 @@
+#include "engine/system/system.hpp"
+
+#include "engine/system/build_particles.hpp"
+
+namespace vesph {
+
+System make_system(const SceneSpec& spec) {
+  System s{.spec = spec,
+           .kernel = QuinticKernel(spec.cutoff),
+           .particles = build_particles(spec),
+           .walls = {.speed = spec.wall_speed(), .top = spec.box.length.z()},
+           .equation_of_state = {.sound_speed2 = spec.fluid.sound_speed * spec.fluid.sound_speed,
+                                 .reference_density = spec.fluid.reference_density,
+                                 .particle_mass = spec.particle_mass()},
+           .polymer = std::nullopt,
+           .neighbours = {},
+           .neighbours_built_at = 0.0};
+  if (spec.fluid.polymer)
+    s.polymer = OldroydB{.viscosity = spec.fluid.polymer->viscosity,
+                         .relaxation_time = spec.fluid.polymer->relaxation_time,
+                         .scheme = spec.numerics.conformation};
+  return s;
+}
+
+}  // namespace vesph

@@ -1,0 +1,34 @@
+#pragma once
+// Everything one simulation evolves, built from a SceneSpec with only the parts
+// the scene asks for: no conformation or κ arrays and no polymer law for a
+// Newtonian matrix, no wall particles in a fully periodic box.
+#include <cstdint>
+#include <optional>
+
+#include "engine/fluid/equation_of_state.hpp"
+#include "engine/fluid/oldroyd_b.hpp"
+#include "engine/kernel/quintic.hpp"
+#include "engine/neighbour/neighbour_list.hpp"
+#include "engine/scene/scene_spec.hpp"
+#include "engine/system/particles.hpp"
+
+namespace vesph {
+
+struct System {
+  SceneSpec spec;
+  QuinticKernel kernel;
+  Particles particles;
+  Walls walls;
+  EquationOfState equation_of_state;
+  std::optional<OldroydB> polymer;
+  NeighbourList neighbours;
+  double neighbours_built_at = 0.0;  // time of the last neighbour-list build
+  double time = 0.0;
+  std::int64_t step = 0;
+
+  [[nodiscard]] const Box& box() const { return spec.box; }
+};
+
+System make_system(const SceneSpec& spec);
+
+}  // namespace vesph
