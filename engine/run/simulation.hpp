@@ -36,6 +36,9 @@ class Simulation {
   // Advances `steps` steps of the chosen Δt without sampling (for tests and benchmarks).
   void advance(std::int64_t steps);
 
+  // Re-evaluates densities, forces and κ after the state was changed from outside.
+  void refresh() { last_wall_forces_ = integrator_.prepare(system_); }
+
   [[nodiscard]] System& system() { return system_; }
   [[nodiscard]] const System& system() const { return system_; }
   [[nodiscard]] double time_step() const { return dt_; }
