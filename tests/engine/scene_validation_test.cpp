@@ -1,0 +1,110 @@
+// Every rejected scene names the offending key.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/scene/scene_error.hpp"
+#include "engine/scene/scene_json.hpp"
+#include "engine/scene/scene_spec.hpp"
+
+namespace vesph {
+namespace {
+
+nlohmann::json valid_scene() {
+  return nlohmann::json::parse(R"({
+    "box": [0.8, 0.8, 2.0], "dx": 0.1, "cutoff": 0.4,
+    "fluid": { "density": 1.0, "solvent_viscosity": 5.75, "sound_speed": 42.3, "reference_density": 0.9,
+               "polymer": { "viscosity": 2.71, "relaxation_time": 9.8 } },
+    "shear_rate": 0.051, "initial_velocity": "couette",
+    "run": { "strain": 10, "average_from_strain": 5, "sample_every_strain": 0.05 },
+    "numerics": { "integrator": "velocity-verlet", "conformation": "direct" } })");
+}
+
+std::string error_key(const nlohmann::json& scene) {
+  try {
+    parse_scene_text(scene.dump());
+  } catch (const SceneError& e) {
+    return e.key();
+  }
+  return "<accepted>";
+}
+
+TEST(SceneValidation, AcceptsTheDocumentedExample) {
+  const SceneSpec s = parse_scene_text(valid_scene().dump());
+  EXPECT_DOUBLE_EQ(s.fluid.polymer->relaxation_time, 9.8);
+  EXPECT_NEAR(s.run.duration, 10 / 0.051, 1e-9);
+  EXPECT_NEAR(s.wall_speed(), 0.051, 1e-12);
+}
+
+TEST(SceneValidation, DeborahReplacesTheRelaxationTime) {
+  auto j = valid_scene();
+  j["fluid"]["polymer"].erase("relaxation_time");
+  j["fluid"]["polymer"]["deborah"] = 0.5;
+  EXPECT_NEAR(parse_scene_text(j.dump()).fluid.polymer->relaxation_time, 0.5 / 0.051, 1e-9);
+}
+
+TEST(SceneValidation, NewtonianSceneHasNoPolymer) {
+  auto j = valid_scene();
+  j["fluid"].erase("polymer");
+  EXPECT_FALSE(parse_scene_text(j.dump()).fluid.polymer.has_value());
+}
+
+TEST(SceneValidation, ResolvedSceneParsesBackToTheSameScene) {
+  const SceneSpec a = parse_scene_text(valid_scene().dump());
+  const SceneSpec b = parse_scene_text(resolved_scene_json(a));
+  EXPECT_EQ(b.box.length, a.box.length);
+  EXPECT_DOUBLE_EQ(b.run.duration, a.run.duration);
+  EXPECT_DOUBLE_EQ(b.fluid.polymer->relaxation_time, a.fluid.polymer->relaxation_time);
+}
+
+TEST(SceneValidation, RejectsBadInputNamingTheKey) {
+  struct Case {
+    const char* what;
+    std::function<void(nlohmann::json&)> change;
+    const char* key;
+  };
+  const std::vector<Case> cases = {
+      {"unknown top-level key", [](auto& j) { j["shear_rat"] = 1; }, "shear_rat"},
+      {"unknown nested key", [](auto& j) { j["fluid"]["polymer"]["viscosty"] = 1; }, "fluid.polymer.viscosty"},
+      {"missing key", [](auto& j) { j["fluid"].erase("sound_speed"); }, "fluid.sound_speed"},
+      {"missing run", [](auto& j) { j.erase("run"); }, "run"},
+      {"wrong type", [](auto& j) { j["dx"] = "0.1"; }, "dx"},
+      {"box not 3 numbers", [](auto& j) { j["box"] = {1, 2}; }, "box"},
+      {"zero solvent viscosity", [](auto& j) { j["fluid"]["solvent_viscosity"] = 0; }, "fluid.solvent_viscosity"},
+      {"negative polymer viscosity", [](auto& j) { j["fluid"]["polymer"]["viscosity"] = -1; },
+       "fluid.polymer.viscosity"},
+      {"negative De",
+       [](auto& j) {
+         j["fluid"]["polymer"].erase("relaxation_time");
+         j["fluid"]["polymer"]["deborah"] = -0.1;
+       },
+       "fluid.polymer.deborah"},
+      {"both lambda and De", [](auto& j) { j["fluid"]["polymer"]["deborah"] = 1; }, "fluid.polymer"},
+      {"box thinner than two cutoffs", [](auto& j) { j["box"] = {0.7, 0.8, 2.0}; }, "box"},
+      {"dx does not divide the box", [](auto& j) { j["dx"] = 0.15; }, "dx"},
+      {"cutoff below 2 dx", [](auto& j) { j["cutoff"] = 0.15; }, "cutoff"},
+      {"unknown integrator", [](auto& j) { j["numerics"]["integrator"] = "euler"; }, "numerics.integrator"},
+      {"unknown conformation scheme", [](auto& j) { j["numerics"]["conformation"] = "cholesky"; },
+       "numerics.conformation"},
+      {"negative shear rate", [](auto& j) { j["shear_rate"] = -1; }, "shear_rate"},
+      {"averaging after the end", [](auto& j) { j["run"]["average_from_strain"] = 20; }, "run.average_from_strain"},
+      {"strain and time together", [](auto& j) { j["run"]["time"] = 3; }, "run.strain"},
+      {"reference density above density", [](auto& j) { j["fluid"]["reference_density"] = 1.2; },
+       "fluid.reference_density"},
+      {"safety factor above one", [](auto& j) { j["numerics"]["time_step_safety"] = 2; }, "numerics.time_step_safety"},
+      {"unknown initial velocity", [](auto& j) { j["initial_velocity"] = "poiseuille"; }, "initial_velocity"},
+  };
+  for (const auto& c : cases) {
+    auto j = valid_scene();
+    c.change(j);
+    EXPECT_EQ(error_key(j), c.key) << c.what;
+  }
+}
+
+TEST(SceneValidation, MissingFileAndBrokenJsonAreClearErrors) {
+  EXPECT_THROW(parse_scene_file("no/such/scene.json"), SceneError);
+  EXPECT_THROW(parse_scene_text("{\"box\": [1, 2, 3],"), SceneError);
+}
+
+}  // namespace
+}  // namespace vesph
