@@ -14,8 +14,11 @@ TimeStepLimits automatic_time_step(const SceneSpec& spec) {
   double eta = spec.fluid.solvent_viscosity;
   if (const auto& p = spec.fluid.polymer) {
     const double de = spec.deborah();
-    wave2 += p->modulus() * (1.0 + 2.0 * de * de) / rho;
-    eta += p->viscosity / (1.0 + p->relaxation_time / tau_s);
+    // A polymer that relaxes within the viscous time τ_s carries no elastic wave
+    // but adds viscosity; one that relaxes slowly carries the wave: weight by λ/(λ + τ_s).
+    const double elastic_weight = p->relaxation_time / (p->relaxation_time + tau_s);
+    wave2 += elastic_weight * p->modulus() * (1.0 + 2.0 * de * de) / rho;
+    eta += (1.0 - elastic_weight) * p->viscosity;
   }
   TimeStepLimits t;
   t.acoustic = safety * 0.25 * h / std::sqrt(wave2);

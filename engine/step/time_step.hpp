@@ -1,12 +1,12 @@
 #pragma once
 // Automatic Δt (MODEL.md §6). The three classical limits, each times the safety
 // factor, plus what they miss for a viscoelastic matrix:
-//  - acoustic:  0.25 h / c, with c² = c_s² + G(1 + 2De²)/ρ0 — the shear wave that
+//  - acoustic:  0.25 h / c, with c² = c_s² + w G(1 + 2De²)/ρ0 — the shear wave that
 //               the polymer's elastic modulus carries, stiffened by the steady
 //               stretch c_xx = 1 + 2De²;
-//  - viscous:   0.125 h² ρ0 / η_eff, η_eff = η_s + η_p/(1 + λ/τ_s): the polymer acts as
-//               extra viscosity when it relaxes faster than the viscous time
-//               τ_s = 0.125 h² ρ0/η_s, and as an elastic solid (covered above) otherwise;
+//  - viscous:   0.125 h² ρ0 / η_eff, η_eff = η_s + (1 − w) η_p;
+//  with w = λ/(λ + τ_s), τ_s = 0.125 h² ρ0/η_s: a polymer relaxing faster than the
+//  viscous time acts as extra viscosity, a slow one as an elastic solid;
 //  - force:     0.25 √(h / |a|max), checked every step against the forces present.
 // Relaxation stiffness (λ ≪ Δt) needs no limit: the relaxation is integrated
 // implicitly (OldroydB::advance).

@@ -1,0 +1,97 @@
+// summary.json and run.h5 of a run; a Newtonian scene stores no conformation.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "engine/io/run_file.hpp"
+#include "engine/observe/block_average.hpp"
+#include "engine/run/simulation.hpp"
+#include "tests/engine/scene_helpers.hpp"
+
+namespace vesph {
+namespace {
+
+std::vector<hsize_t> dataset_shape(hid_t file, const char* path) {
+  if (H5Lexists(file, path, H5P_DEFAULT) <= 0) return {};
+  const hid_t set = H5Dopen2(file, path, H5P_DEFAULT);
+  const hid_t space = H5Dget_space(set);
+  std::vector<hsize_t> dims(H5Sget_simple_extent_ndims(space));
+  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  H5Sclose(space);
+  H5Dclose(set);
+  return dims;
+}
+
+TEST(RunOutput, WritesSummaryAndHdf5WithTheDocumentedLayout) {
+  test::CouetteCase c;
+  c.dx = 0.1;
+  c.polymer_viscosity = 0.5;
+  c.relaxation_time = 0.1;
+  c.initial_velocity = "couette";
+  c.duration = 0.1;
+  c.average_from = 0.05;
+  Simulation sim(c.spec());
+  const RunResult r = sim.run();
+  const auto dir = std::filesystem::temp_directory_path() / ("vesph_output_test_" + std::to_string(::getpid()));
+  write_run_file((dir / "run.h5").string(), sim.system(), r);
+  write_summary_file((dir / "summary.json").string(), sim.system(), r);
+
+  std::ifstream in(dir / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  for (const char* key : {"viscosity", "relative_viscosity", "first_normal_stress_difference",
+                          "second_normal_stress_difference", "mean_trace_c", "mean_elastic_dissipation"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    EXPECT_TRUE(j[key].contains("mean") && j[key].contains("stderr")) << key;
+  }
+  for (const char* key : {"steps", "time_step", "particles", "wall_seconds"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["steps"].get<std::int64_t>(), r.steps);
+
+  const hid_t file = H5Fopen((dir / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const std::size_t nf = sim.system().particles.fluid_count, n = sim.system().particles.size();
+  EXPECT_EQ(dataset_shape(file, "/time_series/relative_viscosity"), std::vector<hsize_t>{r.series.rows()});
+  EXPECT_EQ(dataset_shape(file, "/particles/position"), (std::vector<hsize_t>{n, 3}));
+  EXPECT_EQ(dataset_shape(file, "/particles/velocity"), (std::vector<hsize_t>{nf, 3}));
+  EXPECT_EQ(dataset_shape(file, "/particles/conformation"), (std::vector<hsize_t>{nf, 3, 3}));
+  EXPECT_EQ(dataset_shape(file, "/steady/mean_trace_c"), std::vector<hsize_t>{3});
+  EXPECT_EQ(H5Lexists(file, "/input/scene", H5P_DEFAULT), 1);
+  H5Fclose(file);
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << "temporary file left behind";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SceneComposition, NewtonianSceneStoresNoConformationOrVelocityGradient) {
+  test::CouetteCase c;
+  c.dx = 0.1;
+  Simulation newtonian(c.spec());
+  c.polymer_viscosity = 0.5;
+  c.relaxation_time = 0.1;
+  Simulation viscoelastic(c.spec());
+  EXPECT_TRUE(newtonian.system().particles.conformation.empty());
+  EXPECT_TRUE(newtonian.system().particles.velocity_gradient.empty());
+  EXPECT_FALSE(newtonian.system().polymer.has_value());
+  const std::size_t nf = newtonian.system().particles.fluid_count;
+  EXPECT_EQ(viscoelastic.system().particles.bytes() - newtonian.system().particles.bytes(), 2 * nf * sizeof(Mat3));
+}
+
+TEST(BlockAverage, MatchesHandComputedValues) {
+  // Uncorrelated ±1 alternation: mean 0.5; pairing gives constant blocks (error 0
+  // at level 1), so the largest error is that of level 0: s/√n with s² = n/(4(n−1)).
+  std::vector<double> x;
+  for (int k = 0; k < 16; ++k) x.push_back(k % 2 ? 1.0 : 0.0);
+  const MeanError e = block_average(x, 8);
+  EXPECT_DOUBLE_EQ(e.mean, 0.5);
+  EXPECT_NEAR(e.stderr_, std::sqrt(16.0 / (4.0 * 15.0) / 16.0), 1e-12);
+  // A slow linear drift is correlated: blocking must raise the error above the naive one.
+  std::vector<double> drift;
+  for (int k = 0; k < 64; ++k) drift.push_back(k < 32 ? 0.0 : 1.0);
+  const MeanError d = block_average(drift, 8);
+  EXPECT_GT(d.stderr_, std::sqrt(0.25 * 64.0 / 63.0 / 64.0) * 1.5);
+}
+
+}  // namespace
+}  // namespace vesph
