@@ -1,1 +1,6 @@
+add_executable(step_benchmark step_benchmark.cpp)
+target_link_libraries(step_benchmark PRIVATE vesph_engine benchmark::benchmark TBB::tbb)
 
+add_executable(startup_couette_convergence startup_couette_convergence.cpp)
+target_link_libraries(startup_couette_convergence PRIVATE vesph_engine CLI11::CLI11)
+target_include_directories(startup_couette_convergence PRIVATE ${PROJECT_SOURCE_DIR} ${HDF5_C_INCLUDE_DIRS})

@@ -1,0 +1,75 @@
+// Cost of one full step (velocity Verlet: two pair passes, kicks, checks) for a
+// fully periodic fluid box with cutoff 4dx (≈ 268 neighbours), Newtonian and
+// Oldroyd-B, at 1 and 2 threads and 10⁴–10⁶ particles.
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "engine/run/simulation.hpp"
+#include "engine/scene/scene_spec.hpp"
+#include "engine/step/pair_loop.hpp"
+
+namespace {
+
+vesph::SceneSpec periodic_box(int side, bool polymer) {
+  const double dx = 0.1, l = side * dx;
+  const std::string L = std::to_string(l);
+  return vesph::parse_scene_text(
+      "{\"box\": [" + L + ", " + L + ", " + L + "], \"dx\": 0.1, \"cutoff\": 0.4, \"boundaries\": \"periodic\"," +
+      "\"fluid\": {\"density\": 1.0, \"solvent_viscosity\": 1.0, \"sound_speed\": 10.0" +
+      (polymer ? ", \"polymer\": {\"viscosity\": 0.5, \"relaxation_time\": 1.0}" : "") + "}, \"run\": {\"time\": 1.0}}");
+}
+
+// Unique pairs (i < j counted once) within the cutoff, as a half-list code counts them.
+double pairs_within_cutoff(const vesph::System& s) {
+  const double rc2 = s.spec.cutoff * s.spec.cutoff;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.particles.fluid_count; ++i)
+    vesph::for_each_partner(s.neighbours, s.particles.position.data(), i, rc2,
+                            [&](std::uint32_t, const vesph::Vec3&, double) { ++n; });
+  return 0.5 * static_cast<double>(n);
+}
+
+void full_step(benchmark::State& state) {
+  const int side = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  const bool polymer = state.range(2) != 0;
+  tbb::global_control cap(tbb::global_control::max_allowed_parallelism, threads);
+  vesph::Simulation sim(periodic_box(side, polymer));
+  std::mt19937 rng(1);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  for (auto& v : sim.system().particles.velocity) v = vesph::Vec3(noise(rng), noise(rng), noise(rng));
+  sim.refresh();
+  sim.advance(2);  // warm caches and the neighbour list
+  for (auto _ : state) sim.advance(1);
+  const double n = static_cast<double>(sim.system().particles.fluid_count);
+  const double pairs = pairs_within_cutoff(sim.system());
+  state.counters["particles"] = n;
+  state.counters["neighbours"] = 2.0 * pairs / n;
+  state.counters["ns_per_particle_step"] =
+      benchmark::Counter(n * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["pair_interactions_per_s"] =
+      benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["bytes_per_particle"] = static_cast<double>(sim.system().particles.bytes()) / n;
+  state.counters["list_bytes_per_particle"] = static_cast<double>(sim.system().neighbours.bytes()) / n;
+  state.SetLabel(polymer ? "Oldroyd-B" : "Newtonian");
+}
+
+BENCHMARK(full_step)
+    ->ArgNames({"side", "threads", "polymer"})
+    ->ArgsProduct({{22, 46}, {1, 2}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(full_step)
+    ->ArgNames({"side", "threads", "polymer"})
+    ->ArgsProduct({{100}, {2}, {0, 1}})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
