@@ -55,11 +55,10 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
   vesph::write_run_file(out_dir + "/run.h5", sim.system(), result);
   vesph::write_summary_file(out_dir + "/summary.json", sim.system(), result);
 
-  const double eta_s = spec.fluid.solvent_viscosity, eta_t = spec.fluid.total_viscosity();
+  const double eta_t = spec.fluid.total_viscosity();
   std::printf("steady state over strain %.3g..%.3g (%lld steps, dt %.4g, %.1f s wall):\n",
               result.window_begin * spec.shear_rate, result.window_end * spec.shear_rate,
               static_cast<long long>(result.steps), result.time_step, result.wall_seconds);
-  (void)eta_s;
   print_value(result, "viscosity", "viscosity eta", eta_t, spec.shear_rate > 0);
   print_value(result, "relative_viscosity", "relative viscosity eta_r", 1.0, spec.shear_rate > 0);
   if (spec.fluid.polymer) {

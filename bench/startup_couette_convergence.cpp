@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
         }
       }
       const auto& f = sim.wall_forces();
-      const double area = 4 * c.dx * 2 * 4 * c.dx * 2;
+      const double area = sim.system().box().length.x() * sim.system().box().length.y();
       const double wall_stress = 0.5 * (f.top.x() - f.bottom.x()) / area;
       const double wall_err = std::abs(wall_stress / ref.wall_shear_stress() - 1.0);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
