@@ -12,18 +12,27 @@
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_error.hpp"
 #include "engine/step/instability.hpp"
-#include "engine/system/build_particles.hpp"
+#include "engine/system/system.hpp"
 
 namespace {
 
 void print_scene(const vesph::SceneSpec& spec) {
   const auto t = vesph::automatic_time_step(spec);
-  const auto p = vesph::build_particles(spec);
+  const vesph::System system = vesph::make_system(spec);
+  const auto& p = system.particles;
   const double steps = std::ceil(spec.run.duration / t.chosen);
   std::printf("scene: box %g x %g x %g, dx %g, cutoff %g (%s)\n", spec.box.length.x(), spec.box.length.y(),
               spec.box.length.z(), spec.dx, spec.cutoff,
               spec.boundaries == vesph::Boundaries::walls ? "walls" : "periodic");
-  std::printf("  particles: %zu fluid + %zu wall\n", p.fluid_count, p.size() - p.fluid_count);
+  std::printf("  particles: %zu fluid + %zu wall + %zu sphere boundary\n", p.fluid_count,
+              p.first_sphere_boundary() - p.fluid_count, p.sphere_boundary_count);
+  const double eta_t = spec.fluid.total_viscosity();
+  if (spec.shear_rate > 0)
+    std::printf("  shear rate %g, Ma = V_w/c_s = %.3g\n", spec.shear_rate, spec.wall_speed() / spec.fluid.sound_speed);
+  if (const auto& s = spec.spheres)
+    std::printf("  spheres: %zu of radius %g (a/dx = %.3g, %zu boundary particles each), phi = %.4g, Re_p = %.3g\n",
+                s->count, s->radius, s->radius / spec.dx, system.spheres->per_sphere, spec.volume_fraction(),
+                spec.fluid.density * s->radius * s->radius * spec.shear_rate / eta_t);
   std::printf("  matrix: %s, eta_s %g%s\n", spec.fluid.polymer ? "Oldroyd-B" : "Newtonian",
               spec.fluid.solvent_viscosity,
               spec.fluid.polymer ? (", eta_p " + std::to_string(spec.fluid.polymer->viscosity) +
@@ -59,15 +68,21 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
   std::printf("steady state over strain %.3g..%.3g (%lld steps, dt %.4g, %.1f s wall):\n",
               result.window_begin * spec.shear_rate, result.window_end * spec.shear_rate,
               static_cast<long long>(result.steps), result.time_step, result.wall_seconds);
-  print_value(result, "viscosity", "viscosity eta", eta_t, spec.shear_rate > 0);
-  print_value(result, "relative_viscosity", "relative viscosity eta_r", 1.0, spec.shear_rate > 0);
+  const bool pure_fluid = !spec.spheres;
+  print_value(result, "viscosity", "viscosity eta", eta_t, spec.shear_rate > 0 && pure_fluid);
+  print_value(result, "relative_viscosity", "relative viscosity eta_r", 1.0, spec.shear_rate > 0 && pure_fluid);
+  print_value(result, "dissipation_relative_viscosity", "eta_r from dissipation (3.3)", 1.0, false);
+  print_value(result, "elastic_relative_viscosity", "elastic part eta_r^elast (3.4)", 0.0, false);
+  print_value(result, "mean_spin_over_shear_rate", "<omega_y>/shear rate", 0.5, false);
   if (spec.fluid.polymer) {
     const double lambda = spec.fluid.polymer->relaxation_time, de = spec.deborah();
     const double n1 = 2.0 * spec.fluid.polymer->viscosity * lambda * spec.shear_rate * spec.shear_rate;
-    print_value(result, "first_normal_stress_difference", "N1", n1, spec.shear_rate > 0);
+    print_value(result, "first_normal_stress_difference", "N1", n1, spec.shear_rate > 0 && pure_fluid);
     print_value(result, "second_normal_stress_difference", "N2 (exact 0)", 0.0, false);
-    print_value(result, "mean_trace_c", "<Tr c>", 3.0 + 2.0 * de * de, true);
+    print_value(result, "mean_trace_c", "<Tr c>", 3.0 + 2.0 * de * de, pure_fluid);
   }
+  if (const auto& s = sim.system().spheres; s && s->count() > 1)
+    std::printf("  smallest sphere gap seen %.4g\n", s->smallest_gap_seen);
   std::printf("wrote %s/summary.json and %s/run.h5\n", out_dir.c_str(), out_dir.c_str());
   return 0;
 }

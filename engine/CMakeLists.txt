@@ -2,6 +2,15 @@ add_library(vesph_engine
   scene/json_reader.cpp
   scene/scene_parse.cpp
   scene/scene_json.cpp
+  scene/sphere_parse.cpp
+  solids/placement.cpp
+  solids/sphere_shells.cpp
+  solids/rigid_spheres.cpp
+  solids/rigid_motion.cpp
+  solids/sphere_pairs.cpp
+  solids/lubrication.cpp
+  solids/repulsion.cpp
+  system/build_spheres.cpp
   system/particles.cpp
   system/build_particles.cpp
   system/system.cpp
@@ -12,8 +21,12 @@ add_library(vesph_engine
   step/time_step.cpp
   step/stability_check.cpp
   step/velocity_verlet.cpp
+  step/sphere_phase.cpp
   observe/state_averages.cpp
   observe/block_average.cpp
+  observe/flow_fields.cpp
+  observe/plane_map.cpp
+  observe/microstructure.cpp
   run/simulation.cpp
   io/atomic_file.cpp
   io/hdf5_writer.cpp

@@ -5,6 +5,7 @@
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/hdf5_writer.hpp"
 #include "engine/scene/scene_json.hpp"
+#include "engine/fluid/oldroyd_b.hpp"
 
 namespace vesph {
 namespace {
@@ -14,6 +15,86 @@ std::vector<double> flatten(const std::vector<Vec3>& v, std::size_t begin, std::
   out.reserve(3 * (end - begin));
   for (std::size_t i = begin; i < end; ++i) out.insert(out.end(), {v[i].x(), v[i].y(), v[i].z()});
   return out;
+}
+
+void write_histogram(Hdf5Writer& h5, const std::string& group, const Histogram& h, const std::string& variable) {
+  h5.group(group);
+  const std::vector<double> edges = h.edges();
+  h5.dataset(group + "/edges", edges, {edges.size()});
+  const std::vector<double> density = h.density();
+  h5.dataset(group + "/density", density, {density.size()});
+  h5.attribute(group, "variable", variable);
+  h5.attribute(group, "samples", static_cast<double>(h.samples()));
+  h5.attribute(group, "below_range", static_cast<double>(h.below()));
+  h5.attribute(group, "above_range", static_cast<double>(h.above()));
+}
+
+void write_microstructure(Hdf5Writer& h5, const System& system, const Microstructure& m) {
+  const Particles& p = system.particles;
+  const FlowFields& f = m.last_fields();
+  if (f.viscous_dissipation.size() == p.fluid_count) {
+    h5.dataset("/particles/viscous_dissipation", f.viscous_dissipation, {p.fluid_count});
+    h5.dataset("/particles/flow_type", f.flow_type, {p.fluid_count});
+    h5.dataset("/particles/extension_rate", f.extension_rate, {p.fluid_count});
+    if (!f.elastic_dissipation.empty())
+      h5.dataset("/particles/elastic_dissipation", f.elastic_dissipation, {p.fluid_count});
+  }
+  h5.group("/pdf");
+  if (system.polymer) write_histogram(h5, "/pdf/log10_trace_c", m.trace_c_pdf(), "log10(Tr c), fluid particles");
+
+  const PlaneMap& maps = m.maps();
+  if (maps.samples() > 0) {
+    h5.group("/maps");
+    h5.attribute("/maps", "plane", "x-z (averaged over y and over the samples of the averaging window)");
+    h5.attribute("/maps", "samples", static_cast<double>(maps.samples()));
+    std::vector<double> xe(maps.nx() + 1), ze(maps.nz() + 1);
+    for (std::size_t k = 0; k < xe.size(); ++k) xe[k] = system.box().length.x() * k / maps.nx();
+    for (std::size_t k = 0; k < ze.size(); ++k) ze[k] = system.box().length.z() * k / maps.nz();
+    h5.dataset("/maps/x_edges", xe, {xe.size()});
+    h5.dataset("/maps/z_edges", ze, {ze.size()});
+    const std::vector<std::size_t> shape = {maps.nz(), maps.nx()};
+    std::vector<std::vector<double>> mean(maps.fields().size());
+    for (std::size_t k = 0; k < mean.size(); ++k) {
+      mean[k] = maps.mean(k);
+      h5.dataset("/maps/" + maps.fields()[k], mean[k], shape);
+    }
+    if (system.polymer && system.spec.shear_rate > 0.0) {
+      // θ^elast/De_loc², made dimensionless with η_p/λ² (= 4 in simple shear), and
+      // θ^elast/(η_p γ̇²) (= 1 in simple shear of the pure fluid).
+      const OldroydB& law = *system.polymer;
+      const double lambda = law.relaxation_time, g = system.spec.shear_rate;
+      auto index = [&](const std::string& name) {
+        for (std::size_t k = 0; k < maps.fields().size(); ++k)
+          if (maps.fields()[k] == name) return k;
+        return std::size_t{0};
+      };
+      const auto& theta = mean[index("elastic_dissipation")];
+      const auto& ext2 = mean[index("extension_rate_squared")];
+      std::vector<double> over_de_loc(theta.size()), over_macro(theta.size());
+      for (std::size_t b = 0; b < theta.size(); ++b) {
+        over_de_loc[b] = theta[b] / (law.viscosity / (lambda * lambda) * lambda * lambda * ext2[b]);
+        over_macro[b] = theta[b] / (law.viscosity * g * g);
+      }
+      h5.dataset("/maps/elastic_dissipation_over_de_loc2", over_de_loc, shape);
+      h5.dataset("/maps/elastic_dissipation_over_macro", over_macro, shape);
+    }
+  }
+
+  if (const auto& r = m.spheres()) {
+    h5.group("/spheres");
+    h5.attribute("/spheres", "radius", system.spheres->radius);
+    h5.attribute("/spheres", "count", static_cast<double>(r->count));
+    h5.attribute("/spheres", "volume_fraction", system.spec.volume_fraction());
+    h5.attribute("/spheres", "boundary_particles_per_sphere", static_cast<double>(system.spheres->per_sphere));
+    h5.attribute("/spheres", "spin_average_over", r->spin_average_over);
+    const std::size_t samples = r->time.size();
+    h5.dataset("/spheres/time", r->time, {samples});
+    h5.dataset("/spheres/position", r->position, {samples, r->count, 3});
+    h5.dataset("/spheres/velocity", r->velocity, {samples, r->count, 3});
+    h5.dataset("/spheres/spin", r->spin, {samples, r->count, 3});
+    write_histogram(h5, "/pdf/spin_over_shear_rate", r->spin_pdf, "omega_y / shear rate, " + r->spin_average_over);
+    write_histogram(h5, "/pdf/sphere_height", r->height_pdf, "sphere centre z");
+  }
 }
 
 }  // namespace
@@ -43,7 +124,8 @@ void write_run_file(const std::string& path, const System& system, const RunResu
     h5.dataset("/particles/position", flatten(wrapped, 0, p.size()), {p.size(), 3});
     std::vector<std::uint8_t> kind(p.size(), 0);
     for (std::size_t j = p.first_bottom_wall(); j < p.first_top_wall(); ++j) kind[j] = 1;
-    for (std::size_t j = p.first_top_wall(); j < p.size(); ++j) kind[j] = 2;
+    for (std::size_t j = p.first_top_wall(); j < p.first_sphere_boundary(); ++j) kind[j] = 2;
+    for (std::size_t j = p.first_sphere_boundary(); j < p.size(); ++j) kind[j] = 3;
     h5.dataset("/particles/kind", kind);
     h5.dataset("/particles/velocity", flatten(p.velocity, 0, p.fluid_count), {p.fluid_count, 3});
     h5.dataset("/particles/number_density", p.number_density, {p.fluid_count});
@@ -55,6 +137,8 @@ void write_run_file(const std::string& path, const System& system, const RunResu
           for (int b = 0; b < 3; ++b) c.push_back(m(a, b));
       h5.dataset("/particles/conformation", c, {p.fluid_count, 3, 3});
     }
+    if (result.microstructure) write_microstructure(h5, system, *result.microstructure);
+
     h5.group("/run");
     h5.attribute("/run", "steps", static_cast<double>(result.steps));
     h5.attribute("/run", "time_step", result.time_step);
@@ -80,6 +164,21 @@ std::string summary_json(const System& system, const RunResult& result) {
   j["shear_rate"] = system.spec.shear_rate;
   j["deborah"] = system.spec.deborah();
   j["total_viscosity"] = system.spec.fluid.total_viscosity();
+  if (system.spheres) {
+    const RigidSpheres& s = *system.spheres;
+    j["spheres"] = {{"count", s.count()},
+                    {"radius", s.radius},
+                    {"volume_fraction", system.spec.volume_fraction()},
+                    {"boundary_particles_per_sphere", s.per_sphere}};
+    if (s.count() > 1)
+      j["min_gap"] = {{"value", s.smallest_gap_seen}, {"over", "every step, sphere surface to sphere surface"}};
+    j["min_wall_gap"] = {{"value", s.smallest_wall_gap_seen}, {"over", "every step, sphere surface to wall plane"}};
+    if (result.microstructure && result.microstructure->spheres()) {
+      const SphereRecord& r = *result.microstructure->spheres();
+      j["spin_average_over"] = r.spin_average_over;
+      if (r.samples_without_far > 0) j["spin_samples_without_far_spheres"] = r.samples_without_far;
+    }
+  }
   j["averaging_window"] = {{"from_time", result.window_begin}, {"to_time", result.window_end},
                            {"from_strain", result.window_begin * system.spec.shear_rate},
                            {"to_strain", result.window_end * system.spec.shear_rate}};

@@ -28,14 +28,19 @@ std::vector<std::string> column_names(const System& s) {
   return names;
 }
 
-double max_acceleration(const Particles& p) {
+// Largest acceleration of a fluid particle or a sphere (the force limit of §6).
+double max_acceleration(const System& s) {
+  const Particles& p = s.particles;
   struct Max {
     double value = 0.0;
     Max& operator+=(const Max& o) { value = std::max(value, o.value); return *this; }
   };
-  return std::sqrt(parallel_sum_over<Max>(p.fluid_count, [&](std::size_t i) {
-                     return Max{p.acceleration[i].squaredNorm()};
-                   }).value);
+  double a2 = parallel_sum_over<Max>(p.fluid_count, [&](std::size_t i) {
+                return Max{p.acceleration[i].squaredNorm()};
+              }).value;
+  if (s.spheres)
+    for (const Vec3& f : s.spheres->force) a2 = std::max(a2, f.squaredNorm() / (s.spheres->mass * s.spheres->mass));
+  return std::sqrt(a2);
 }
 
 }  // namespace
@@ -53,9 +58,10 @@ Simulation::Simulation(const SceneSpec& spec) : system_(make_system(spec)), limi
 void Simulation::step_once() {
   last_wall_forces_ = integrator_.step(system_, dt_);
   check_stability(system_);
-  const double limit = force_time_step_limit(system_.spec, max_acceleration(system_.particles));
+  const double acceleration = max_acceleration(system_);
+  const double limit = force_time_step_limit(system_.spec, acceleration);
   if (dt_ > limit && !system_.spec.numerics.time_step)
-    throw InstabilityError("acceleration", 0, system_.step, max_acceleration(system_.particles),
+    throw InstabilityError("acceleration", 0, system_.step, acceleration,
                            "the force limit 0.25 sqrt(h/|a|) = " + std::to_string(limit) +
                                " fell below the time step " + std::to_string(dt_));
 }
@@ -71,7 +77,11 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
   const double gamma = spec.shear_rate;
   const double eta_t = spec.fluid.total_viscosity();
   RunResult result;
-  result.series = TimeSeries(column_names(system_));
+  Microstructure& micro = result.microstructure.emplace(system_);
+  std::vector<std::string> names = column_names(system_);
+  names.insert(names.end(), micro.columns().begin(), micro.columns().end());
+  result.series = TimeSeries(names);
+  const double sample_interval = dt_ * steps_per_sample_;
   result.limits = limits_;
   result.time_step = dt_;
 
@@ -101,6 +111,9 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
                              avg.mean_conformation_excess, avg.mean_elastic_dissipation,
                              avg.min_conformation_eigenvalue});
     }
+    const bool in_window = system_.time - sample_interval >= spec.run.average_from - 1e-9 * sample_interval;
+    const std::vector<double> extra = micro.sample(system_, in_window);
+    row.insert(row.end(), extra.begin(), extra.end());
     result.series.append(row);
     if (progress) progress(static_cast<double>(sample + 1) / samples_);
   }
@@ -112,6 +125,7 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
   while (first < time.size() && time[first] - interval < spec.run.average_from - 1e-9 * interval) ++first;
   result.window_begin = first < time.size() ? time[first] - interval : spec.run.duration;
   result.window_end = time.empty() ? 0.0 : time.back();
+  micro.finish(system_, first < time.size() ? time[first] : spec.run.duration);
   for (const auto& name : result.series.names()) {
     if (name == "time" || name == "strain") continue;
     const auto& col = result.series.column(name);
@@ -120,7 +134,8 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
   result.steps = system_.step;
   result.particles = system_.particles.size();
   result.fluid_particles = system_.particles.fluid_count;
-  result.bytes_per_fluid_particle = system_.particles.bytes() / std::max<std::size_t>(1, result.fluid_particles);
+  result.bytes_per_fluid_particle = (system_.particles.bytes() + (system_.spheres ? system_.spheres->bytes() : 0)) /
+                                    std::max<std::size_t>(1, result.fluid_particles);
   result.neighbour_builds = system_.neighbours.builds();
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

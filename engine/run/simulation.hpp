@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/observe/block_average.hpp"
+#include "engine/observe/microstructure.hpp"
 #include "engine/observe/time_series.hpp"
 #include "engine/step/time_step.hpp"
 #include "engine/step/velocity_verlet.hpp"
@@ -24,6 +25,7 @@ struct RunResult {
   std::size_t neighbour_builds = 0;
   double wall_seconds = 0.0;
   double window_begin = 0.0, window_end = 0.0;  // times
+  std::optional<Microstructure> microstructure;
 };
 
 class Simulation {

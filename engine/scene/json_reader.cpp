@@ -88,6 +88,38 @@ std::vector<double> JsonReader::numbers(const std::string& key, std::size_t coun
   return out;
 }
 
+std::vector<std::vector<double>> JsonReader::number_rows(const std::string& key, std::size_t row_length) {
+  const auto& v = lookup(key);
+  if (!v.is_array() || v.empty())
+    throw SceneError(key_path(key), "expected a non-empty array of arrays, got " + v.dump());
+  std::vector<std::vector<double>> rows;
+  for (const auto& row : v) {
+    if (!row.is_array() || row.size() != row_length)
+      throw SceneError(key_path(key), "every entry must be an array of " + std::to_string(row_length) +
+                                          " numbers, got " + row.dump());
+    std::vector<double>& out = rows.emplace_back();
+    for (const auto& e : row) {
+      if (!e.is_number() || !std::isfinite(e.get<double>()))
+        throw SceneError(key_path(key), "expected finite numbers, got " + e.dump());
+      out.push_back(e.get<double>());
+    }
+  }
+  return rows;
+}
+
+bool JsonReader::boolean(const std::string& key) {
+  const auto& v = lookup(key);
+  if (!v.is_boolean()) throw SceneError(key_path(key), "expected true or false, got " + v.dump());
+  return v.get<bool>();
+}
+
+std::uint64_t JsonReader::unsigned_integer(const std::string& key) {
+  const auto& v = lookup(key);
+  if (!v.is_number_integer() || (v.is_number_integer() && v.get<std::int64_t>() < 0 && !v.is_number_unsigned()))
+    throw SceneError(key_path(key), "expected a non-negative integer, got " + v.dump());
+  return v.get<std::uint64_t>();
+}
+
 JsonReader JsonReader::object(const std::string& key) {
   const auto& v = lookup(key);
   if (!v.is_object()) throw SceneError(key_path(key), "expected an object, got " + v.dump());

@@ -3,6 +3,7 @@
 // the right type and range, and each error names the dotted path of the key.
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
@@ -29,6 +30,10 @@ class JsonReader {
   std::string choice(const std::string& key, const std::vector<std::string>& allowed,
                      const std::string& fallback);
   std::vector<double> numbers(const std::string& key, std::size_t count);
+  // An array of arrays, each of `row_length` numbers ([[x, y, z], ...]).
+  std::vector<std::vector<double>> number_rows(const std::string& key, std::size_t row_length);
+  bool boolean(const std::string& key);
+  std::uint64_t unsigned_integer(const std::string& key);
   JsonReader object(const std::string& key);
   std::optional<JsonReader> optional_object(const std::string& key);
 

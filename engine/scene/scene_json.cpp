@@ -29,6 +29,26 @@ std::string resolved_scene_json(const SceneSpec& spec) {
   n["time_step_safety"] = spec.numerics.time_step_safety;
   if (spec.numerics.time_step) n["time_step"] = *spec.numerics.time_step;
   n["neighbour_skin"] = spec.numerics.neighbour_skin;
+  if (const auto& s = spec.spheres) {
+    auto& o = j["spheres"];
+    o["radius"] = s->radius;
+    o["placement"] = "explicit";  // the resolved centres replay the original placement exactly
+    nlohmann::json centres = nlohmann::json::array();
+    for (const Vec3& c : s->positions) centres.push_back({c.x(), c.y(), c.z()});
+    o["positions"] = centres;
+    o["seed"] = s->seed;
+    o["placement_gap"] = s->placement_gap;
+    o["wall_clearance"] = s->wall_clearance;
+    o["lubrication"] = {{"enabled", s->lubrication.enabled},
+                        {"normal_cutoff", s->lubrication.normal_cutoff},
+                        {"tangential_cutoff", s->lubrication.tangential_cutoff},
+                        {"min_gap", s->lubrication.min_gap},
+                        {"viscosity", s->lubrication.viscosity == LubricationViscosity::solvent ? "solvent" : "total"},
+                        {"sweep_tolerance", s->lubrication.sweep_tolerance}};
+    o["repulsion"] = {{"enabled", s->repulsion.enabled},
+                      {"magnitude", s->repulsion.magnitude},
+                      {"range", s->repulsion.range}};
+  }
   return j.dump(2);
 }
 

@@ -2,6 +2,7 @@
 
 #include "engine/scene/json_reader.hpp"
 #include "engine/scene/scene_spec.hpp"
+#include "engine/scene/sphere_parse.hpp"
 
 namespace vesph {
 namespace {
@@ -143,6 +144,8 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
     if (numerics->has("neighbour_skin")) spec.numerics.neighbour_skin = numerics->non_negative("neighbour_skin");
     numerics->finish();
   }
+
+  if (auto spheres = scene.optional_object("spheres")) spec.spheres = parse_spheres(*spheres, spec);
 
   scene.finish();
   return spec;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/core/box.hpp"
+#include "engine/scene/sphere_spec.hpp"
 
 namespace vesph {
 
@@ -54,9 +55,13 @@ struct SceneSpec {
   InitialVelocity initial_velocity = InitialVelocity::rest;
   RunSpec run;
   NumericsSpec numerics;
+  std::optional<SphereSpec> spheres;  // absent ⇒ no sphere data, no lubrication, no repulsion
 
   [[nodiscard]] double wall_speed() const { return 0.5 * shear_rate * box.length.z(); }  // V_w
   [[nodiscard]] double particle_mass() const { return fluid.density * dx * dx * dx; }
+  [[nodiscard]] double volume_fraction() const {  // φ = 4πN a³/(3V)
+    return spheres ? spheres->count * spheres->volume_each() / box.volume() : 0.0;
+  }
   [[nodiscard]] double deborah() const {  // De = λγ̇
     return fluid.polymer ? fluid.polymer->relaxation_time * shear_rate : 0.0;
   }

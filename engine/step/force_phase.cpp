@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "engine/boundary/wall_no_slip.hpp"
+#include "engine/step/boundary_partner.hpp"
 #include "engine/step/pair_loop.hpp"
 
 namespace vesph {
@@ -10,27 +10,40 @@ namespace {
 
 constexpr double kDimensions = 3.0;  // D in (2.1)
 
-// The state a partner j presents to fluid particle i: its own, or, for a wall
-// particle, the no-slip velocity and the fluid partner's density and stress.
-template <bool Polymer>
+// What the fluid–boundary pairs exert back on the boundaries.
+struct Reactions {
+  WallForces walls;
+  std::vector<Vec3> sphere;  // per sphere: force, torque (left empty by chunks that touch no sphere)
+  Reactions& operator+=(const Reactions& o) {
+    walls += o.walls;
+    if (sphere.empty()) sphere = o.sphere;
+    else
+      for (std::size_t k = 0; k < o.sphere.size(); ++k) sphere[k] += o.sphere[k];
+    return *this;
+  }
+};
+
+// The state a partner j presents to fluid particle i: its own, or, for a
+// boundary particle (wall or sphere), the no-slip velocity of the pair and the
+// fluid partner's density and stress.
+template <bool Polymer, bool Spheres>
 WallForces forces(System& system) {
   Particles& p = system.particles;
   const QuinticKernel& kernel = system.kernel;
   const EquationOfState eos = system.equation_of_state;
+  const BoundaryPartner boundary(system);
   const double cutoff2 = kernel.cutoff() * kernel.cutoff();
   const double viscous = 2.0 * (kDimensions + 2.0) * system.spec.fluid.solvent_viscosity;
   const double inv_mass = 1.0 / system.spec.particle_mass();
   const double g = Polymer ? system.polymer->modulus() : 0.0;
-  const std::size_t nf = p.fluid_count, top_begin = p.first_top_wall();
-  const double lz = system.walls.top;
-  const Vec3 v_bottom = system.walls.bottom_velocity(), v_top = system.walls.top_velocity();
+  const std::size_t nf = p.fluid_count;
+  const std::size_t sphere_terms = Spheres ? 2 * system.spheres->count() : 0;
   const Vec3* x = p.position.data();
   const Vec3* v = p.velocity.data();
   const double* d = p.number_density.data();
   const Mat3* c = Polymer ? p.conformation.data() : nullptr;
 
-  return parallel_sum_over<WallForces>(nf, [&](std::size_t i) {
-    WallForces on_walls;
+  const Reactions total = parallel_accumulate_over<Reactions>(nf, [&](std::size_t i, Reactions& out) {
     const double di = d[i];
     const double inv_di = 1.0 / di;
     const Vec3 vi = v[i];
@@ -47,8 +60,8 @@ WallForces forces(System& system) {
       Vec3 stress_e;  // (Π_i/d_i² + Π_j/d_j²)·e
       Vec3 vj;
       double inv_dj;
-      const bool wall = j >= nf;
-      if (!wall) {
+      const bool fluid = j < nf;
+      if (fluid) {
         inv_dj = 1.0 / d[j];
         vj = v[j];
         const double pj = eos.pressure(d[j]);
@@ -57,12 +70,8 @@ WallForces forces(System& system) {
         else
           stress_e = (pi_scalar + pj * inv_dj * inv_dj) * e;
       } else {
-        // The wall particle takes i's density and stress in this pair.
-        inv_dj = inv_di;
-        const bool top = j >= top_begin;
-        const double fluid_distance = top ? lz - x[i].z() : x[i].z();
-        const double wall_distance = top ? x[j].z() - lz : -x[j].z();
-        vj = wall_partner_velocity(vi, top ? v_top : v_bottom, fluid_distance, wall_distance);
+        inv_dj = inv_di;  // the boundary particle takes i's density and stress in this pair
+        vj = boundary.velocity(i, vi, j, r);
         if constexpr (Polymer)
           stress_e = 2.0 * (pi_over_d2 * e);
         else
@@ -71,20 +80,40 @@ WallForces forces(System& system) {
       const Vec3 vij = vi - vj;
       const Vec3 pair = -dw * stress_e + (viscous * e.dot(vij) / rij * dw * inv_di * inv_dj) * e;
       force += pair;
-      if (wall) (j >= top_begin ? on_walls.top : on_walls.bottom) += pair;
+      if (!fluid) {
+        if (!Spheres || !boundary.is_sphere(j)) {
+          (boundary.is_top_wall(j) ? out.walls.top : out.walls.bottom) += pair;
+        } else if constexpr (Spheres) {
+          // F = Σ_b m a_b, T = Σ_b (x_b − X) × m a_b, m a_b being the reaction of the pair.
+          if (out.sphere.empty()) out.sphere.assign(sphere_terms, Vec3::Zero());
+          const std::size_t k = boundary.sphere_of(j);
+          out.sphere[2 * k] -= pair;
+          out.sphere[2 * k + 1] -= boundary.offset(j).cross(pair);
+        }
+      }
       if constexpr (Polymer) kappa.noalias() -= (dw * inv_dj) * vij * e.transpose();
     });
 
     p.acceleration[i] = force * inv_mass;
     if constexpr (Polymer) p.velocity_gradient[i] = kappa;
-    return on_walls;
   });
+
+  if constexpr (Spheres) {
+    RigidSpheres& s = *system.spheres;
+    for (std::size_t k = 0; k < s.count(); ++k) {
+      s.force[k] = total.sphere.empty() ? Vec3::Zero() : total.sphere[2 * k];
+      s.torque[k] = total.sphere.empty() ? Vec3::Zero() : total.sphere[2 * k + 1];
+    }
+  }
+  return total.walls;
 }
 
 }  // namespace
 
 WallForces compute_forces(System& system) {
-  return system.polymer ? forces<true>(system) : forces<false>(system);
+  const bool polymer = system.polymer.has_value(), spheres = system.spheres.has_value();
+  if (polymer) return spheres ? forces<true, true>(system) : forces<true, false>(system);
+  return spheres ? forces<false, true>(system) : forces<false, false>(system);
 }
 
 }  // namespace vesph

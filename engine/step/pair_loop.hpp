@@ -42,6 +42,20 @@ inline Sum parallel_sum_over(std::size_t n, PerParticle&& per_particle) {
       [](Sum a, const Sum& b) { return a += b; });
 }
 
+// As parallel_sum_over, for sums too large to return per particle (per-sphere
+// force arrays): accumulate(i, acc) adds particle i's share into acc.
+template <class Sum, class Accumulate>
+inline Sum parallel_accumulate_over(std::size_t n, Accumulate&& accumulate) {
+  constexpr std::size_t grain = 256;
+  return tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, n, grain), Sum{},
+      [&](const tbb::blocked_range<std::size_t>& r, Sum acc) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) accumulate(i, acc);
+        return acc;
+      },
+      [](Sum a, const Sum& b) { return a += b; });
+}
+
 template <class PerParticle>
 inline void parallel_over(std::size_t n, PerParticle&& per_particle) {
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& r) {

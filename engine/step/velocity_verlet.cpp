@@ -1,23 +1,33 @@
 #include "engine/step/velocity_verlet.hpp"
 
+#include "engine/solids/rigid_motion.hpp"
 #include "engine/step/density_phase.hpp"
 #include "engine/step/pair_loop.hpp"
+#include "engine/step/sphere_phase.hpp"
 
 namespace vesph {
 
 void VelocityVerlet::refresh_neighbours(System& system) {
   Particles& p = system.particles;
-  for (auto& x : p.position) x = system.box().wrap(x);
+  const std::size_t moving_end = p.first_sphere_boundary();
+  for (std::size_t i = 0; i < moving_end; ++i) p.position[i] = system.box().wrap(p.position[i]);
+  if (system.spheres) wrap_spheres(*system.spheres, p, system.box());
   system.neighbours.set_affine_shear(system.spec.shear_rate, 0.5 * system.box().length.z());
   system.neighbours_built_at = system.time;
   system.neighbours.build(p.position, p.fluid_count, system.box(), system.spec.cutoff,
                           system.spec.numerics.neighbour_skin * system.spec.cutoff);
 }
 
+WallForces VelocityVerlet::evaluate(System& system) {
+  compute_number_density(system);
+  WallForces walls = compute_forces(system);
+  if (system.spheres) walls += compute_sphere_contacts(system);
+  return walls;
+}
+
 WallForces VelocityVerlet::prepare(System& system) const {
   refresh_neighbours(system);
-  compute_number_density(system);
-  return compute_forces(system);
+  return evaluate(system);
 }
 
 void VelocityVerlet::half_kick(System& system, double h) {
@@ -31,6 +41,7 @@ void VelocityVerlet::half_kick(System& system, double h) {
   } else {
     parallel_over(p.fluid_count, [&](std::size_t i) { p.velocity[i] += h * p.acceleration[i]; });
   }
+  if (system.spheres) kick_spheres_with_lubrication(system, h);
 }
 
 WallForces VelocityVerlet::step(System& system, double dt) const {
@@ -39,12 +50,12 @@ WallForces VelocityVerlet::step(System& system, double dt) const {
   parallel_over(p.fluid_count, [&](std::size_t i) { p.position[i] += dt * p.velocity[i]; });
   const double shift = dt * system.walls.speed;
   for (std::size_t j = p.first_bottom_wall(); j < p.first_top_wall(); ++j) p.position[j].x() -= shift;
-  for (std::size_t j = p.first_top_wall(); j < p.size(); ++j) p.position[j].x() += shift;
+  for (std::size_t j = p.first_top_wall(); j < p.first_sphere_boundary(); ++j) p.position[j].x() += shift;
+  if (system.spheres) drift_spheres(*system.spheres, p, dt);
   system.time += dt;
   if (system.neighbours.needs_rebuild(p.position, system.time - system.neighbours_built_at))
     refresh_neighbours(system);
-  compute_number_density(system);
-  const WallForces walls = compute_forces(system);
+  const WallForces walls = evaluate(system);
   half_kick(system, 0.5 * dt);
   ++system.step;
   return walls;

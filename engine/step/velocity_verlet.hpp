@@ -4,8 +4,10 @@
 
 namespace vesph {
 
-// Velocity Verlet over (r, v, c) (MODEL.md §6): half kick of v and c, drift of the
-// fluid and the walls, neighbour list refresh, density, forces and κ, half kick.
+// Velocity Verlet over (r, v, c) and the spheres' (X, V, Ω) (MODEL.md §6): half
+// kick of v, c, V, Ω (lubrication split after the sphere kick), drift of the
+// fluid, walls and spheres, neighbour list refresh, density, forces, κ and
+// contact forces, half kick.
 class VelocityVerlet {
  public:
   // Builds the neighbour list and evaluates densities, forces and κ at the
@@ -16,6 +18,7 @@ class VelocityVerlet {
 
  private:
   static void half_kick(System& system, double h);
+  static WallForces evaluate(System& system);
   static void refresh_neighbours(System& system);
 };
 

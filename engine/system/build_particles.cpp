@@ -17,11 +17,21 @@ Particles build_particles(const SceneSpec& spec) {
   const int layers = walls ? wall_layer_count(spec) : 0;
 
   Particles p;
+  // Lattice fluid points within a + 0.05dx of a sphere centre belong to the sphere.
+  auto inside_sphere = [&](const Vec3& x) {
+    if (!spec.spheres) return false;
+    const double reach = spec.spheres->radius + 0.05 * dx;
+    for (const Vec3& c : spec.spheres->positions)
+      if (spec.box.separation(x, c).squaredNorm() < reach * reach) return true;
+    return false;
+  };
   auto add_layer_range = [&](int z_begin, int z_end) {
     for (int iz = z_begin; iz < z_end; ++iz)
       for (int iy = 0; iy < ny; ++iy)
-        for (int ix = 0; ix < nx; ++ix)
-          p.position.emplace_back((ix + 0.5) * dx, (iy + 0.5) * dx, (iz + 0.5) * dx);
+        for (int ix = 0; ix < nx; ++ix) {
+          const Vec3 x((ix + 0.5) * dx, (iy + 0.5) * dx, (iz + 0.5) * dx);
+          if (iz < 0 || iz >= nz || !inside_sphere(x)) p.position.push_back(x);
+        }
   };
   add_layer_range(0, nz);
   p.fluid_count = p.position.size();

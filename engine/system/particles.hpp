@@ -1,7 +1,8 @@
 #pragma once
 // All particle data as structure-of-arrays. Fluid particles occupy [0, fluid_count);
-// wall particles follow, bottom wall first: each kind is a contiguous range so the
-// hot loop needs no per-particle kind field.
+// wall particles follow, bottom wall first, then the spheres' boundary particles,
+// sphere by sphere: each kind is a contiguous range so the hot loop needs no
+// per-particle kind field.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -14,6 +15,7 @@ struct Particles {
   std::size_t fluid_count = 0;
   std::size_t bottom_wall_count = 0;
   std::size_t top_wall_count = 0;
+  std::size_t sphere_boundary_count = 0;
 
   std::vector<Vec3> position;        // all particles
   std::vector<Vec3> velocity;        // fluid particles (walls move rigidly, see Walls)
@@ -26,6 +28,7 @@ struct Particles {
   [[nodiscard]] std::size_t size() const { return position.size(); }
   [[nodiscard]] std::size_t first_bottom_wall() const { return fluid_count; }
   [[nodiscard]] std::size_t first_top_wall() const { return fluid_count + bottom_wall_count; }
+  [[nodiscard]] std::size_t first_sphere_boundary() const { return first_top_wall() + top_wall_count; }
   [[nodiscard]] bool has_polymer() const { return !conformation.empty(); }
   [[nodiscard]] std::size_t bytes() const;
 };

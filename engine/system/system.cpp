@@ -1,6 +1,7 @@
 #include "engine/system/system.hpp"
 
 #include "engine/system/build_particles.hpp"
+#include "engine/system/build_spheres.hpp"
 
 namespace vesph {
 
@@ -13,12 +14,14 @@ System make_system(const SceneSpec& spec) {
                                  .reference_density = spec.fluid.reference_density,
                                  .particle_mass = spec.particle_mass()},
            .polymer = std::nullopt,
+           .spheres = std::nullopt,
            .neighbours = {},
            .neighbours_built_at = 0.0};
   if (spec.fluid.polymer)
     s.polymer = OldroydB{.viscosity = spec.fluid.polymer->viscosity,
                          .relaxation_time = spec.fluid.polymer->relaxation_time,
                          .scheme = spec.numerics.conformation};
+  if (spec.spheres) s.spheres = build_spheres(spec, s.particles);
   return s;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Everything one simulation evolves, built from a SceneSpec with only the parts
 // the scene asks for: no conformation or κ arrays and no polymer law for a
-// Newtonian matrix, no wall particles in a fully periodic box.
+// Newtonian matrix, no wall particles in a fully periodic box, no sphere data without spheres.
 #include <cstdint>
 #include <optional>
 
@@ -10,6 +10,7 @@
 #include "engine/kernel/quintic.hpp"
 #include "engine/neighbour/neighbour_list.hpp"
 #include "engine/scene/scene_spec.hpp"
+#include "engine/solids/rigid_spheres.hpp"
 #include "engine/system/particles.hpp"
 
 namespace vesph {
@@ -21,6 +22,7 @@ struct System {
   Walls walls;
   EquationOfState equation_of_state;
   std::optional<OldroydB> polymer;
+  std::optional<RigidSpheres> spheres;  // absent ⇒ no sphere data, lubrication or repulsion
   NeighbourList neighbours;
   double neighbours_built_at = 0.0;  // time of the last neighbour-list build
   double time = 0.0;

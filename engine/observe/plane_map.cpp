@@ -1,0 +1,37 @@
+#include "engine/observe/plane_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vesph {
+
+PlaneMap::PlaneMap(const Box& box, double bin, std::vector<std::string> fields)
+    : box_(box),
+      nx_(std::max<std::size_t>(1, std::lround(box.length.x() / bin))),
+      nz_(std::max<std::size_t>(1, std::lround(box.length.z() / bin))),
+      names_(std::move(fields)),
+      count_(nx_ * nz_, 0.0),
+      sum_(names_.size(), std::vector<double>(nx_ * nz_, 0.0)) {}
+
+void PlaneMap::add(const std::vector<Vec3>& x, const std::vector<const std::vector<double>*>& values) {
+  const std::size_t n = values.empty() ? 0 : values[0]->size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 w = box_.wrap(x[i]);
+    const auto bx = std::min<std::size_t>(nx_ - 1, static_cast<std::size_t>(std::max(0.0, w.x() / box_.length.x() * nx_)));
+    const auto bz = std::min<std::size_t>(nz_ - 1, static_cast<std::size_t>(std::max(0.0, w.z() / box_.length.z() * nz_)));
+    const std::size_t b = bz * nx_ + bx;
+    count_[b] += 1.0;
+    for (std::size_t f = 0; f < values.size(); ++f) sum_[f][b] += (*values[f])[i];
+  }
+  ++samples_;
+}
+
+std::vector<double> PlaneMap::mean(std::size_t f) const {
+  std::vector<double> m(count_.size());
+  for (std::size_t b = 0; b < m.size(); ++b)
+    m[b] = count_[b] > 0 ? sum_[f][b] / count_[b] : std::numeric_limits<double>::quiet_NaN();
+  return m;
+}
+
+}  // namespace vesph

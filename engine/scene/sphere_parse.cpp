@@ -1,0 +1,102 @@
+#include "engine/scene/sphere_parse.hpp"
+
+#include <cmath>
+
+#include "engine/solids/placement.hpp"
+
+namespace vesph {
+namespace {
+
+LubricationSpec parse_lubrication(JsonReader& r) {
+  LubricationSpec l;
+  if (r.has("enabled")) l.enabled = r.boolean("enabled");
+  if (r.has("normal_cutoff")) l.normal_cutoff = r.positive("normal_cutoff");
+  if (r.has("tangential_cutoff")) l.tangential_cutoff = r.positive("tangential_cutoff");
+  if (r.has("min_gap")) l.min_gap = r.positive("min_gap");
+  l.viscosity = r.choice("viscosity", {"total", "solvent"}, "total") == "solvent" ? LubricationViscosity::solvent
+                                                                                   : LubricationViscosity::total;
+  if (r.has("sweep_tolerance")) l.sweep_tolerance = r.positive("sweep_tolerance");
+  if (l.min_gap >= l.normal_cutoff || l.min_gap >= l.tangential_cutoff)
+    throw SceneError(r.key_path("min_gap"), "must be smaller than both lubrication cut-offs");
+  if (l.sweep_tolerance >= 1.0) throw SceneError(r.key_path("sweep_tolerance"), "must be below 1");
+  r.finish();
+  return l;
+}
+
+RepulsionSpec parse_repulsion(JsonReader& r) {
+  RepulsionSpec p;
+  if (r.has("enabled")) p.enabled = r.boolean("enabled");
+  if (r.has("magnitude")) p.magnitude = r.non_negative("magnitude");
+  if (r.has("range")) p.range = r.positive("range");
+  r.finish();
+  return p;
+}
+
+}  // namespace
+
+SphereSpec parse_spheres(JsonReader& r, const SceneSpec& scene) {
+  SphereSpec s;
+  s.radius = r.positive("radius");
+  const double a = s.radius;
+  if (a < 2.0 * scene.dx)
+    throw SceneError(r.key_path("radius"), "must be at least 2 dx to carry boundary-particle shells (a/dx = " +
+                                               std::to_string(a / scene.dx) + ")");
+  const Vec3& L = scene.box.length;
+  if (2.0 * a >= std::min(L.x(), L.y()) || (scene.box.periodic_z && 2.0 * a >= L.z()))
+    throw SceneError(r.key_path("radius"), "a sphere would overlap its own periodic image: 2a >= a periodic box length");
+
+  const std::string placement = r.choice("placement", {"random", "lattice", "center", "explicit"}, "random");
+  s.placement = placement == "lattice"   ? Placement::lattice
+                : placement == "center"  ? Placement::center
+                : placement == "explicit" ? Placement::explicit_positions
+                                          : Placement::random;
+  if (r.has("seed")) s.seed = r.unsigned_integer("seed");
+  if (r.has("placement_gap")) s.placement_gap = r.non_negative("placement_gap");
+  if (r.has("wall_clearance")) s.wall_clearance = r.non_negative("wall_clearance");
+  const bool walls = scene.boundaries == Boundaries::walls;
+  if (walls && 2.0 * a * (1.0 + s.wall_clearance) > L.z())
+    throw SceneError(r.key_path("radius"), "the gap between the walls is narrower than a sphere and its clearance");
+
+  const bool has_phi = r.has("volume_fraction"), has_count = r.has("count");
+  if (has_phi && has_count) throw SceneError(r.key_path("count"), "give either count or volume_fraction, not both");
+  std::optional<std::size_t> count;
+  if (has_phi) {
+    const double phi = r.positive("volume_fraction");
+    if (phi > kRandomClosePacking)
+      throw SceneError(r.key_path("volume_fraction"), "phi = " + std::to_string(phi) +
+                                                         " is above random close packing (0.64)");
+    const double n = std::round(phi * scene.box.volume() / s.volume_each());
+    if (n < 1.0)
+      throw SceneError(r.key_path("volume_fraction"), "phi = " + std::to_string(phi) +
+                                                         " is less than one sphere in this box");
+    count = static_cast<std::size_t>(n);
+  } else if (has_count) {
+    const std::uint64_t n = r.unsigned_integer("count");
+    if (n < 1) throw SceneError(r.key_path("count"), "must be at least 1");
+    count = n;
+  }
+  if (s.placement == Placement::explicit_positions) {
+    for (const auto& row : r.number_rows("positions", 3)) s.positions.emplace_back(row[0], row[1], row[2]);
+    if (count && *count != s.positions.size())
+      throw SceneError(r.key_path("positions"), "holds " + std::to_string(s.positions.size()) +
+                                                   " centres but count/volume_fraction asks for " +
+                                                   std::to_string(*count));
+    s.count = s.positions.size();
+  } else if (s.placement == Placement::center) {
+    if (count && *count != 1)
+      throw SceneError(r.key_path(has_phi ? "volume_fraction" : "count"),
+                       "placement \"center\" places one sphere, but this asks for " + std::to_string(*count));
+    s.count = 1;
+  } else {
+    if (!count) throw SceneError(r.key_path("volume_fraction"), "required key is missing (or give count)");
+    s.count = *count;
+  }
+  if (auto l = r.optional_object("lubrication")) s.lubrication = parse_lubrication(*l);
+  if (auto p = r.optional_object("repulsion")) s.repulsion = parse_repulsion(*p);
+  r.finish();
+
+  s.positions = place_spheres(s, scene.box, walls);
+  return s;
+}
+
+}  // namespace vesph

@@ -1,0 +1,48 @@
+#pragma once
+// Suspended rigid spheres as the scene file describes them. Every length in this
+// block except the radius and explicit positions is in units of the radius a,
+// as the paper quotes them (s_c = 0.4a, s_min = 1e-5a, τ⁻¹ = 0.001a).
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "engine/core/box.hpp"
+
+namespace vesph {
+
+enum class Placement { random, lattice, center, explicit_positions };
+enum class LubricationViscosity { total, solvent };  // η in f(s), g(s)
+
+struct LubricationSpec {
+  bool enabled = true;
+  double normal_cutoff = 0.4;      // s_c^n / a
+  double tangential_cutoff = 0.1;  // s_c^t / a
+  double min_gap = 1e-5;           // s_min / a
+  LubricationViscosity viscosity = LubricationViscosity::total;
+  double sweep_tolerance = 1e-2;   // relative change that ends the splitting sweeps
+};
+
+struct RepulsionSpec {
+  bool enabled = true;
+  double magnitude = 2.115;  // F_rep
+  double range = 1e-3;       // τ⁻¹ / a; the force is shifted to vanish at s = 5/τ
+};
+
+struct SphereSpec {
+  double radius = 1.0;  // a
+  std::size_t count = 0;
+  Placement placement = Placement::random;
+  std::uint64_t seed = 1;
+  std::vector<Vec3> positions;   // explicit placement
+  double placement_gap = 0.05;   // smallest sphere–sphere gap a placement may leave, / a
+  double wall_clearance = 0.05;  // smallest sphere–wall gap a placement may leave, / a
+  LubricationSpec lubrication;
+  RepulsionSpec repulsion;
+
+  [[nodiscard]] double volume_each() const { return 4.0 / 3.0 * 3.14159265358979323846 * radius * radius * radius; }
+};
+
+// φ above which a random placement is refused: random close packing of spheres.
+inline constexpr double kRandomClosePacking = 0.64;
+
+}  // namespace vesph
