@@ -64,6 +64,7 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
   vesph::write_run_file(out_dir + "/run.h5", sim.system(), result);
   vesph::write_summary_file(out_dir + "/summary.json", sim.system(), result);
 
+  if (quiet) return 0;
   const double eta_t = spec.fluid.total_viscosity();
   std::printf("steady state over strain %.3g..%.3g (%lld steps, dt %.4g, %.1f s wall):\n",
               result.window_begin * spec.shear_rate, result.window_end * spec.shear_rate,

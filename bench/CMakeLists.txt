@@ -4,3 +4,6 @@ target_link_libraries(step_benchmark PRIVATE vesph_engine benchmark::benchmark T
 add_executable(startup_couette_convergence startup_couette_convergence.cpp)
 target_link_libraries(startup_couette_convergence PRIVATE vesph_engine CLI11::CLI11)
 target_include_directories(startup_couette_convergence PRIVATE ${PROJECT_SOURCE_DIR} ${HDF5_C_INCLUDE_DIRS})
+
+add_executable(sphere_step_benchmark sphere_step_benchmark.cpp)
+target_link_libraries(sphere_step_benchmark PRIVATE vesph_engine benchmark::benchmark TBB::tbb)

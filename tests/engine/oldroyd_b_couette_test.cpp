@@ -91,9 +91,16 @@ TEST_P(OldroydBSteadyShear, MatchesTheExactViscometricFunctions) {
   EXPECT_NEAR(n1_sph.mean / n1, 1.0, 2 * eps + 0.003 + 3 * n1_sph.stderr_ / n1);
   EXPECT_NEAR(n2_sph.mean / n1, 0.0, 0.01);
   EXPECT_NEAR((trace.mean - 3.0) / (2 * de * de), 1.0, 2 * eps + 0.003);
-  std::printf("De = %g: eta/eta_t = %.4f, N1/N1_exact = %.4f, N2/N1 = %.2g, (Tr c - 3)/2De^2 = %.4f, %.1f s\n", de,
+  // Dissipation (3.3): θ^visc + θ^elast = η_s γ̇² + η_p γ̇² in simple shear, so the
+  // dissipation viscosity is η_t and its elastic part (3.4) η_p/η_t, both ∝ γ̇_eff².
+  const auto& dissipation = r.steady.at("dissipation_relative_viscosity");
+  const auto& elastic = r.steady.at("elastic_relative_viscosity");
+  EXPECT_NEAR(dissipation.mean, 1.0, 2 * eps + 0.003 + 3 * dissipation.stderr_);
+  EXPECT_NEAR(elastic.mean / (c.polymer_viscosity / eta_t), 1.0, 2 * eps + 0.003 + 3 * elastic.stderr_ * eta_t / c.polymer_viscosity);
+  std::printf("De = %g: eta/eta_t = %.4f, N1/N1_exact = %.4f, N2/N1 = %.2g, (Tr c - 3)/2De^2 = %.4f, "
+              "dissipation eta_r = %.4f, elastic part / (eta_p/eta_t) = %.4f, %.1f s\n", de,
               eta.mean / eta_t, n1_sph.mean / n1, n2_sph.mean / n1, (trace.mean - 3.0) / (2 * de * de),
-              r.wall_seconds);
+              dissipation.mean, elastic.mean / (c.polymer_viscosity / eta_t), r.wall_seconds);
 }
 
 INSTANTIATE_TEST_SUITE_P(Deborah, OldroydBSteadyShear,

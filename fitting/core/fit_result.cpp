@@ -1,0 +1,34 @@
+#include "fitting/core/fit_result.hpp"
+
+#include <stdexcept>
+
+namespace vesph::fitting {
+
+const FittedParameter& FitResult::parameter(const std::string& name) const {
+  for (const auto& p : parameters)
+    if (p.name == name) return p;
+  throw std::out_of_range("fit has no parameter '" + name + "'");
+}
+
+nlohmann::json FitResult::to_json() const {
+  nlohmann::json j;
+  j["model"] = model;
+  auto& params = j["parameters"];
+  params = nlohmann::json::object();
+  for (const auto& p : parameters) {
+    params[p.name] = {{"value", p.value}, {"stderr", p.stderr_}};
+    if (p.fixed) params[p.name]["fixed"] = true;
+  }
+  j["goodness_of_fit"] = {{"points", goodness.points},
+                          {"free_parameters", goodness.free_parameters},
+                          {"chi_squared", goodness.chi_squared},
+                          {"reduced_chi_squared", goodness.reduced_chi_squared},
+                          {"rms_residual", goodness.rms_residual},
+                          {"weighted_by_measurement_errors", goodness.weighted}};
+  j["residuals"] = residual_form;
+  j["loss"] = loss;
+  j["converged"] = converged;
+  return j;
+}
+
+}  // namespace vesph::fitting

@@ -1,0 +1,61 @@
+#pragma once
+// Steady simple-shear material functions of single-mode constitutive models,
+// written as templates so Ceres can differentiate them (T = double or Jet).
+// Wi = λγ̇; η_p is the polymer viscosity, η_s the solvent's.
+#include <cmath>
+
+namespace vesph::fitting {
+
+// Oldroyd-B: η = η_s + η_p, N1 = 2η_pλγ̇², N2 = 0.
+template <class T>
+T oldroyd_b_first_normal_stress(const T& polymer_viscosity, const T& relaxation_time, const T& rate) {
+  return T(2.0) * polymer_viscosity * relaxation_time * rate * rate;
+}
+
+// Giesekus (Bird, Armstrong & Hassager 1987, closed form for steady shear), 0 < α < 1:
+//   χ² = [√(1 + 16α(1−α)Wi²) − 1] / [8α(1−α)Wi²],  f = (1 − χ)/(1 + (1 − 2α)χ),
+//   (η − η_s)/η_p = (1 − f)²/(1 + (1 − 2α)f),
+//   N1/(2η_pλγ̇²) = f(1 − αf) / [α(1 − f) Wi²],   N2/(η_pλγ̇²) = −f/Wi².
+template <class T>
+struct GiesekusShear {
+  T f;    // the closed form's auxiliary f ∈ [0, 1)
+  T wi2;  // Wi²
+};
+
+template <class T>
+GiesekusShear<T> giesekus_auxiliary(const T& mobility, const T& relaxation_time, const T& rate) {
+  using std::sqrt;
+  const T wi2 = relaxation_time * relaxation_time * rate * rate;
+  const T k = T(16.0) * mobility * (T(1.0) - mobility) * wi2;
+  // χ² = (√(1+k) − 1)/(k/2), written as 2/(√(1+k) + 1) to stay exact as k → 0.
+  const T chi = sqrt(T(2.0) / (sqrt(T(1.0) + k) + T(1.0)));
+  const T f = (T(1.0) - chi) / (T(1.0) + (T(1.0) - T(2.0) * mobility) * chi);
+  return {f, wi2};
+}
+
+template <class T>
+T giesekus_viscosity(const T& solvent_viscosity, const T& polymer_viscosity, const T& mobility,
+                     const T& relaxation_time, const T& rate) {
+  const auto g = giesekus_auxiliary(mobility, relaxation_time, rate);
+  const T one(1.0);
+  return solvent_viscosity + polymer_viscosity * (one - g.f) * (one - g.f) / (one + (one - T(2.0) * mobility) * g.f);
+}
+
+template <class T>
+T giesekus_first_normal_stress(const T& polymer_viscosity, const T& mobility, const T& relaxation_time,
+                               const T& rate) {
+  const auto g = giesekus_auxiliary(mobility, relaxation_time, rate);
+  const T one(1.0);
+  // f/(αWi²) → 1 as Wi → 0; the form below is regular there because f ~ αWi².
+  const T ratio = g.wi2 > T(0.0) ? g.f * (one - mobility * g.f) / (mobility * (one - g.f) * g.wi2) : one;
+  return T(2.0) * polymer_viscosity * relaxation_time * rate * rate * ratio;
+}
+
+template <class T>
+T giesekus_second_normal_stress(const T& polymer_viscosity, const T& mobility, const T& relaxation_time,
+                                const T& rate) {
+  const auto g = giesekus_auxiliary(mobility, relaxation_time, rate);
+  return -polymer_viscosity * relaxation_time * rate * rate * (g.wi2 > T(0.0) ? g.f / g.wi2 : mobility);
+}
+
+}  // namespace vesph::fitting
