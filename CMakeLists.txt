@@ -27,6 +27,7 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(fitting)
 add_subdirectory(app)
 
 enable_testing()

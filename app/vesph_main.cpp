@@ -8,7 +8,9 @@
 #include <memory>
 #include <unistd.h>
 
+#include "app/fit_commands.hpp"
 #include "engine/io/run_file.hpp"
+#include "fitting/data/csv_table.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_error.hpp"
 #include "engine/step/instability.hpp"
@@ -107,11 +109,14 @@ int main(int argc, char** argv) {
   auto* validate = app.add_subcommand("validate", "check a scene file and print what it would run");
   validate->add_option("scene", scene_file, "scene JSON file")->required();
 
+  const auto run_fit = vesph::cli::add_fit_commands(app);
+
   CLI11_PARSE(app, argc, argv);
   std::unique_ptr<tbb::global_control> cap;
   if (threads > 0) cap = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
 
   try {
+    if (run_fit()) return 0;
     if (*validate) {
       print_scene(vesph::parse_scene_file(scene_file));
       std::printf("valid\n");
@@ -120,6 +125,9 @@ int main(int argc, char** argv) {
     return run_scene(scene_file, out_dir, quiet);
   } catch (const vesph::SceneError& e) {
     std::fprintf(stderr, "vesph: invalid scene %s: %s\n", scene_file.c_str(), e.what());
+    return 2;
+  } catch (const vesph::fitting::DataError& e) {
+    std::fprintf(stderr, "vesph: bad data: %s\n", e.what());
     return 2;
   } catch (const vesph::InstabilityError& e) {
     std::fprintf(stderr, "vesph: run stopped, %s\n", e.what());

@@ -22,3 +22,21 @@ vesph_test(lubrication_test solids/lubrication_test.cpp)
 vesph_test(repulsion_test solids/repulsion_test.cpp)
 vesph_test(single_sphere_shear_test engine/single_sphere_shear_test.cpp)
 vesph_test(suspension_contact_test engine/suspension_contact_test.cpp)
+
+function(vesph_fitting_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE vesph_fitting Eigen3::Eigen GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+vesph_fitting_test(calibration_test fitting/calibration_test.cpp)
+vesph_fitting_test(viscosity_law_test fitting/viscosity_law_test.cpp)
+vesph_fitting_test(dissipation_scaling_test fitting/dissipation_scaling_test.cpp)
+# The command line end to end: calibrate the shipped synthetic example, write a
+# scene from it, and the engine accepts that scene.
+add_test(NAME cli.calibrate_to_scene_validates
+         COMMAND sh -c "$<TARGET_FILE:vesph> calibrate ${PROJECT_SOURCE_DIR}/fitting/examples/boger_giesekus_synthetic.csv --polymer-fraction 0.32 --to-scene scene_from_fit.json --shear-rate 10 --radius 1e-4 --out fit.json && $<TARGET_FILE:vesph> validate scene_from_fit.json")
+add_test(NAME cli.fit_verbs_on_examples
+         COMMAND sh -c "$<TARGET_FILE:vesph> fit viscosity-law ${PROJECT_SOURCE_DIR}/fitting/examples/viscosity_phi_synthetic.csv --out law.json && $<TARGET_FILE:vesph> fit dissipation-scaling ${PROJECT_SOURCE_DIR}/fitting/examples/dissipation_synthetic.csv --out scaling.json")
+add_test(NAME cli.bad_data_exits_2
+         COMMAND sh -c "printf 'rate,N1\\n1,2\\n' > bad.csv; $<TARGET_FILE:vesph> calibrate bad.csv --polymer-fraction 0.3 --total-viscosity 2; test $? -eq 2")

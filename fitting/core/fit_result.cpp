@@ -18,6 +18,7 @@ nlohmann::json FitResult::to_json() const {
   for (const auto& p : parameters) {
     params[p.name] = {{"value", p.value}, {"stderr", p.stderr_}};
     if (p.fixed) params[p.name]["fixed"] = true;
+    if (p.at_bound) params[p.name]["at_bound"] = true;
   }
   j["goodness_of_fit"] = {{"points", goodness.points},
                           {"free_parameters", goodness.free_parameters},

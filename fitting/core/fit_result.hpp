@@ -13,6 +13,7 @@ struct FittedParameter {
   double value = 0.0;
   double stderr_ = 0.0;  // 1σ; 0 for a parameter held fixed
   bool fixed = false;
+  bool at_bound = false;  // the optimum sits on a bound: the data do not pin this parameter inside it
 };
 
 struct GoodnessOfFit {

@@ -153,7 +153,9 @@ FitResult fit_curve(const std::string& model_name, const std::vector<Observation
   const double scale = weighted ? 1.0 : result.goodness.reduced_chi_squared;
   int tangent = 0;
   for (int k = 0; k < NP; ++k) {
-    FittedParameter fp{setup[k].name, p[k], 0.0, setup[k].fixed};
+    FittedParameter fp{setup[k].name, p[k], 0.0, setup[k].fixed, false};
+    auto near = [&](double bound) { return std::abs(p[k] - bound) <= 1e-7 * std::max(1.0, std::abs(bound)); };
+    fp.at_bound = !setup[k].fixed && ((setup[k].lower && near(*setup[k].lower)) || (setup[k].upper && near(*setup[k].upper)));
     if (!setup[k].fixed && have_cov) {
       fp.stderr_ = std::sqrt(std::max(0.0, cov[tangent * free + tangent] * scale));
       ++tangent;

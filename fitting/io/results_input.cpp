@@ -1,0 +1,122 @@
+#include "fitting/io/results_input.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "fitting/data/csv_table.hpp"
+
+namespace vesph::fitting {
+namespace {
+
+bool is_study(const std::string& path) { return std::filesystem::is_directory(path); }
+
+nlohmann::json read_study(const std::string& dir) {
+  const std::string file = (std::filesystem::path(dir) / "study.json").string();
+  std::ifstream in(file);
+  if (!in) throw DataError("'" + dir + "' is a directory without study.json (not a study output)");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw DataError(file + ": not valid JSON: " + e.what());
+  }
+}
+
+struct StudyPoint {
+  double phi = 0.0, de = 0.0;
+  bool has_phi = false, has_de = false;
+  double mean = 0.0, stderr_ = 0.0;
+};
+
+std::vector<StudyPoint> study_points(const std::string& dir, const std::string& quantity) {
+  const nlohmann::json study = read_study(dir);
+  if (!study.contains("points") || !study["points"].is_array())
+    throw DataError(dir + "/study.json: no 'points' array");
+  std::vector<StudyPoint> out;
+  for (const auto& p : study["points"]) {
+    StudyPoint s;
+    const auto& params = p.value("parameters", nlohmann::json::object());
+    if (params.contains("spheres.volume_fraction")) s.phi = params["spheres.volume_fraction"].get<double>(), s.has_phi = true;
+    if (params.contains("fluid.polymer.deborah")) s.de = params["fluid.polymer.deborah"].get<double>(), s.has_de = true;
+    const auto& stats = p.value("statistics", nlohmann::json::object());
+    if (!stats.contains(quantity))
+      throw DataError(dir + "/study.json: a point has no statistics for '" + quantity + "'");
+    s.mean = stats[quantity].at("mean").get<double>();
+    s.stderr_ = stats[quantity].value("stderr", 0.0);
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+PhiData read_phi_data(const std::string& path) {
+  PhiData d;
+  d.source = path;
+  if (!is_study(path)) {
+    const CsvTable t = CsvTable::read(path);
+    d.volume_fraction = t.column("volume_fraction").values;
+    d.relative_viscosity = t.column("relative_viscosity").values;
+    if (t.has("relative_viscosity_stderr")) d.stderr_ = t.column("relative_viscosity_stderr").values;
+    return d;
+  }
+  const auto points = study_points(path, "relative_viscosity");
+  std::map<double, StudyPoint> lowest_de;
+  for (const auto& p : points) {
+    if (!p.has_phi) throw DataError(path + ": the study does not sweep spheres.volume_fraction");
+    auto it = lowest_de.find(p.phi);
+    if (it == lowest_de.end() || p.de < it->second.de) lowest_de[p.phi] = p;
+  }
+  bool any_de = false;
+  for (const auto& [phi, p] : lowest_de) {
+    d.volume_fraction.push_back(phi);
+    d.relative_viscosity.push_back(p.mean);
+    d.stderr_.push_back(p.stderr_);
+    any_de |= p.has_de;
+  }
+  if (any_de) d.note = "the lowest De of the study at each volume fraction";
+  if (std::any_of(d.stderr_.begin(), d.stderr_.end(), [](double e) { return !(e > 0.0); })) d.stderr_.clear();
+  return d;
+}
+
+std::vector<ScalingData> read_scaling_data(const std::string& path, const std::string& quantity) {
+  std::map<double, ScalingData> groups;
+  auto group = [&](double phi) -> ScalingData& {
+    ScalingData& g = groups[phi];
+    g.source = path;
+    g.quantity = quantity;
+    g.volume_fraction = phi;
+    return g;
+  };
+  if (!is_study(path)) {
+    const CsvTable t = CsvTable::read(path);
+    const auto& de = t.column("deborah").values;
+    const auto& value = t.column(quantity).values;
+    const bool has_err = t.has(quantity + "_stderr");
+    const bool has_phi = t.has("volume_fraction");
+    for (std::size_t k = 0; k < t.rows(); ++k) {
+      ScalingData& g = group(has_phi ? t.column("volume_fraction").values[k] : 0.0);
+      g.deborah.push_back(de[k]);
+      g.value.push_back(value[k]);
+      if (has_err) g.stderr_.push_back(t.column(quantity + "_stderr").values[k]);
+    }
+  } else {
+    for (const auto& p : study_points(path, quantity)) {
+      if (!p.has_de) throw DataError(path + ": the study does not sweep fluid.polymer.deborah");
+      ScalingData& g = group(p.has_phi ? p.phi : 0.0);
+      g.deborah.push_back(p.de);
+      g.value.push_back(p.mean);
+      g.stderr_.push_back(p.stderr_);
+    }
+  }
+  std::vector<ScalingData> out;
+  for (auto& [phi, g] : groups) {
+    if (std::any_of(g.stderr_.begin(), g.stderr_.end(), [](double e) { return !(e > 0.0); })) g.stderr_.clear();
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+}  // namespace vesph::fitting

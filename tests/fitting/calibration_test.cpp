@@ -1,0 +1,155 @@
+// Boger-fluid calibration against synthetic data from known parameters (labelled
+// synthetic: no measured data ships with vesph), the Giesekus closed form against an
+// independent numerical solution, and every bad-CSV case.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "fitting/data/csv_table.hpp"
+#include "fitting/rheology/calibration.hpp"
+#include "fitting/rheology/steady_shear.hpp"
+
+namespace vesph::fitting {
+namespace {
+
+struct Truth {
+  double lambda = 0.09, alpha = 0.0039, fraction = 0.32, eta_t = 2.08;
+};
+
+std::string synthetic_csv(std::size_t points, double noise, unsigned seed, bool giesekus, const Truth& t = {}) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::ostringstream out;
+  out << "# SYNTHETIC test data\nshear_rate,N1,viscosity\n";
+  out.precision(17);
+  for (std::size_t k = 0; k < points; ++k) {
+    const double rate = 3.0 * std::pow(100.0 / 3.0, static_cast<double>(k) / (points - 1));
+    const double eta_p = t.fraction * t.eta_t;
+    double n1 = oldroyd_b_first_normal_stress(eta_p, t.lambda, rate), eta = t.eta_t;
+    if (giesekus) {
+      n1 = giesekus_first_normal_stress(eta_p, t.alpha, t.lambda, rate);
+      eta = giesekus_viscosity(t.eta_t - eta_p, eta_p, t.alpha, t.lambda, rate);
+    }
+    out << rate << "," << n1 * (1.0 + noise * gauss(rng)) << "," << eta * (1.0 + noise * gauss(rng)) << "\n";
+  }
+  return out.str();
+}
+
+TEST(Calibration, OldroydBLambdaLiesWithinItsTwoSigmaIntervalAndTheIntervalShrinks) {
+  CalibrationOptions o;
+  o.polymer_fraction = 0.32;
+  o.total_viscosity = 2.08;
+  const auto few = calibrate(parse_shear_data(synthetic_csv(10, 0.02, 11, false), "synthetic"), o);
+  const auto many = calibrate(parse_shear_data(synthetic_csv(80, 0.02, 11, false), "synthetic"), o);
+  for (const auto* fit : {&few, &many}) {
+    const auto& l = fit->parameter("relaxation_time");
+    EXPECT_GT(l.stderr_, 0.0);
+    EXPECT_LT(std::abs(l.value - 0.09), 2.0 * l.stderr_) << l.value << " +/- " << l.stderr_;
+  }
+  // σ ∝ 1/√n: 8× the points, ≈ 2.8× smaller.
+  const double ratio = few.parameter("relaxation_time").stderr_ / many.parameter("relaxation_time").stderr_;
+  EXPECT_GT(ratio, 2.0);
+  EXPECT_LT(ratio, 4.0);
+  // Log residuals with 2 % noise: the scatter is ≈ 0.02.
+  EXPECT_NEAR(many.goodness.rms_residual, 0.02, 0.006);
+}
+
+TEST(Calibration, OldroydBWithBothFreeSaysOnlyTheProductIsDetermined) {
+  CalibrationOptions o;
+  o.total_viscosity = 2.08;
+  try {
+    (void)calibrate(parse_shear_data(synthetic_csv(10, 0.0, 1, false), "synthetic"), o);
+    FAIL();
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("product"), std::string::npos);
+    // η_pλ = 0.32·2.08·0.09
+    EXPECT_NE(std::string(e.what()).find("0.0599"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Calibration, GiesekusFitRecoversLambdaAlphaAndPolymerFraction) {
+  CalibrationOptions o;
+  o.model = FluidModel::giesekus;
+  const auto exact = calibrate(parse_shear_data(synthetic_csv(15, 0.0, 1, true), "synthetic"), o);
+  EXPECT_NEAR(exact.parameter("relaxation_time").value, 0.09, 1e-6 * 0.09);
+  EXPECT_NEAR(exact.parameter("mobility").value, 0.0039, 1e-5 * 0.0039);
+  EXPECT_NEAR(exact.parameter("polymer_fraction").value, 0.32, 1e-6 * 0.32);
+  EXPECT_NEAR(exact.parameter("total_viscosity").value, 2.08, 1e-6 * 2.08);
+  // With 0.5 % noise every parameter lies within 3σ of the truth.
+  const auto noisy = calibrate(parse_shear_data(synthetic_csv(40, 0.005, 3, true), "synthetic"), o);
+  const Truth t;
+  for (const auto& [name, truth] : {std::pair{"relaxation_time", t.lambda}, std::pair{"mobility", t.alpha},
+                                    std::pair{"polymer_fraction", t.fraction}}) {
+    const auto& p = noisy.parameter(name);
+    EXPECT_LT(std::abs(p.value - truth), 3.0 * p.stderr_) << name << ": " << p.value << " +/- " << p.stderr_;
+  }
+}
+
+// Independent check of the closed form: integrate the Giesekus conformation equation
+// ċ = κc + cκᵀ − [(c − I) + α(c − I)²]/λ in simple shear (κ_xy = γ̇) to steady state by RK4.
+TEST(Calibration, GiesekusClosedFormMatchesTheSteadyStateOfTheConstitutiveEquation) {
+  const double lambda = 0.09, alpha = 0.0039, eta_p = 0.32 * 2.08, g = eta_p / lambda;
+  for (double alpha_case : {alpha, 0.1, 0.4}) {
+    for (double rate : {3.0, 30.0, 100.0}) {
+      Eigen::Matrix3d kappa = Eigen::Matrix3d::Zero();
+      kappa(0, 1) = rate;
+      auto rhs = [&](const Eigen::Matrix3d& c) {
+        const Eigen::Matrix3d e = c - Eigen::Matrix3d::Identity();
+        return Eigen::Matrix3d(kappa * c + c * kappa.transpose() - (e + alpha_case * e * e) / lambda);
+      };
+      Eigen::Matrix3d c = Eigen::Matrix3d::Identity();
+      const double dt = std::min(lambda, 1.0 / rate) / 200.0;
+      for (double t = 0.0; t < 40.0 * lambda; t += dt) {
+        const Eigen::Matrix3d k1 = rhs(c), k2 = rhs(c + 0.5 * dt * k1), k3 = rhs(c + 0.5 * dt * k2),
+                              k4 = rhs(c + dt * k3);
+        c += dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+      }
+      const double n1 = g * (c(0, 0) - c(1, 1)), n2 = g * (c(1, 1) - c(2, 2)), eta = g * c(0, 1) / rate;
+      EXPECT_NEAR(giesekus_first_normal_stress(eta_p, alpha_case, lambda, rate) / n1, 1.0, 1e-8);
+      EXPECT_NEAR(giesekus_viscosity(0.0, eta_p, alpha_case, lambda, rate) / eta, 1.0, 1e-8);
+      EXPECT_NEAR(giesekus_second_normal_stress(eta_p, alpha_case, lambda, rate) / n2, 1.0, 1e-8);
+    }
+  }
+}
+
+void expect_data_error(const std::string& csv, const std::string& fragment, const CalibrationOptions& o = {}) {
+  try {
+    CalibrationOptions opts = o;
+    if (!opts.polymer_fraction) opts.polymer_fraction = 0.32;
+    if (!opts.total_viscosity) opts.total_viscosity = 2.0;
+    (void)calibrate(parse_shear_data(csv, "bad.csv"), opts);
+    FAIL() << "expected an error containing '" << fragment << "'";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(Calibration, BadCsvCasesEachGiveTheirError) {
+  expect_data_error("rate,N1\n1,2\n2,4\n", "missing column 'shear_rate'");
+  expect_data_error("shear_rate,viscosity\n1,2\n2,4\n", "missing column 'N1'");
+  expect_data_error("shear_rate,N1\n1,2\n2,abc\n", "'abc' is not a number");
+  expect_data_error("shear_rate,N1\n1,2\n0,4\n", "shear_rate must be positive");
+  expect_data_error("shear_rate,N1\n1,2\n-2,4\n", "shear_rate must be positive");
+  expect_data_error("shear_rate,N1\n1,2\n2,-4\n", "N1 must be positive");
+  expect_data_error("shear_rate,N1\n1,2\n2\n", "cells, but the header names");
+  expect_data_error("shear_rate,N1\n", "no data rows");
+  expect_data_error("shear_rate [1/h],N1\n1,2\n2,4\n", "unknown unit '1/h'");
+  expect_data_error("shear_rate,N1\n1,2\n", "cannot determine 1 free parameters");
+  CalibrationOptions g;
+  g.model = FluidModel::giesekus;
+  expect_data_error("shear_rate,N1\n1,2\n2,8\n", "cannot determine 2 free parameters", g);
+  EXPECT_THROW((void)read_shear_data("/nonexistent/dir/data.csv"), DataError);
+}
+
+TEST(Calibration, HeaderUnitsConvertToSi) {
+  const auto d = parse_shear_data("shear_rate [1/min],N1 [kPa],viscosity [mPa.s]\n60,1,2080\n", "units.csv");
+  EXPECT_DOUBLE_EQ(d.rate[0], 1.0);
+  EXPECT_DOUBLE_EQ(d.first_normal_stress[0], 1000.0);
+  EXPECT_DOUBLE_EQ(d.viscosity[0], 2.08);
+}
+
+}  // namespace
+}  // namespace vesph::fitting
