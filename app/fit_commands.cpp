@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <filesystem>
 #include <memory>
 
 #include "fitting/data/csv_table.hpp"
@@ -91,7 +92,7 @@ int run_calibrate(const CalibrateArgs& a) {
   o.loss_scale = a.loss_scale;
   const fitting::FitResult fit = fitting::calibrate(data, o);
   nlohmann::json j = fit.to_json();
-  j["data"] = {{"source", a.data}, {"points", data.rate.size()}};
+  j["data"] = {{"source", std::filesystem::path(a.data).filename().string()}, {"points", data.rate.size()}};
   j["scene_parameters"] = {{"relaxation_time", fit.parameter("relaxation_time").value},
                            {"polymer_fraction", fit.parameter("polymer_fraction").value}};
   if (!a.to_scene.empty()) {
@@ -107,7 +108,7 @@ int run_calibrate(const CalibrateArgs& a) {
     const double lo = *std::min_element(data.rate.begin(), data.rate.end());
     const double hi = *std::max_element(data.rate.begin(), data.rate.end());
     const auto rates = fitting::spaced(lo / 1.5, hi * 1.5, 100, true);
-    fitting::PlotPanel n1{"N1: " + a.data, "shear rate (1/s)", "N1 (Pa)", true, true, {}};
+    fitting::PlotPanel n1{"N1: " + std::filesystem::path(a.data).filename().string(), "shear rate (1/s)", "N1 (Pa)", true, true, {}};
     n1.series.push_back({"data", data.rate, data.first_normal_stress, data.first_normal_stress_error, true});
     n1.series.push_back({a.model + " fit", rates, fitting::model_first_normal_stress(fit, rates), {}, false});
     std::vector<fitting::PlotPanel> panels = {n1};
@@ -126,12 +127,13 @@ int run_calibrate(const CalibrateArgs& a) {
 
 int run_viscosity_law(const LawArgs& a) {
   const fitting::PhiData data = fitting::read_phi_data(a.results);
-  nlohmann::json j = {{"data", {{"source", a.results}, {"points", data.volume_fraction.size()}}}};
+  nlohmann::json j = {
+      {"data", {{"source", std::filesystem::path(a.results).filename().string()}, {"points", data.volume_fraction.size()}}}};
   if (!data.note.empty()) j["data"]["note"] = data.note;
   j["fits"] = nlohmann::json::object();
   const double phi_max = *std::max_element(data.volume_fraction.begin(), data.volume_fraction.end());
   const auto phi = fitting::spaced(0.0, phi_max * 1.15, 100, false);
-  fitting::PlotPanel panel{"relative viscosity: " + a.results, "volume fraction", "eta_r", false, false, {}};
+  fitting::PlotPanel panel{"relative viscosity: " + std::filesystem::path(a.results).filename().string(), "volume fraction", "eta_r", false, false, {}};
   panel.series.push_back({"data", data.volume_fraction, data.relative_viscosity, data.stderr_, true});
   for (const auto& name : a.laws) {
     const auto law = fitting::viscosity_law_from_name(name);
@@ -167,7 +169,8 @@ nlohmann::json exponent_json(const fitting::LocalExponent& e) {
 
 int run_scaling(const ScalingArgs& a) {
   const auto groups = fitting::read_scaling_data(a.results, a.quantity);
-  nlohmann::json j = {{"data", {{"source", a.results}, {"quantity", a.quantity}}}, {"groups", nlohmann::json::array()}};
+  nlohmann::json j = {{"data", {{"source", std::filesystem::path(a.results).filename().string()}, {"quantity", a.quantity}}},
+                      {"groups", nlohmann::json::array()}};
   std::vector<fitting::PlotPanel> panels;
   fitting::PlotPanel scaled{a.quantity + " / De^2", "De", a.quantity + " / De^2", true, true, {}};
   fitting::PlotPanel local{"local exponent d ln / d ln De", "De", "alpha", true, false, {}};

@@ -32,6 +32,7 @@ endfunction()
 vesph_fitting_test(calibration_test fitting/calibration_test.cpp)
 vesph_fitting_test(viscosity_law_test fitting/viscosity_law_test.cpp)
 vesph_fitting_test(dissipation_scaling_test fitting/dissipation_scaling_test.cpp)
+vesph_fitting_test(results_input_test fitting/results_input_test.cpp)
 # The command line end to end: calibrate the shipped synthetic example, write a
 # scene from it, and the engine accepts that scene.
 add_test(NAME cli.calibrate_to_scene_validates
