@@ -59,12 +59,19 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
   if (!quiet) print_scene(spec);
   vesph::Simulation sim(spec);
   const bool tty = !quiet && ::isatty(STDERR_FILENO);
-  const auto result = sim.run([&](double f) {
-    if (tty) std::fprintf(stderr, "\r  running: %5.1f %%", 100.0 * f);
-  });
+  std::filesystem::create_directories(out_dir);
+  vesph::RunControl control;
+  control.checkpoint_file = out_dir + "/checkpoint.bin";
+  control.progress = [&](double f, double strain) {
+    if (tty) std::fprintf(stderr, "\r  running: %5.1f %% (strain %.3g)", 100.0 * f, strain);
+  };
+  const auto result = sim.run(control);
   if (tty) std::fprintf(stderr, "\n");
   vesph::write_run_file(out_dir + "/run.h5", sim.system(), result);
   vesph::write_summary_file(out_dir + "/summary.json", sim.system(), result);
+  std::filesystem::remove(control.checkpoint_file);
+  if (!quiet && result.resumed_from_sample >= 0)
+    std::printf("resumed from the checkpoint at sample %lld\n", static_cast<long long>(result.resumed_from_sample));
 
   if (quiet) return 0;
   const double eta_t = spec.fluid.total_viscosity();

@@ -31,6 +31,7 @@ add_library(vesph_engine
   io/atomic_file.cpp
   io/hdf5_writer.cpp
   io/run_file.cpp
+  io/checkpoint.cpp
 )
 target_include_directories(vesph_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vesph_engine

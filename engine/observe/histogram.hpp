@@ -3,6 +3,7 @@
 // range are counted apart so the density over the range stays honest.
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace vesph {
@@ -38,6 +39,13 @@ class Histogram {
     return n;
   }
   [[nodiscard]] std::uint64_t below() const { return below_; }
+  [[nodiscard]] const std::vector<std::uint64_t>& counts() const { return counts_; }
+  void restore(std::vector<std::uint64_t> counts, std::uint64_t below, std::uint64_t above) {
+    if (counts.size() != counts_.size()) throw std::runtime_error("checkpoint does not match the histogram bins");
+    counts_ = std::move(counts);
+    below_ = below;
+    above_ = above;
+  }
   [[nodiscard]] std::uint64_t above() const { return above_; }
 
  private:

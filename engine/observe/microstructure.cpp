@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/fluid/oldroyd_b.hpp"
+#include "engine/io/binary_stream.hpp"
 
 namespace vesph {
 namespace {
@@ -93,6 +94,46 @@ std::vector<double> Microstructure::sample(const System& s, bool in_window) {
     r.smallest_wall_gap_seen = sp.smallest_wall_gap_seen;
   }
   return row;
+}
+
+namespace {
+void save_histogram(BinaryWriter& out, const Histogram& h) {
+  out.vector(h.counts());
+  out.value(h.below());
+  out.value(h.above());
+}
+void load_histogram(BinaryReader& in, Histogram& h) {
+  auto counts = in.vector<std::uint64_t>();
+  const auto below = in.value<std::uint64_t>(), above = in.value<std::uint64_t>();
+  h.restore(std::move(counts), below, above);
+}
+}  // namespace
+
+void Microstructure::save(BinaryWriter& out) const {
+  save_histogram(out, trace_c_pdf_);
+  maps_.save(out);
+  out.value<std::uint8_t>(spheres_ ? 1 : 0);
+  if (spheres_) {
+    out.vector(spheres_->position);
+    out.vector(spheres_->velocity);
+    out.vector(spheres_->spin);
+    out.vector(spheres_->time);
+    out.value<std::uint64_t>(spheres_->samples_without_far);
+  }
+}
+
+void Microstructure::load(BinaryReader& in) {
+  load_histogram(in, trace_c_pdf_);
+  maps_.load(in);
+  const bool has = in.value<std::uint8_t>() != 0;
+  if (has != spheres_.has_value()) throw std::runtime_error("checkpoint does not match the scene's spheres");
+  if (spheres_) {
+    spheres_->position = in.vector<double>();
+    spheres_->velocity = in.vector<double>();
+    spheres_->spin = in.vector<double>();
+    spheres_->time = in.vector<double>();
+    spheres_->samples_without_far = in.value<std::uint64_t>();
+  }
 }
 
 void Microstructure::finish(const System& s, double window_begin) {

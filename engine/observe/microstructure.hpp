@@ -40,6 +40,10 @@ class Microstructure {
   [[nodiscard]] const PlaneMap& maps() const { return maps_; }
   [[nodiscard]] const FlowFields& last_fields() const { return fields_; }
 
+  // Accumulated state for a checkpoint (the layout follows from the scene).
+  void save(class BinaryWriter& out) const;
+  void load(class BinaryReader& in);
+
  private:
   std::vector<std::string> columns_;
   std::optional<SphereRecord> spheres_;

@@ -23,6 +23,8 @@ class PlaneMap {
   [[nodiscard]] std::vector<double> mean(std::size_t f) const;
   [[nodiscard]] std::size_t samples() const { return samples_; }
   [[nodiscard]] const Box& box() const { return box_; }
+  void save(class BinaryWriter& out) const;
+  void load(class BinaryReader& in);
 
  private:
   Box box_;

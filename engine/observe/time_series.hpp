@@ -27,6 +27,12 @@ class TimeSeries {
   }
   [[nodiscard]] const std::vector<double>& column(std::size_t k) const { return columns_[k]; }
   [[nodiscard]] std::size_t rows() const { return columns_.empty() ? 0 : columns_[0].size(); }
+  // The rows so far, for a checkpoint (the names come from the scene).
+  [[nodiscard]] const std::vector<std::vector<double>>& columns() const { return columns_; }
+  void restore_columns(std::vector<std::vector<double>> columns) {
+    if (columns.size() != names_.size()) throw std::runtime_error("checkpoint does not match the time-series columns");
+    columns_ = std::move(columns);
+  }
 
  private:
   std::vector<std::string> names_;

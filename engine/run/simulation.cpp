@@ -4,6 +4,9 @@
 #include <chrono>
 #include <cmath>
 
+#include <filesystem>
+
+#include "engine/io/checkpoint.hpp"
 #include "engine/observe/state_averages.hpp"
 #include "engine/step/instability.hpp"
 #include "engine/step/pair_loop.hpp"
@@ -71,6 +74,12 @@ void Simulation::advance(std::int64_t steps) {
 }
 
 RunResult Simulation::run(const std::function<void(double)>& progress) {
+  RunControl control;
+  if (progress) control.progress = [&](double f, double) { progress(f); };
+  return run(control);
+}
+
+RunResult Simulation::run(const RunControl& control) {
   const auto start = std::chrono::steady_clock::now();
   const SceneSpec& spec = system_.spec;
   const double area = spec.box.length.x() * spec.box.length.y();
@@ -84,8 +93,21 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
   const double sample_interval = dt_ * steps_per_sample_;
   result.limits = limits_;
   result.time_step = dt_;
+  auto every = [&](double interval) -> std::int64_t {
+    return interval > 0.0 ? std::max<std::int64_t>(1, std::llround(interval / sample_interval)) : 0;
+  };
+  const std::int64_t checkpoint_every = control.checkpoint_file.empty() ? 0 : every(spec.run.checkpoint_interval);
+  const std::int64_t snapshot_every = control.snapshot ? every(spec.run.snapshot_interval) : 0;
 
-  for (std::int64_t sample = 0; sample < samples_; ++sample) {
+  CheckpointProgress resumed;
+  if (!control.checkpoint_file.empty() &&
+      load_checkpoint(control.checkpoint_file, system_, resumed, result.series, micro)) {
+    // The checkpoint was taken right after a rebuild from these positions: rebuild the same list.
+    VelocityVerlet::refresh_neighbours(system_);
+    result.resumed_from_sample = resumed.next_sample;
+  }
+
+  for (std::int64_t sample = resumed.next_sample; sample < samples_; ++sample) {
     WallForces mean_forces;
     for (std::int64_t k = 0; k < steps_per_sample_; ++k) {
       step_once();
@@ -115,7 +137,15 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
     const std::vector<double> extra = micro.sample(system_, in_window);
     row.insert(row.end(), extra.begin(), extra.end());
     result.series.append(row);
-    if (progress) progress(static_cast<double>(sample + 1) / samples_);
+    if (control.progress) control.progress(static_cast<double>(sample + 1) / samples_, gamma > 0 ? gamma * system_.time : system_.time);
+    if (snapshot_every > 0 && (sample + 1) % snapshot_every == 0)
+      control.snapshot(system_, micro, static_cast<std::size_t>((sample + 1) / snapshot_every - 1));
+    if (checkpoint_every > 0 && (sample + 1) % checkpoint_every == 0 && sample + 1 < samples_) {
+      VelocityVerlet::refresh_neighbours(system_);
+      const double spent = resumed.wall_seconds +
+                           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      save_checkpoint(control.checkpoint_file, system_, {sample + 1, spent}, result.series, micro);
+    }
   }
 
   // Steady window: the samples whose averaging interval lies after average_from.
@@ -137,7 +167,8 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
   result.bytes_per_fluid_particle = (system_.particles.bytes() + (system_.spheres ? system_.spheres->bytes() : 0)) /
                                     std::max<std::size_t>(1, result.fluid_particles);
   result.neighbour_builds = system_.neighbours.builds();
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall_seconds =
+      resumed.wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

@@ -25,14 +25,28 @@ struct RunResult {
   std::size_t neighbour_builds = 0;
   double wall_seconds = 0.0;
   double window_begin = 0.0, window_end = 0.0;  // times
+  std::int64_t resumed_from_sample = -1;         // ≥ 0 when the run continued a checkpoint
   std::optional<Microstructure> microstructure;
+};
+
+// How a run is driven from outside: progress reports, checkpoints, snapshots.
+struct RunControl {
+  // fraction of the run done and the current strain (or time when unsheared), after each sample
+  std::function<void(double fraction, double strain)> progress;
+  // Checkpoint file: resumed from when present, written every run.checkpoint_every_*,
+  // removed when the run completes. Empty: no checkpoints.
+  std::string checkpoint_file;
+  // Called every run.snapshot_every_* with the snapshot's index (0, 1, …).
+  std::function<void(const System&, const Microstructure&, std::size_t index)> snapshot;
 };
 
 class Simulation {
  public:
   explicit Simulation(const SceneSpec& spec);
 
-  // Runs to the end of the scene; progress(time fraction done) after each sample.
+  // Runs to the end of the scene (resuming from control.checkpoint_file when it exists).
+  RunResult run(const RunControl& control);
+  // Runs to the end without checkpoints; progress(time fraction done) after each sample.
   RunResult run(const std::function<void(double)>& progress = {});
 
   // Advances `steps` steps of the chosen Δt without sampling (for tests and benchmarks).
@@ -46,6 +60,8 @@ class Simulation {
   [[nodiscard]] double time_step() const { return dt_; }
   [[nodiscard]] const TimeStepLimits& limits() const { return limits_; }
   [[nodiscard]] const WallForces& wall_forces() const { return last_wall_forces_; }
+  [[nodiscard]] std::int64_t samples() const { return samples_; }
+  [[nodiscard]] std::int64_t steps_per_sample() const { return steps_per_sample_; }
 
  private:
   void step_once();

@@ -22,7 +22,9 @@ std::string resolved_scene_json(const SceneSpec& spec) {
   j["initial_velocity"] = spec.initial_velocity == InitialVelocity::couette ? "couette" : "rest";
   j["run"] = {{"time", spec.run.duration},
               {"average_from_time", spec.run.average_from},
-              {"sample_every_time", spec.run.sample_interval}};
+              {"sample_every_time", spec.run.sample_interval},
+              {"checkpoint_every_time", spec.run.checkpoint_interval}};
+  if (spec.run.snapshot_interval > 0.0) j["run"]["snapshot_every_time"] = spec.run.snapshot_interval;
   auto& n = j["numerics"];
   n["integrator"] = "velocity-verlet";
   n["conformation"] = spec.numerics.conformation == ConformationScheme::log ? "log" : "direct";

@@ -127,6 +127,17 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
                                    .value_or(spec.run.duration / 200.0);
     if (spec.run.sample_interval > spec.run.duration - spec.run.average_from)
       throw SceneError(run.key_path("sample_every_strain"), "longer than the averaging window");
+    // Checkpoints default to a tenth of the run; 0 switches them off.
+    const bool checkpoint_given = run.has("checkpoint_every_strain") || run.has("checkpoint_every_time");
+    if (checkpoint_given && (run.has("checkpoint_every_strain") ? run.number("checkpoint_every_strain")
+                                                                : run.number("checkpoint_every_time")) == 0.0)
+      spec.run.checkpoint_interval = 0.0;
+    else
+      spec.run.checkpoint_interval =
+          run_time(run, "checkpoint_every", spec.shear_rate, false).value_or(spec.run.duration / 10.0);
+    spec.run.snapshot_interval = run_time(run, "snapshot_every", spec.shear_rate, false).value_or(0.0);
+    if (spec.run.snapshot_interval > 0.0 && spec.run.snapshot_interval < spec.run.sample_interval)
+      throw SceneError(run.key_path("snapshot_every_strain"), "shorter than the sampling interval");
     run.finish();
   }
 

@@ -36,6 +36,8 @@ struct RunSpec {
   double duration = 0.0;         // simulated time
   double average_from = 0.0;     // start of the steady-state window (time)
   double sample_interval = 0.0;  // time between samples
+  double checkpoint_interval = 0.0;  // time between checkpoints (0: none)
+  double snapshot_interval = 0.0;    // time between particle snapshots (0: none)
 };
 
 struct NumericsSpec {

@@ -15,11 +15,12 @@ class VelocityVerlet {
   WallForces prepare(System& system) const;
   // Advances by dt; returns the wall forces at the new time.
   WallForces step(System& system, double dt) const;
+  // Wraps positions into the box and rebuilds the neighbour list (forces untouched).
+  static void refresh_neighbours(System& system);
 
  private:
   static void half_kick(System& system, double h);
   static WallForces evaluate(System& system);
-  static void refresh_neighbours(System& system);
 };
 
 }  // namespace vesph

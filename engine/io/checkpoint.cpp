@@ -1,0 +1,127 @@
+#include "engine/io/checkpoint.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "engine/io/atomic_file.hpp"
+#include "engine/io/binary_stream.hpp"
+#include "engine/scene/scene_json.hpp"
+
+namespace vesph {
+namespace {
+constexpr std::uint64_t kMagic = 0x3130'4b43'4850'5356ULL;  // "VSPHCK01"
+}
+
+void save_checkpoint(const std::string& path, const System& s, const CheckpointProgress& progress,
+                     const TimeSeries& series, const Microstructure& micro) {
+  BinaryWriter out;
+  out.value(kMagic);
+  out.string(resolved_scene_json(s.spec));
+  out.value(progress.next_sample);
+  out.value(progress.wall_seconds);
+  out.value(s.time);
+  out.value(s.step);
+  const Particles& p = s.particles;
+  out.eigen_vector(p.position);
+  out.eigen_vector(p.velocity);
+  out.eigen_vector(p.acceleration);
+  out.vector(p.number_density);
+  out.eigen_vector(p.conformation);
+  out.eigen_vector(p.velocity_gradient);
+  out.value<std::uint8_t>(s.spheres ? 1 : 0);
+  if (const auto& sp = s.spheres) {
+    out.eigen_vector(sp->centre);
+    out.eigen_vector(sp->velocity);
+    out.eigen_vector(sp->spin);
+    std::vector<Eigen::Vector4d> q;
+    for (const auto& o : sp->orientation) q.push_back(o.coeffs());
+    out.eigen_vector(q);
+    out.eigen_vector(sp->force);
+    out.eigen_vector(sp->torque);
+    out.eigen_vector(sp->offset);
+    out.eigen_vector(sp->image);
+    std::vector<std::uint32_t> index;
+    std::vector<Vec3> normal;
+    std::vector<double> gap;
+    for (const auto& pair : sp->close_pairs) {
+      index.insert(index.end(), {pair.first, pair.second});
+      normal.push_back(pair.normal);
+      gap.push_back(pair.gap);
+    }
+    out.vector(index);
+    out.eigen_vector(normal);
+    out.vector(gap);
+    out.value(sp->smallest_gap);
+    out.value(sp->smallest_gap_seen);
+    out.value(sp->smallest_wall_gap_seen);
+  }
+  out.vector(std::vector<std::uint64_t>{series.rows()});
+  for (const auto& column : series.columns()) out.vector(column);
+  micro.save(out);
+  write_atomically(path, [&](const std::string& temporary) {
+    std::ofstream f(temporary, std::ios::binary);
+    f.write(out.bytes().data(), static_cast<std::streamsize>(out.bytes().size()));
+    if (!f) throw std::runtime_error("cannot write checkpoint " + temporary);
+  });
+}
+
+bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& progress, TimeSeries& series,
+                     Microstructure& micro) {
+  if (!std::filesystem::exists(path)) return false;
+  std::ifstream f(path, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  BinaryReader in(std::move(bytes));
+  if (in.value<std::uint64_t>() != kMagic) throw std::runtime_error(path + " is not a vesph checkpoint");
+  if (in.string() != resolved_scene_json(s.spec))
+    throw std::runtime_error(path + " belongs to another scene; remove it to start afresh");
+  progress.next_sample = in.value<std::int64_t>();
+  progress.wall_seconds = in.value<double>();
+  s.time = in.value<double>();
+  s.step = in.value<std::int64_t>();
+  Particles& p = s.particles;
+  auto same_size = [&](auto&& loaded, auto& target) {
+    if (loaded.size() != target.size()) throw std::runtime_error(path + " does not match the scene's particles");
+    target = std::move(loaded);
+  };
+  same_size(in.eigen_vector<Vec3>(), p.position);
+  same_size(in.eigen_vector<Vec3>(), p.velocity);
+  same_size(in.eigen_vector<Vec3>(), p.acceleration);
+  same_size(in.vector<double>(), p.number_density);
+  same_size(in.eigen_vector<Mat3>(), p.conformation);
+  same_size(in.eigen_vector<Mat3>(), p.velocity_gradient);
+  const bool has_spheres = in.value<std::uint8_t>() != 0;
+  if (has_spheres != s.spheres.has_value()) throw std::runtime_error(path + " does not match the scene's spheres");
+  if (auto& sp = s.spheres) {
+    same_size(in.eigen_vector<Vec3>(), sp->centre);
+    same_size(in.eigen_vector<Vec3>(), sp->velocity);
+    same_size(in.eigen_vector<Vec3>(), sp->spin);
+    const auto q = in.eigen_vector<Eigen::Vector4d>();
+    if (q.size() != sp->orientation.size()) throw std::runtime_error(path + " does not match the scene's spheres");
+    for (std::size_t k = 0; k < q.size(); ++k) sp->orientation[k].coeffs() = q[k];
+    same_size(in.eigen_vector<Vec3>(), sp->force);
+    same_size(in.eigen_vector<Vec3>(), sp->torque);
+    same_size(in.eigen_vector<Vec3>(), sp->offset);
+    same_size(in.eigen_vector<Vec3>(), sp->image);
+    const auto index = in.vector<std::uint32_t>();
+    const auto normal = in.eigen_vector<Vec3>();
+    const auto gap = in.vector<double>();
+    sp->close_pairs.clear();
+    for (std::size_t k = 0; k < gap.size(); ++k) sp->close_pairs.push_back({index[2 * k], index[2 * k + 1], normal[k], gap[k]});
+    sp->smallest_gap = in.value<double>();
+    sp->smallest_gap_seen = in.value<double>();
+    sp->smallest_wall_gap_seen = in.value<double>();
+  }
+  const auto rows = in.vector<std::uint64_t>();
+  std::vector<std::vector<double>> columns(series.names().size());
+  for (auto& c : columns) {
+    c = in.vector<double>();
+    if (c.size() != rows.at(0)) throw std::runtime_error(path + " is damaged (time-series lengths)");
+  }
+  series.restore_columns(std::move(columns));
+  micro.load(in);
+  if (!in.done()) throw std::runtime_error(path + " is damaged (trailing data)");
+  return true;
+}
+
+}  // namespace vesph

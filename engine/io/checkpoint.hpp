@@ -1,0 +1,30 @@
+#pragma once
+// Checkpoints of a running simulation: the full dynamic state (particles,
+// spheres, forces of the last evaluation, time) and what the run has recorded
+// so far, at a sample boundary. Taken right after a neighbour-list rebuild, so a
+// resumed run rebuilds the same list from the same positions and continues bit
+// for bit as the uninterrupted one.
+#include <cstdint>
+#include <string>
+
+#include "engine/observe/microstructure.hpp"
+#include "engine/observe/time_series.hpp"
+#include "engine/system/system.hpp"
+
+namespace vesph {
+
+struct CheckpointProgress {
+  std::int64_t next_sample = 0;
+  double wall_seconds = 0.0;  // spent by the run before this checkpoint
+};
+
+// Written atomically (no partial checkpoint is ever visible under `path`).
+void save_checkpoint(const std::string& path, const System& system, const CheckpointProgress& progress,
+                     const TimeSeries& series, const Microstructure& micro);
+
+// False when there is no checkpoint at `path`; throws std::runtime_error when
+// there is one that belongs to another scene or is damaged.
+bool load_checkpoint(const std::string& path, System& system, CheckpointProgress& progress, TimeSeries& series,
+                     Microstructure& micro);
+
+}  // namespace vesph
