@@ -28,6 +28,7 @@ find_package(benchmark REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(fitting)
+add_subdirectory(studies)
 add_subdirectory(app)
 
 enable_testing()

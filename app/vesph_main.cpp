@@ -9,6 +9,9 @@
 #include <unistd.h>
 
 #include "app/fit_commands.hpp"
+#include "app/study_commands.hpp"
+#include "engine/scene/json_reader.hpp"
+#include "studies/study/study_spec.hpp"
 #include "engine/io/run_file.hpp"
 #include "fitting/data/csv_table.hpp"
 #include "engine/run/simulation.hpp"
@@ -113,8 +116,17 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", quiet, "print nothing but errors");
   run->add_option("--threads", threads, "cap the number of TBB threads")->check(CLI::PositiveNumber);
 
-  auto* validate = app.add_subcommand("validate", "check a scene file and print what it would run");
-  validate->add_option("scene", scene_file, "scene JSON file")->required();
+  bool retry_failed = false;
+  run->add_flag("--retry-failed", retry_failed, "study: run again the runs recorded as failed");
+  run->description("run a scene (writes DIR/summary.json, DIR/run.h5) or a study (DIR/study.json, DIR/study.h5, DIR/runs/); "
+                   "an interrupted run or study resumes when the same command is given again");
+
+  auto* validate = app.add_subcommand("validate", "check a scene or study file and print what it would run");
+  validate->add_option("scene", scene_file, "scene or study JSON file")->required();
+
+  std::string plot_dir;
+  auto* plot = app.add_subcommand("plot", "draw the figures of a study or run directory (matplotlib, /usr/bin/python3)");
+  plot->add_option("directory", plot_dir, "a study output (study.h5) or a run output (run.h5)")->required();
 
   const auto run_fit = vesph::cli::add_fit_commands(app);
 
@@ -124,6 +136,12 @@ int main(int argc, char** argv) {
 
   try {
     if (run_fit()) return 0;
+    if (*plot) return vesph::cli::plot_directory(plot_dir);
+    const nlohmann::json document = vesph::read_json_file(scene_file);
+    if (vesph::studies::is_study(document)) {
+      if (*validate) return vesph::cli::validate_study_file(document, scene_file);
+      return vesph::cli::run_study_file(document, scene_file, out_dir, quiet, retry_failed);
+    }
     if (*validate) {
       print_scene(vesph::parse_scene_file(scene_file));
       std::printf("valid\n");

@@ -32,6 +32,7 @@ add_library(vesph_engine
   io/hdf5_writer.cpp
   io/run_file.cpp
   io/checkpoint.cpp
+  io/snapshot.cpp
 )
 target_include_directories(vesph_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vesph_engine

@@ -1,0 +1,102 @@
+#include "app/study_commands.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "engine/scene/scene_error.hpp"
+#include "studies/study/study_output.hpp"
+#include "studies/study/study_plan.hpp"
+#include "studies/study/study_runner.hpp"
+
+namespace vesph::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string parameters_text(const nlohmann::json& parameters) {
+  std::string s;
+  for (auto it = parameters.begin(); it != parameters.end(); ++it)
+    s += (s.empty() ? "" : ", ") + it.key() + " = " + it.value().dump();
+  return s.empty() ? "(base scene)" : s;
+}
+
+void print_table(const nlohmann::json& study) {
+  std::printf("\n%-52s %-24s %-22s %s\n", "point", "eta_r (mean +/- stderr)", "<omega_y>/shear rate", "members");
+  for (const auto& p : study["points"]) {
+    const auto& st = p["statistics"];
+    auto cell = [&](const char* q) {
+      if (!st.contains(q)) return std::string("-");
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.4f +/- %.4f", st[q]["mean"].get<double>(), st[q]["stderr"].get<double>());
+      return std::string(buf);
+    };
+    std::size_t done = 0;
+    for (const auto& m : p["members"]) done += m["status"] == "done";
+    std::printf("%-52s %-24s %-22s %zu/%zu\n", parameters_text(p["parameters"]).c_str(), cell("relative_viscosity").c_str(),
+                cell("mean_spin_over_shear_rate").c_str(), done, p["members"].size());
+  }
+}
+
+studies::StudyPlan plan_for(const nlohmann::json& document, const std::string& file) {
+  return studies::plan_study(studies::parse_study(document, fs::path(file).parent_path().string()));
+}
+
+std::string scripts_dir() {
+  const char* env = std::getenv("VESPH_SCRIPTS_DIR");
+  return env ? env : VESPH_DEFAULT_SCRIPTS_DIR;
+}
+
+}  // namespace
+
+int validate_study_file(const nlohmann::json& document, const std::string& file) {
+  const auto plan = plan_for(document, file);
+  std::printf("study '%s': %zu sweep points x %zu members = %zu runs, estimated cost %.3g particle-steps\n",
+              plan.study.name.c_str(), plan.points.size(), plan.study.members, plan.runs.size(), plan.cost());
+  for (std::size_t p = 0; p < plan.points.size(); ++p) {
+    nlohmann::json params = nlohmann::json::object();
+    for (const auto& [k, v] : plan.points[p].parameters) params[k] = v;
+    std::printf("  p%03zu  %s\n", p, parameters_text(params).c_str());
+  }
+  std::printf("valid\n");
+  return 0;
+}
+
+int run_study_file(const nlohmann::json& document, const std::string& file, const std::string& out_dir, bool quiet,
+                   bool retry_failed) {
+  const auto plan = plan_for(document, file);
+  if (!quiet)
+    std::printf("study '%s': %zu runs (%zu points x %zu members), %.3g particle-steps, output %s\n",
+                plan.study.name.c_str(), plan.runs.size(), plan.points.size(), plan.study.members, plan.cost(),
+                out_dir.c_str());
+  fs::create_directories(out_dir);
+  const auto report = studies::run_study(plan, out_dir, {quiet, retry_failed});
+  const nlohmann::json study = studies::aggregate_study(plan, out_dir);
+  if (!quiet) {
+    std::printf("%zu runs completed, %zu already done, %zu failed, %.1f s\n", report.completed, report.skipped,
+                report.failed, report.wall_seconds);
+    print_table(study);
+    for (const auto& p : study["points"])
+      for (const auto& m : p["members"])
+        if (m["status"] == "failed")
+          std::printf("failed %s: %s\n", m["id"].get<std::string>().c_str(), m["error"].get<std::string>().c_str());
+    std::printf("wrote %s/study.json and %s/study.h5\n", out_dir.c_str(), out_dir.c_str());
+  }
+  return report.failed > 0 ? 3 : 0;
+}
+
+int plot_directory(const std::string& dir) {
+  std::string script;
+  if (fs::exists(fs::path(dir) / "study.h5")) script = "plot_study.py";
+  else if (fs::exists(fs::path(dir) / "run.h5")) script = "plot_run.py";
+  else throw SceneError("", "'" + dir + "' holds neither study.h5 nor run.h5");
+  const std::string command = "/usr/bin/python3 '" + scripts_dir() + "/figures/" + script + "' '" + dir + "'";
+  const int rc = std::system(command.c_str());
+  if (rc != 0) {
+    std::fprintf(stderr, "vesph plot: '%s' failed\n", command.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace vesph::cli

@@ -1,0 +1,15 @@
+#pragma once
+// Studies and figures on the command line: running / validating a study file, and `vesph plot`.
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace vesph::cli {
+
+int run_study_file(const nlohmann::json& document, const std::string& file, const std::string& out_dir, bool quiet,
+                   bool retry_failed);
+int validate_study_file(const nlohmann::json& document, const std::string& file);
+// DIR is a study (study.h5) or a run (run.h5); draws its figures with Debian's python3.
+int plot_directory(const std::string& directory);
+
+}  // namespace vesph::cli

@@ -1,0 +1,121 @@
+"""Figures of a study from its study.h5 (written by `vesph run STUDY.json --out DIR`).
+
+Run with Debian's interpreter: /usr/bin/python3 scripts/figures/plot_study.py DIR
+Writes into DIR/figures/ whichever of these the study's sweeps allow:
+  relative_viscosity_vs_de.png   eta_r vs De per phi, ensemble error bars (paper figs 1-3)
+  relative_viscosity_vs_phi.png  eta_r vs phi at the lowest De, Batchelor and Pasquino curves (fig 4)
+  member_spread.png              member values of eta_r at each point (fig 4b)
+  spin_vs_de.png                 <omega_y>/shear rate vs De (fig 6b)
+  trace_c_vs_de.png              <Tr c> vs De with the exact phi = 0 curve 3 + 2 De^2 (fig 7h)
+  dissipation_scaling.png        <Tr c + Tr c^-1 - 6>/De^2 vs De (fig 8)
+"""
+import os
+import sys
+
+missing = []
+try:
+    import h5py
+    import numpy as np
+except ImportError:
+    missing.append("h5py and numpy (Debian packages python3-h5py, python3-numpy)")
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    missing.append("matplotlib (Debian package python3-matplotlib)")
+if missing:
+    sys.exit("plot_study: missing Python modules: " + ", ".join(missing) +
+             f"; run under /usr/bin/python3 after scripts/install-deps.sh (this is {sys.executable})")
+
+DE, PHI = "fluid.polymer.deborah", "spheres.volume_fraction"
+
+
+def groups(phi, n):
+    """Indices of the points per phi value (one group when phi is not swept)."""
+    if phi is None:
+        return [(None, np.arange(n))]
+    return [(v, np.where(phi == v)[0]) for v in np.unique(phi[np.isfinite(phi)])]
+
+
+def label(v):
+    return "phi = %g" % v if v is not None else "study"
+
+
+def main(directory):
+    with h5py.File(os.path.join(directory, "study.h5"), "r") as f:
+        name = f.attrs["study"]
+        params = {k: f["parameters"][k][()] for k in f["parameters"]} if "parameters" in f else {}
+        stats = {q: {k: f["statistics"][q][k][()] for k in f["statistics"][q]} for q in f["statistics"]}
+    n = len(next(iter(stats.values()))["mean"]) if stats else 0
+    de, phi = params.get(DE), params.get(PHI)
+    out = os.path.join(directory, "figures")
+    os.makedirs(out, exist_ok=True)
+    written = []
+
+    def save(fig, file):
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, file), dpi=120)
+        plt.close(fig)
+        written.append(file)
+
+    def versus_de(quantity, ylabel, file, exact=None, scale=None):
+        if de is None or quantity not in stats:
+            return
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for v, idx in groups(phi, n):
+            order = idx[np.argsort(de[idx])]
+            y, e = stats[quantity]["mean"][order], stats[quantity]["stderr"][order]
+            if scale is not None:
+                y, e = y / scale(de[order]), e / scale(de[order])
+            ax.errorbar(de[order], y, e, marker="o", capsize=3, label=label(v))
+        if exact is not None:
+            x = np.geomspace(max(de.min(), 1e-3), de.max(), 100)
+            ax.plot(x, exact(x), "k--", lw=1, label="exact, phi = 0")
+        ax.set_xscale("log")
+        ax.set_xlabel("De")
+        ax.set_ylabel(ylabel)
+        ax.set_title(name, fontsize=9)
+        ax.legend(fontsize=8)
+        save(fig, file)
+
+    versus_de("relative_viscosity", "$\\eta_r$ (wall force)", "relative_viscosity_vs_de.png")
+    versus_de("mean_spin_over_shear_rate", "$\\langle\\omega_y\\rangle/\\dot\\gamma$", "spin_vs_de.png")
+    versus_de("mean_trace_c", "$\\langle$Tr c$\\rangle$", "trace_c_vs_de.png", exact=lambda x: 3 + 2 * x ** 2)
+    versus_de("mean_conformation_excess", "$\\langle$Tr c + Tr c$^{-1}$ - 6$\\rangle$/De$^2$", "dissipation_scaling.png",
+              exact=lambda x: 2 + 0 * x, scale=lambda x: x ** 2)
+
+    if phi is not None and "relative_viscosity" in stats and len(np.unique(phi)) > 1:
+        keep = np.arange(n)
+        if de is not None:  # the lowest De at each phi
+            keep = np.array([idx[np.argmin(de[idx])] for _, idx in groups(phi, n)])
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        s = stats["relative_viscosity"]
+        ax.errorbar(phi[keep], s["mean"][keep], s["stderr"][keep], fmt="o", capsize=3, label="simulation")
+        x = np.linspace(0, phi.max() * 1.1, 100)
+        ax.plot(x, 1 + 2.5 * x + 7.6 * x ** 2, "k--", lw=1, label="Batchelor: 1 + 2.5phi + 7.6phi$^2$")
+        ax.plot(x, 1 + 2.5 * x + 20.9 * x ** 2, "k:", lw=1, label="Pasquino et al.: 1 + 2.5phi + 20.9phi$^2$")
+        ax.set_xlabel("phi")
+        ax.set_ylabel("$\\eta_r$")
+        ax.legend(fontsize=8)
+        save(fig, "relative_viscosity_vs_phi.png")
+
+    if "relative_viscosity" in stats and stats["relative_viscosity"]["members"].shape[1] > 1:
+        m = stats["relative_viscosity"]["members"]
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for p in range(n):
+            vals = m[p][np.isfinite(m[p])]
+            ax.plot(np.full(len(vals), p), vals, "o", ms=4, color="C0")
+            ax.errorbar(p + 0.15, stats["relative_viscosity"]["mean"][p], stats["relative_viscosity"]["std"][p],
+                        fmt="s", color="C3", capsize=3)
+        ax.set_xlabel("sweep point")
+        ax.set_ylabel("$\\eta_r$ of each member (red: mean +/- std)")
+        ax.set_title(name, fontsize=9)
+        save(fig, "member_spread.png")
+    print("wrote " + ", ".join(os.path.join(out, w) for w in written) if written else "no figures apply to this study")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])

@@ -1,0 +1,11 @@
+# Study workbench: study files, expansion into runs, concurrent execution with
+# resume, ensemble statistics, study.json / study.h5.
+add_library(vesph_studies
+  study/study_spec.cpp
+  study/study_plan.cpp
+  study/study_runner.cpp
+  study/ensemble_statistics.cpp
+  study/study_output.cpp
+)
+target_include_directories(vesph_studies PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vesph_studies PUBLIC vesph_engine TBB::tbb)

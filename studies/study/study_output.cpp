@@ -1,0 +1,122 @@
+#include "studies/study/study_output.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "engine/io/atomic_file.hpp"
+#include "engine/io/hdf5_writer.hpp"
+#include "studies/study/ensemble_statistics.hpp"
+
+namespace vesph::studies {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// Summary quantities that are time means ({mean, stderr, samples}).
+bool is_time_mean(const nlohmann::json& v) { return v.is_object() && v.contains("mean") && v.contains("stderr"); }
+
+}  // namespace
+
+nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directory) {
+  const fs::path root(directory);
+  nlohmann::json study = {{"study", plan.study.name}, {"points", nlohmann::json::array()}};
+  std::size_t finished = 0, failed = 0;
+  std::set<std::string> all_quantities;
+  std::vector<std::map<std::string, EnsembleStatistic>> point_stats(plan.points.size());
+
+  for (std::size_t p = 0; p < plan.points.size(); ++p) {
+    nlohmann::json point = {{"parameters", nlohmann::json::object()}, {"members", nlohmann::json::array()}};
+    for (const auto& [k, v] : plan.points[p].parameters) point["parameters"][k] = v;
+    std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> values;
+    nlohmann::json window;
+    for (const auto& run : plan.runs) {
+      if (run.point != p) continue;
+      const fs::path dir = root / "runs" / run.id;
+      nlohmann::json member = {{"id", run.id}, {"seed", run.seed}};
+      if (fs::exists(dir / "summary.json")) {
+        const nlohmann::json summary = read_json(dir / "summary.json");
+        member["status"] = "done";
+        member["summary"] = summary;
+        ++finished;
+        if (summary.contains("averaging_window")) window = summary["averaging_window"];
+        for (auto it = summary.begin(); it != summary.end(); ++it)
+          if (is_time_mean(it.value()) && it.value()["mean"].is_number()) {
+            values[it.key()].first.push_back(it.value()["mean"].get<double>());
+            values[it.key()].second.push_back(it.value()["stderr"].get<double>());
+          }
+      } else if (fs::exists(dir / "error.json")) {
+        member["status"] = "failed";
+        member["error"] = read_json(dir / "error.json").value("error", "");
+        ++failed;
+      } else {
+        member["status"] = "pending";
+      }
+      point["members"].push_back(member);
+    }
+    nlohmann::json stats = nlohmann::json::object();
+    for (const auto& [name, mv] : values) {
+      const EnsembleStatistic s = ensemble_statistic(mv.first, mv.second);
+      stats[name] = {{"mean", s.mean}, {"std", s.std}, {"stderr", s.stderr_}, {"n", s.n}, {"members", s.members}};
+      point_stats[p][name] = s;
+      all_quantities.insert(name);
+    }
+    point["statistics"] = stats;
+    point["averaging_window"] = window;
+    study["points"].push_back(point);
+  }
+  study["runs"] = {{"total", plan.runs.size()}, {"finished", finished}, {"failed", failed}};
+  write_text_atomically((root / "study.json").string(), study.dump(2) + "\n");
+
+  // study.h5: a table over points per quantity, and the swept parameters as columns.
+  write_atomically((root / "study.h5").string(), [&](const std::string& temporary) {
+    Hdf5Writer h5(temporary);
+    h5.attribute("/", "format", "vesph-study-1");
+    h5.attribute("/", "study", plan.study.name);
+    h5.attribute("/", "points", static_cast<double>(plan.points.size()));
+    h5.attribute("/", "members_per_point", static_cast<double>(plan.study.members));
+    h5.group("/parameters");
+    std::set<std::string> paths;
+    for (const auto& pt : plan.points)
+      for (const auto& [k, v] : pt.parameters) paths.insert(k);
+    const std::size_t np = plan.points.size();
+    for (const auto& path : paths) {
+      std::vector<double> column(np, std::nan(""));
+      for (std::size_t p = 0; p < np; ++p) {
+        const auto it = plan.points[p].parameters.find(path);
+        if (it != plan.points[p].parameters.end() && it->second.is_number()) column[p] = it->second.get<double>();
+      }
+      h5.dataset("/parameters/" + path, column, {np});
+    }
+    h5.group("/statistics");
+    const std::size_t members = plan.study.members;
+    for (const auto& q : all_quantities) {
+      const std::string g = "/statistics/" + q;
+      h5.group(g);
+      std::vector<double> mean(np, std::nan("")), std(np, std::nan("")), se(np, std::nan("")), n(np, 0.0),
+          member_values(np * members, std::nan(""));
+      for (std::size_t p = 0; p < np; ++p) {
+        const auto it = point_stats[p].find(q);
+        if (it == point_stats[p].end()) continue;
+        mean[p] = it->second.mean, std[p] = it->second.std, se[p] = it->second.stderr_;
+        n[p] = static_cast<double>(it->second.n);
+        for (std::size_t m = 0; m < it->second.members.size() && m < members; ++m)
+          member_values[p * members + m] = it->second.members[m];
+      }
+      h5.dataset(g + "/mean", mean, {np});
+      h5.dataset(g + "/std", std, {np});
+      h5.dataset(g + "/stderr", se, {np});
+      h5.dataset(g + "/n", n, {np});
+      h5.dataset(g + "/members", member_values, {np, members});
+    }
+  });
+  return study;
+}
+
+}  // namespace vesph::studies

@@ -1,0 +1,160 @@
+#include "studies/study/study_runner.hpp"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "engine/io/atomic_file.hpp"
+#include "engine/io/run_file.hpp"
+#include "engine/io/snapshot.hpp"
+#include "engine/run/simulation.hpp"
+#include "engine/step/instability.hpp"
+
+namespace vesph::studies {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunState {
+  std::atomic<double> fraction{0.0}, strain{0.0};
+  std::atomic<int> state{0};  // 0 waiting, 1 running, 2 done, 3 failed, 4 skipped
+};
+
+// The terminal progress bar: runs done / total, the strain of the running ones, ETA.
+class ProgressBar {
+ public:
+  ProgressBar(const StudyPlan& plan, std::vector<RunState>& states, bool enabled)
+      : plan_(plan), states_(states), enabled_(enabled) {
+    if (enabled_) thread_ = std::thread([this] { loop(); });
+  }
+  ~ProgressBar() {
+    if (!enabled_) return;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+    draw();
+    std::fprintf(stderr, "\n");
+  }
+
+ private:
+  void loop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!wake_.wait_for(lock, std::chrono::milliseconds(500), [this] { return stop_; })) draw();
+  }
+  void draw() {
+    double total = 0.0, done_cost = 0.0;
+    std::size_t done = 0;
+    std::string running;
+    for (std::size_t k = 0; k < states_.size(); ++k) {
+      const int s = states_[k].state.load();
+      const double c = plan_.runs[k].cost;
+      total += c;
+      if (s >= 2) { ++done; done_cost += c; continue; }
+      done_cost += c * states_[k].fraction.load();
+      if (s == 1) {
+        char item[64];
+        std::snprintf(item, sizeof item, " %s@%.2f", plan_.runs[k].id.c_str(), states_[k].strain.load());
+        if (running.size() < 60) running += item;
+      }
+    }
+    const double f = total > 0 ? done_cost / total : 0.0;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const int width = 24, filled = static_cast<int>(f * width);
+    std::string bar(filled, '#');
+    bar.resize(width, '.');
+    char eta[32] = "--";
+    if (f > 0.01) std::snprintf(eta, sizeof eta, "%.0f s", elapsed * (1.0 - f) / f);
+    std::fprintf(stderr, "\r[%s] %zu/%zu runs, ETA %s |%s\033[K", bar.c_str(), done, states_.size(), eta,
+                 running.c_str());
+  }
+
+  const StudyPlan& plan_;
+  std::vector<RunState>& states_;
+  bool enabled_;
+  bool stop_ = false;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::thread thread_;
+  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+void record_failure(const fs::path& dir, const std::string& kind, const std::string& message) {
+  write_text_atomically((dir / "error.json").string(),
+                        nlohmann::json{{"status", "failed"}, {"kind", kind}, {"error", message}}.dump(2) + "\n");
+}
+
+}  // namespace
+
+RunnerReport run_study(const StudyPlan& plan, const std::string& directory, const RunnerOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path root(directory);
+  fs::create_directories(root / "runs");
+  std::vector<RunState> states(plan.runs.size());
+  RunnerReport report;
+  std::atomic<std::size_t> completed{0}, skipped{0}, failed{0};
+  {
+    ProgressBar bar(plan, states, !options.quiet && ::isatty(STDERR_FILENO));
+    tbb::parallel_for(std::size_t{0}, plan.runs.size(), [&](std::size_t k) {
+      const PlannedRun& run = plan.runs[k];
+      const fs::path dir = root / "runs" / run.id;
+      RunState& state = states[k];
+      if (fs::exists(dir / "summary.json") || (!options.retry_failed && fs::exists(dir / "error.json"))) {
+        state.state = 4;
+        ++skipped;
+        return;
+      }
+      fs::create_directories(dir);
+      fs::remove(dir / "error.json");
+      write_text_atomically((dir / "scene.json").string(), run.scene.dump(2) + "\n");
+      state.state = 1;
+      // Isolation: while this run waits inside its own parallel loops, its thread
+      // may only help with this run's tasks, never start another run on its stack.
+      tbb::this_task_arena::isolate([&] {
+        try {
+          Simulation sim(run.spec);
+          RunControl control;
+          control.checkpoint_file = (dir / "checkpoint.bin").string();
+          control.progress = [&](double f, double strain) {
+            state.fraction = f;
+            state.strain = strain;
+          };
+          control.snapshot = [&](const System& s, const Microstructure& m, std::size_t index) {
+            write_snapshot(dir.string(), s, m, index);
+          };
+          const RunResult result = sim.run(control);
+          write_run_file((dir / "run.h5").string(), sim.system(), result);
+          write_summary_file((dir / "summary.json").string(), sim.system(), result);  // last: marks it finished
+          fs::remove(dir / "checkpoint.bin");
+          state.state = 2;
+          ++completed;
+        } catch (const InstabilityError& e) {
+          record_failure(dir, "instability", e.what());
+          state.state = 3;
+          ++failed;
+        } catch (const std::exception& e) {
+          record_failure(dir, "error", e.what());
+          state.state = 3;
+          ++failed;
+        }
+      });
+    }, tbb::simple_partitioner());
+  }
+  report.completed = completed;
+  report.skipped = skipped;
+  report.failed = failed;
+  report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace vesph::studies

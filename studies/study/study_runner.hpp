@@ -1,0 +1,27 @@
+#pragma once
+// Runs a planned study: one TBB task per run (the engine's parallel loops nested
+// inside, each run isolated so a waiting run never picks up another run's
+// work), resuming where a previous invocation stopped: finished runs are
+// skipped, unfinished ones continue from their checkpoint.
+#include <string>
+
+#include "studies/study/study_plan.hpp"
+
+namespace vesph::studies {
+
+struct RunnerOptions {
+  bool quiet = false;         // no progress bar (it is also off when stderr is not a terminal)
+  bool retry_failed = false;  // run again the runs recorded as failed
+};
+
+struct RunnerReport {
+  std::size_t completed = 0, skipped = 0, failed = 0;
+  double wall_seconds = 0.0;
+};
+
+// Layout: DIR/study.json (written by aggregate_study), DIR/runs/<id>/{scene.json,
+// checkpoint.bin (while running), run.h5, summary.json, snapshots/, snapshots.xdmf,
+// error.json (failed runs)}.
+RunnerReport run_study(const StudyPlan& plan, const std::string& directory, const RunnerOptions& options);
+
+}  // namespace vesph::studies

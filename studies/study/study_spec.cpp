@@ -1,0 +1,76 @@
+#include "studies/study/study_spec.hpp"
+
+#include <filesystem>
+
+#include "engine/scene/json_reader.hpp"
+#include "engine/scene/scene_error.hpp"
+
+namespace vesph::studies {
+namespace {
+
+std::vector<Sweep> read_sweeps(const nlohmann::json& object, const std::string& key) {
+  if (!object.is_object() || object.empty())
+    throw SceneError(key, "expected a non-empty object of dotted scene paths to lists of values");
+  std::vector<Sweep> out;
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    const std::string where = key + "." + it.key();
+    if (!it.value().is_array()) throw SceneError(where, "expected a list of values, got " + it.value().dump());
+    if (it.value().empty()) throw SceneError(where, "empty sweep: give at least one value");
+    if (it.key().empty() || it.key().front() == '.' || it.key().back() == '.' ||
+        it.key().find("..") != std::string::npos)
+      throw SceneError(where, "not a dotted scene path");
+    Sweep s{it.key(), {}};
+    for (const auto& v : it.value()) s.values.push_back(v);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace
+
+bool is_study(const nlohmann::json& d) { return d.is_object() && d.contains("study") && d.contains("scene"); }
+
+StudySpec parse_study(const nlohmann::json& d, const std::string& directory) {
+  static const std::vector<std::string> known = {"study", "scene", "sweep", "zip", "ensemble", "description"};
+  if (!d.is_object()) throw SceneError("", "a study file must be a JSON object");
+  for (auto it = d.begin(); it != d.end(); ++it)
+    if (std::find(known.begin(), known.end(), it.key()) == known.end()) throw SceneError(it.key(), "unknown key");
+  StudySpec s;
+  if (!d["study"].is_string() || d["study"].get<std::string>().empty())
+    throw SceneError("study", "expected the study's name (a non-empty string)");
+  s.name = d["study"].get<std::string>();
+  for (char c : s.name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+      throw SceneError("study", "the name may hold letters, digits, '_' and '-' only");
+  if (d["scene"].is_string()) {
+    const auto path = std::filesystem::path(directory) / d["scene"].get<std::string>();
+    s.scene = read_json_file(path.string());
+  } else if (d["scene"].is_object()) {
+    s.scene = d["scene"];
+  } else {
+    throw SceneError("scene", "expected a scene object or the path of a scene file");
+  }
+  if (d.contains("sweep")) s.sweeps = read_sweeps(d["sweep"], "sweep");
+  if (d.contains("zip")) {
+    s.zip = read_sweeps(d["zip"], "zip");
+    for (const auto& z : s.zip)
+      if (z.values.size() != s.zip.front().values.size())
+        throw SceneError("zip." + z.path, "zipped lists must have equal lengths (" +
+                                              std::to_string(s.zip.front().values.size()) + " for zip." +
+                                              s.zip.front().path + ")");
+  }
+  for (const auto& a : s.sweeps)
+    for (const auto& b : s.zip)
+      if (a.path == b.path) throw SceneError("zip." + b.path, "also swept in 'sweep'");
+  if (d.contains("ensemble")) {
+    JsonReader e(d["ensemble"], "ensemble");
+    const std::uint64_t members = e.unsigned_integer("members");
+    if (members < 1) throw SceneError("ensemble.members", "must be at least 1");
+    s.members = members;
+    if (e.has("seed")) s.seed = e.unsigned_integer("seed");
+    e.finish();
+  }
+  return s;
+}
+
+}  // namespace vesph::studies
