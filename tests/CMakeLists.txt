@@ -41,3 +41,11 @@ add_test(NAME cli.fit_verbs_on_examples
          COMMAND sh -c "$<TARGET_FILE:vesph> fit viscosity-law ${PROJECT_SOURCE_DIR}/fitting/examples/viscosity_phi_synthetic.csv --out law.json && $<TARGET_FILE:vesph> fit dissipation-scaling ${PROJECT_SOURCE_DIR}/fitting/examples/dissipation_synthetic.csv --out scaling.json")
 add_test(NAME cli.bad_data_exits_2
          COMMAND sh -c "printf 'rate,N1\\n1,2\\n' > bad.csv; $<TARGET_FILE:vesph> calibrate bad.csv --polymer-fraction 0.3 --total-viscosity 2; test $? -eq 2")
+
+vesph_test(study_plan_test studies/study_plan_test.cpp)
+target_link_libraries(study_plan_test PRIVATE vesph_studies)
+vesph_test(study_resume_test studies/study_resume_test.cpp)
+target_link_libraries(study_resume_test PRIVATE ${HDF5_C_LIBRARIES})
+target_include_directories(study_resume_test PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(study_resume_test PRIVATE VESPH_BINARY="$<TARGET_FILE:vesph>")
+add_dependencies(study_resume_test vesph)

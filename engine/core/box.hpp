@@ -15,11 +15,14 @@ struct Box {
 
   [[nodiscard]] double volume() const { return length.prod(); }
 
-  // Wraps a position into [0, L) along every periodic direction.
+  // Wraps a position into [0, L) along every periodic direction. Idempotent:
+  // a coordinate just below 0 would round to exactly L, which is mapped to 0,
+  // so wrapping a wrapped position changes no bit (checkpoints rely on it).
   [[nodiscard]] Vec3 wrap(Vec3 x) const {
     for (int d = 0; d < 3; ++d) {
       if (d == 2 && !periodic_z) continue;
       x[d] -= length[d] * std::floor(x[d] / length[d]);
+      if (x[d] >= length[d]) x[d] -= length[d];
     }
     return x;
   }

@@ -10,20 +10,12 @@
 #include "engine/observe/block_average.hpp"
 #include "engine/run/simulation.hpp"
 #include "tests/engine/scene_helpers.hpp"
+#include "tests/support/hdf5_read.hpp"
 
 namespace vesph {
 namespace {
 
-std::vector<hsize_t> dataset_shape(hid_t file, const char* path) {
-  if (H5Lexists(file, path, H5P_DEFAULT) <= 0) return {};
-  const hid_t set = H5Dopen2(file, path, H5P_DEFAULT);
-  const hid_t space = H5Dget_space(set);
-  std::vector<hsize_t> dims(H5Sget_simple_extent_ndims(space));
-  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-  H5Sclose(space);
-  H5Dclose(set);
-  return dims;
-}
+using test::dataset_shape;
 
 TEST(RunOutput, WritesSummaryAndHdf5WithTheDocumentedLayout) {
   test::CouetteCase c;
