@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <set>
 
 #include "engine/io/atomic_file.hpp"
@@ -95,7 +96,8 @@ nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directo
       h5.dataset("/parameters/" + path, column, {np});
     }
     h5.group("/statistics");
-    const std::size_t members = plan.study.members;
+    std::size_t members = 1;
+    for (const auto& r : plan.runs) members = std::max(members, r.member + 1);
     for (const auto& q : all_quantities) {
       const std::string g = "/statistics/" + q;
       h5.group(g);

@@ -57,10 +57,7 @@ StudyPlan plan_study(const StudySpec& study) {
   if (!study.zip.empty()) extent.push_back(study.zip.front().values.size());
   std::size_t total = 1;
   for (auto e : extent) total *= e;
-  const bool random = has_random_spheres(study.scene);
-  if (study.members > 1 && !random)
-    throw SceneError("ensemble.members", "members differ only by the seed of a random sphere placement, "
-                                         "and the scene has none: use one member");
+  bool any_random = false;
   for (std::size_t flat = 0; flat < total; ++flat) {
     PlannedPoint point;
     nlohmann::json scene = study.scene;
@@ -81,7 +78,12 @@ StudyPlan plan_study(const StudySpec& study) {
       set_path(scene, z.path, v, "zip." + z.path);
       point.parameters[z.path] = v;
     }
-    for (std::size_t m = 0; m < study.members; ++m) {
+    // Members differ only by the seed of a random placement: a point whose
+    // placement is deterministic (lattice, center, explicit, no spheres) runs once.
+    const bool random = has_random_spheres(scene);
+    any_random |= random;
+    const std::size_t members = random ? study.members : 1;
+    for (std::size_t m = 0; m < members; ++m) {
       PlannedRun run;
       run.point = plan.points.size();
       run.member = m;
@@ -104,6 +106,9 @@ StudyPlan plan_study(const StudySpec& study) {
     }
     plan.points.push_back(std::move(point));
   }
+  if (study.members > 1 && !any_random)
+    throw SceneError("ensemble.members", "members differ only by the seed of a random sphere placement, "
+                                         "and no point of this study has one: use one member");
   return plan;
 }
 

@@ -1,6 +1,8 @@
 // Study files: sweep expansion (product and zip), member seeds, and validation errors.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "engine/scene/scene_error.hpp"
 #include "studies/study/ensemble_statistics.hpp"
 #include "studies/study/study_plan.hpp"
@@ -61,6 +63,14 @@ void expect_error(const std::string& extra, const std::string& key) {
   } catch (const SceneError& e) {
     EXPECT_EQ(e.key(), key) << e.what();
   }
+}
+
+TEST(StudyPlan, DeterministicPlacementRunsOnceBesideARandomEnsemble) {
+  const auto plan = plan_study(parse(R"(, "sweep": {"spheres.placement": ["random", "lattice"]},
+                                         "ensemble": {"members": 3})"));
+  ASSERT_EQ(plan.points.size(), 2u);
+  ASSERT_EQ(plan.runs.size(), 4u);  // 3 random members + 1 lattice
+  EXPECT_EQ(plan.runs.back().id, "p001-m00");
 }
 
 TEST(StudyPlan, ValidationNamesTheKey) {
