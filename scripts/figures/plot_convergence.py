@@ -4,20 +4,9 @@ Run with Debian's interpreter: /usr/bin/python3 scripts/figures/plot_convergence
 """
 import sys
 
-missing = []
-try:
-    import h5py
-except ImportError:
-    missing.append("h5py (Debian package python3-h5py)")
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    missing.append("matplotlib (Debian package python3-matplotlib)")
-if missing:
-    sys.exit("plot_convergence: missing Python modules: " + ", ".join(missing) +
-             f"; run under /usr/bin/python3 after scripts/install-deps.sh (this is {sys.executable})")
+from requirements import load
+
+h5py, np, plt = load("plot_convergence")
 
 
 def main(path_in, path_out):

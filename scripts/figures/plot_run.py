@@ -7,21 +7,10 @@ Writes RUN_DIR/maps.png and RUN_DIR/pdfs.png.
 import os
 import sys
 
-missing = []
-try:
-    import h5py
-    import numpy as np
-except ImportError:
-    missing.append("h5py and numpy (Debian packages python3-h5py, python3-numpy)")
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    missing.append("matplotlib (Debian package python3-matplotlib)")
-if missing:
-    sys.exit("plot_run: missing Python modules: " + ", ".join(missing) +
-             f"; run under /usr/bin/python3 after scripts/install-deps.sh (this is {sys.executable})")
+from requirements import load
+
+h5py, np, plt = load("plot_run")
+
 
 MAPS = [("trace_c", "Tr c", "viridis"),
         ("elastic_dissipation_over_de_loc2", r"$\theta^{elast}\lambda^2/(\eta_p De_{loc}^2)$", "magma"),

@@ -5,13 +5,10 @@ Run with Debian's interpreter: /usr/bin/python3 scripts/figures/plot_single_sphe
 import json
 import sys
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit("plot_single_sphere: missing Python module matplotlib (Debian package python3-matplotlib); "
-             f"run under /usr/bin/python3 after scripts/install-deps.sh (this is {sys.executable})")
+from requirements import load
+
+h5py, np, plt = load("plot_single_sphere", h5=False)
+
 
 
 def main(path_in, path_out):

@@ -12,21 +12,10 @@ Writes into DIR/figures/ whichever of these the study's sweeps allow:
 import os
 import sys
 
-missing = []
-try:
-    import h5py
-    import numpy as np
-except ImportError:
-    missing.append("h5py and numpy (Debian packages python3-h5py, python3-numpy)")
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    missing.append("matplotlib (Debian package python3-matplotlib)")
-if missing:
-    sys.exit("plot_study: missing Python modules: " + ", ".join(missing) +
-             f"; run under /usr/bin/python3 after scripts/install-deps.sh (this is {sys.executable})")
+from requirements import load
+
+h5py, np, plt = load("plot_study")
+
 
 DE, PHI = "fluid.polymer.deborah", "spheres.volume_fraction"
 

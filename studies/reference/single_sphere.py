@@ -132,6 +132,27 @@ def write_table(rows, path):
             diss=fmt(r["dissipation_relative_viscosity"], r["dissipation_relative_viscosity_stderr"]),
             spin=fmt(r["mean_spin_over_shear_rate"], r["mean_spin_over_shear_rate_stderr"]),
             wall=r["wall_seconds"]))
+    res = sorted([r for r in rows if r["kind"] == "resolution"], key=lambda r: r["dx"])
+    if len(res) >= 2:
+        # First-order (the wall and surface slip are O(dx)) Richardson extrapolation from the two finest runs.
+        fine, coarse = res[0], res[1]
+        def extrapolate(key):
+            slope = (coarse[key] - fine[key]) / (coarse["dx"] - fine["dx"])
+            return fine[key] - slope * fine["dx"]
+        lines += ["", "First-order Richardson extrapolation to dx -> 0 from a/dx = %.3g and %.3g (Re_p = %g):" %
+                  (1 / coarse["dx"], 1 / fine["dx"], fine["re_p"]),
+                  "slip-corrected eta_r -> %.4f, raw eta_r -> %.4f, <omega_y>/shear rate -> %.4f." %
+                  (extrapolate("slip_corrected_relative_viscosity"), extrapolate("relative_viscosity"),
+                   extrapolate("mean_spin_over_shear_rate"))]
+    rey = [r for r in rows if r["kind"] == "reynolds"]
+    same = [r for r in res if rey and abs(r["dx"] - rey[0]["dx"]) < 1e-12]
+    if rey and same:
+        a, b = same[0], rey[0]
+        lines += ["", "Re_p check at a/dx = %.3g: slip-corrected eta_r %.4f at Re_p = %g vs %.4f at Re_p = %g "
+                  "(difference %+.4f; block errors about %.4f)." %
+                  (1 / a["dx"], a["slip_corrected_relative_viscosity"], a["re_p"], b["slip_corrected_relative_viscosity"],
+                   b["re_p"], a["slip_corrected_relative_viscosity"] - b["slip_corrected_relative_viscosity"],
+                   (a["relative_viscosity_stderr"] ** 2 + b["relative_viscosity_stderr"] ** 2) ** 0.5)]
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
 
