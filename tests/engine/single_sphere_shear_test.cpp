@@ -14,6 +14,7 @@ struct SpinRun {
   double spin = 0.0;            // ⟨Ω_y⟩/γ̇ over the second half
   double max_height_drift = 0.0;  // max |Z − L_z/2| / a
   double mean_force_x = 0.0, mean_force_z = 0.0, force_scale = 0.0;
+  double mean_torque_y = 0.0, torque_scale = 0.0;
   double wall_imbalance = 0.0;  // |⟨F_top + F_bottom⟩_x| / ⟨|F_top − F_bottom|/2⟩
 };
 
@@ -22,7 +23,7 @@ SpinRun run_single_sphere(const test::SphereCase& c) {
   const double gamma = c.shear_rate();
   const auto steps = static_cast<std::int64_t>(std::llround(c.strain / gamma / sim.time_step()));
   SpinRun out;
-  double spin = 0.0, fx = 0.0, fz = 0.0, sum = 0.0, diff = 0.0;
+  double spin = 0.0, fx = 0.0, fz = 0.0, ty = 0.0, sum = 0.0, diff = 0.0;
   std::int64_t n = 0;
   for (std::int64_t k = 0; k < steps; ++k) {
     sim.advance(1);
@@ -32,6 +33,7 @@ SpinRun run_single_sphere(const test::SphereCase& c) {
     spin += s.spin[0].y();
     fx += s.force[0].x();
     fz += s.force[0].z();
+    ty += s.torque[0].y();
     sum += sim.wall_forces().top.x() + sim.wall_forces().bottom.x();
     diff += 0.5 * (sim.wall_forces().top.x() - sim.wall_forces().bottom.x());
     ++n;
@@ -40,6 +42,8 @@ SpinRun run_single_sphere(const test::SphereCase& c) {
   out.mean_force_x = fx / n;
   out.mean_force_z = fz / n;
   out.force_scale = 6.0 * M_PI * 8.46 * 1.0 * (gamma * 1.0);  // Stokes drag at a slip of γ̇a
+  out.mean_torque_y = ty / n;
+  out.torque_scale = 4.0 * M_PI * 8.46 * gamma;  // torque on a sphere held still in the shear, 4πηa³γ̇
   out.wall_imbalance = std::abs(sum) / std::abs(diff);
   return out;
 }
@@ -70,6 +74,8 @@ TEST(SingleSphereShear, NewtonianSpinConvergesToHalfTheShearRate) {
   EXPECT_LT(std::abs(b.mean_force_x), 0.02 * b.force_scale);
   EXPECT_LT(std::abs(b.mean_force_z), 0.02 * b.force_scale);
   EXPECT_LT(b.wall_imbalance, 0.02);
+  // Torque-free rotation: the mean torque is a small fraction of the torque that would hold it still.
+  EXPECT_LT(std::abs(b.mean_torque_y), 0.02 * b.torque_scale);
 }
 
 TEST(SingleSphereShear, ViscoelasticMatrixSlowsTheSpin) {

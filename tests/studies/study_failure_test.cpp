@@ -1,0 +1,62 @@
+// A study in which one run goes unstable: that run is recorded with its error, the
+// others complete, and the study's statistics list it as failed. Atomic output:
+// a writer that fails leaves neither the file nor its temporary behind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "engine/io/atomic_file.hpp"
+#include "studies/study/study_output.hpp"
+#include "studies/study/study_runner.hpp"
+
+namespace vesph::studies {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(StudyFailure, AnUnstableRunIsRecordedAndTheOthersComplete) {
+  nlohmann::json d = nlohmann::json::parse(R"({"study": "failure_test",
+    "scene": {"box": [0.8, 0.8, 1.0], "dx": 0.1, "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10},
+              "shear_rate": 1.0, "initial_velocity": "couette", "run": {"strain": 0.2, "sample_every_strain": 0.01}},
+    "sweep": {"numerics.time_step": [0.0005, 0.05]}})");
+  const StudyPlan plan = plan_study(parse_study(d, "."));
+  const fs::path dir = fs::temp_directory_path() / ("vesph_failure_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const RunnerReport report = run_study(plan, dir.string(), {true, false});
+  EXPECT_EQ(report.completed, 1u);
+  EXPECT_EQ(report.failed, 1u);
+  ASSERT_TRUE(fs::exists(dir / "runs" / "p001-m00" / "error.json"));
+  std::ifstream in(dir / "runs" / "p001-m00" / "error.json");
+  const auto error = nlohmann::json::parse(in);
+  EXPECT_EQ(error["kind"], "instability");
+  EXPECT_NE(error["error"].get<std::string>().find("step"), std::string::npos) << error["error"];
+  const nlohmann::json study = aggregate_study(plan, dir.string());
+  EXPECT_EQ(study["points"][0]["members"][0]["status"], "done");
+  EXPECT_EQ(study["points"][1]["members"][0]["status"], "failed");
+  EXPECT_EQ(study["runs"]["failed"], 1);
+  // A second invocation skips both (the failure is not retried unless asked).
+  const RunnerReport again = run_study(plan, dir.string(), {true, false});
+  EXPECT_EQ(again.skipped, 2u);
+  fs::remove_all(dir);
+}
+
+TEST(AtomicOutput, AFailedWriteLeavesNoFileAndNoTemporary) {
+  const fs::path dir = fs::temp_directory_path() / ("vesph_atomic_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string target = (dir / "summary.json").string();
+  EXPECT_THROW(write_atomically(target,
+                                [](const std::string& temporary) {
+                                  std::ofstream(temporary) << "{\"half\": ";
+                                  throw std::runtime_error("interrupted");
+                                }),
+               std::runtime_error);
+  EXPECT_FALSE(fs::exists(target));
+  EXPECT_TRUE(fs::is_empty(dir));
+  write_text_atomically(target, "{}\n");
+  EXPECT_TRUE(fs::exists(target));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vesph::studies
