@@ -29,10 +29,14 @@ def scene(dx, re_p, sphere, polymer_de=None, mach=0.1, strain=3.0):
     else:
         fluid["solvent_viscosity"] = ETA_S
         fluid["polymer"] = {"viscosity": ETA_P, "deborah": polymer_de}
-        strain = max(strain, 2.0 + 4.0 * polymer_de)  # a few relaxation times to steady state
+        # Average from 6 relaxation times on (the polymer shear stress's start-up
+        # transient e^-s is then 0.25 %), over at least 4 strain units.
+        if polymer_de > 0.25:
+            strain = max(strain, 6.0 * polymer_de + 4.0)
+    average_from = strain / 2 if polymer_de is None else max(strain / 2, 6.0 * polymer_de)
     s = {"box": [4.8, 3.6, 4.8], "dx": dx, "fluid": fluid, "shear_rate": gamma,
          "initial_velocity": "couette",
-         "run": {"strain": strain, "average_from_strain": strain / 2, "sample_every_strain": 0.05}}
+         "run": {"strain": strain, "average_from_strain": average_from, "sample_every_strain": 0.05}}
     if polymer_de is not None and polymer_de >= 1.0:
         s["numerics"] = {"conformation": "log"}
     if sphere:
@@ -101,7 +105,8 @@ def main():
     dx_de = 0.2
     fluid_at = run(f"newtonian_fluid_dx{dx_de}_re{re_p}", scene(dx_de, re_p, False), args.work)
     for de in [0.1, 0.5, 1.0, 2.0]:
-        sph = run(f"oldroyd_b_sphere_dx{dx_de}_re{re_p}_de{de}", scene(dx_de, re_p, True, polymer_de=de), args.work)
+        sph = run(f"oldroyd_b_sphere_dx{dx_de}_re{re_p}_de{de}_s{scene(dx_de, re_p, True, polymer_de=de)['run']['strain']:g}",
+                  scene(dx_de, re_p, True, polymer_de=de), args.work)
         record("deborah", dx_de, re_p, de, sph, fluid_at)
 
     with open(os.path.join(args.out, "runs.json"), "w") as f:

@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <thread>
 
@@ -100,6 +101,23 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
   const auto start = std::chrono::steady_clock::now();
   const fs::path root(directory);
   fs::create_directories(root / "runs");
+  // Resuming is only safe into the same study: a run directory whose scene differs
+  // from the planned one belongs to another study (or an edited one).
+  for (const PlannedRun& run : plan.runs) {
+    const fs::path scene = root / "runs" / run.id / "scene.json";
+    if (!fs::exists(scene)) continue;
+    std::ifstream in(scene);
+    nlohmann::json stored;
+    try {
+      stored = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception&) {
+      stored = nullptr;
+    }
+    if (stored != run.scene)
+      throw std::runtime_error(scene.string() + " holds a different scene than this study plans for run " + run.id +
+                               ": the output directory belongs to another (or an edited) study; use another --out "
+                               "or remove it");
+  }
   std::vector<RunState> states(plan.runs.size());
   RunnerReport report;
   std::atomic<std::size_t> completed{0}, skipped{0}, failed{0};

@@ -38,6 +38,9 @@ TEST(StudyFailure, AnUnstableRunIsRecordedAndTheOthersComplete) {
   // A second invocation skips both (the failure is not retried unless asked).
   const RunnerReport again = run_study(plan, dir.string(), {true, false});
   EXPECT_EQ(again.skipped, 2u);
+  // An edited study pointed at the same directory is refused instead of mixing results.
+  d["sweep"]["numerics.time_step"] = {0.0004, 0.05};
+  EXPECT_THROW((void)run_study(plan_study(parse_study(d, ".")), dir.string(), {true, false}), std::runtime_error);
   fs::remove_all(dir);
 }
 
