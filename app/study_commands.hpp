@@ -11,5 +11,7 @@ int run_study_file(const nlohmann::json& document, const std::string& file, cons
 int validate_study_file(const nlohmann::json& document, const std::string& file);
 // DIR is a study (study.h5) or a run (run.h5); draws its figures with Debian's python3.
 int plot_directory(const std::string& directory);
+// The stability matrix; writes DIR/stability.{json,md}; 1 when a case fails a check or stops.
+int stress_test(bool quick, const std::string& out_dir, const std::string& only);
 
 }  // namespace vesph::cli

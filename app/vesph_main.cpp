@@ -124,6 +124,13 @@ int main(int argc, char** argv) {
   auto* validate = app.add_subcommand("validate", "check a scene or study file and print what it would run");
   validate->add_option("scene", scene_file, "scene or study JSON file")->required();
 
+  bool stress_quick = false;
+  std::string stress_out, stress_case;
+  auto* stress = app.add_subcommand("stress-test", "run the stability matrix of stiff and extreme scenes");
+  stress->add_flag("--quick", stress_quick, "the CI subset (about a minute)");
+  stress->add_option("--out", stress_out, "write DIR/stability.json and DIR/stability.md");
+  stress->add_option("--case", stress_case, "run one case by name");
+
   std::string plot_dir;
   auto* plot = app.add_subcommand("plot", "draw the figures of a study or run directory (matplotlib, /usr/bin/python3)");
   plot->add_option("directory", plot_dir, "a study output (study.h5) or a run output (run.h5)")->required();
@@ -137,6 +144,7 @@ int main(int argc, char** argv) {
   try {
     if (run_fit()) return 0;
     if (*plot) return vesph::cli::plot_directory(plot_dir);
+    if (*stress) return vesph::cli::stress_test(stress_quick, stress_out, stress_case);
     const nlohmann::json document = vesph::read_json_file(scene_file);
     if (vesph::studies::is_study(document)) {
       if (*validate) return vesph::cli::validate_study_file(document, scene_file);

@@ -6,6 +6,7 @@ add_library(vesph_studies
   study/study_runner.cpp
   study/ensemble_statistics.cpp
   study/study_output.cpp
+  stability/stress_test.cpp
 )
 target_include_directories(vesph_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vesph_studies PUBLIC vesph_engine TBB::tbb)

@@ -51,3 +51,5 @@ target_compile_definitions(study_resume_test PRIVATE VESPH_BINARY="$<TARGET_FILE
 add_dependencies(study_resume_test vesph)
 vesph_test(study_failure_test studies/study_failure_test.cpp)
 target_link_libraries(study_failure_test PRIVATE vesph_studies)
+# The stability matrix's CI subset: every quick case stable and within its checks.
+add_test(NAME cli.stress_test_quick COMMAND $<TARGET_FILE:vesph> stress-test --quick --out stress_quick)
