@@ -31,19 +31,33 @@ std::vector<std::string> column_names(const System& s) {
   return names;
 }
 
-// Largest acceleration of a fluid particle or a sphere (the force limit of §6).
-double max_acceleration(const System& s) {
+// Largest acceleration of a fluid particle or a sphere (the force limit of §6), and whose.
+struct PeakAcceleration {
+  double value = 0.0;
+  std::size_t index = 0;
+  bool sphere = false;
+};
+
+PeakAcceleration max_acceleration(const System& s) {
   const Particles& p = s.particles;
   struct Max {
     double value = 0.0;
-    Max& operator+=(const Max& o) { value = std::max(value, o.value); return *this; }
+    std::size_t index = 0;
+    Max& operator+=(const Max& o) {
+      if (o.value > value) *this = o;
+      return *this;
+    }
   };
-  double a2 = parallel_sum_over<Max>(p.fluid_count, [&](std::size_t i) {
-                return Max{p.acceleration[i].squaredNorm()};
-              }).value;
+  const Max fluid = parallel_sum_over<Max>(p.fluid_count, [&](std::size_t i) {
+    return Max{p.acceleration[i].squaredNorm(), i};
+  });
+  PeakAcceleration peak{std::sqrt(fluid.value), fluid.index, false};
   if (s.spheres)
-    for (const Vec3& f : s.spheres->force) a2 = std::max(a2, f.squaredNorm() / (s.spheres->mass * s.spheres->mass));
-  return std::sqrt(a2);
+    for (std::size_t k = 0; k < s.spheres->count(); ++k) {
+      const double a = s.spheres->force[k].norm() / s.spheres->mass;
+      if (a > peak.value) peak = {a, k, true};
+    }
+  return peak;
 }
 
 }  // namespace
@@ -61,12 +75,15 @@ Simulation::Simulation(const SceneSpec& spec) : system_(make_system(spec)), limi
 void Simulation::step_once() {
   last_wall_forces_ = integrator_.step(system_, dt_);
   check_stability(system_);
-  const double acceleration = max_acceleration(system_);
-  const double limit = force_time_step_limit(system_.spec, acceleration);
+  const PeakAcceleration peak = max_acceleration(system_);
+  const double limit = force_time_step_limit(system_.spec, peak.value);
   if (dt_ > limit && !system_.spec.numerics.time_step)
-    throw InstabilityError("acceleration", 0, system_.step, acceleration,
+    throw InstabilityError("acceleration", peak.index, system_.step, peak.value,
                            "the force limit 0.25 sqrt(h/|a|) = " + std::to_string(limit) +
-                               " fell below the time step " + std::to_string(dt_));
+                               " fell below the time step " + std::to_string(dt_) +
+                               (peak.sphere ? "; the sphere's contact (repulsion) forces need a smaller time step"
+                                            : ""),
+                           peak.sphere ? "sphere" : "fluid particle");
 }
 
 void Simulation::advance(std::int64_t steps) {

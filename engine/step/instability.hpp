@@ -8,9 +8,10 @@ namespace vesph {
 // A run that went unstable: names the quantity, the particle and the step.
 class InstabilityError : public std::runtime_error {
  public:
+  // `body` names what `particle` indexes ("fluid particle", "sphere").
   InstabilityError(std::string quantity, std::size_t particle, std::int64_t step, double value,
-                   const std::string& detail)
-      : std::runtime_error("unstable: " + quantity + " of fluid particle " + std::to_string(particle) +
+                   const std::string& detail, const std::string& body = "fluid particle")
+      : std::runtime_error("unstable: " + quantity + " of " + body + " " + std::to_string(particle) +
                            " at step " + std::to_string(step) + " is " + std::to_string(value) +
                            " (" + detail + ")"),
         quantity_(std::move(quantity)),

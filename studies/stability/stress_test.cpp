@@ -66,10 +66,9 @@ std::vector<StressCase> stress_cases() {
     s["fluid"]["polymer"] = {{"viscosity", 0.32}, {"relaxation_time", 1e-7}};
     c.push_back({"lambda 1e-7", "relaxation", "relaxation time far below the time step", s, true, true});
   }
-  for (const auto& [name, sound] : {std::pair{"Mach 0.01", 100.0}, std::pair{"Mach 0.3", 3.333}}) {
-    c.push_back({name, "numerics", std::string("V_w/c_s = ") + (sound > 50 ? "0.01" : "0.3"),
-                 shear_scene(1, 0.68, 0.1, sound, "log", sound > 50 ? 3 : 12), false, true});
-  }
+  // Mach 0.01 costs 30× the steps of Mach 0.3 per strain: De 0.1 reaches its steady state in 3 strain units.
+  c.push_back({"Mach 0.01", "numerics", "V_w/c_s = 0.01, De 0.1", shear_scene(0.1, 0.68, 0.1, 100.0, "log", 3), false, true});
+  c.push_back({"Mach 0.3", "numerics", "V_w/c_s = 0.3, De 1", shear_scene(1, 0.68, 0.1, 3.333, "log", 12), false, true});
   c.push_back({"coarsest", "numerics", "L_z = 4 dx with r_cut = 2 dx, the coarsest the kernel allows",
                shear_scene(1, 0.68, 0.25, 20, "log", 12), false, false});
   c.back().scene["cutoff"] = 0.5;
