@@ -34,6 +34,7 @@ def label(v):
 def main(directory):
     with h5py.File(os.path.join(directory, "study.h5"), "r") as f:
         name = f.attrs["study"]
+        name = name.decode() if isinstance(name, bytes) else str(name)
         params = {k: f["parameters"][k][()] for k in f["parameters"]} if "parameters" in f else {}
         stats = {q: {k: f["statistics"][q][k][()] for k in f["statistics"][q]} for q in f["statistics"]}
     n = len(next(iter(stats.values()))["mean"]) if stats else 0
