@@ -7,3 +7,7 @@ target_include_directories(startup_couette_convergence PRIVATE ${PROJECT_SOURCE_
 
 add_executable(sphere_step_benchmark sphere_step_benchmark.cpp)
 target_link_libraries(sphere_step_benchmark PRIVATE vesph_engine benchmark::benchmark TBB::tbb)
+
+add_executable(held_sphere_torque held_sphere_torque.cpp)
+target_link_libraries(held_sphere_torque PRIVATE vesph_engine)
+target_include_directories(held_sphere_torque PRIVATE ${PROJECT_SOURCE_DIR})

@@ -60,8 +60,6 @@ class Simulation {
   [[nodiscard]] double time_step() const { return dt_; }
   [[nodiscard]] const TimeStepLimits& limits() const { return limits_; }
   [[nodiscard]] const WallForces& wall_forces() const { return last_wall_forces_; }
-  [[nodiscard]] std::int64_t samples() const { return samples_; }
-  [[nodiscard]] std::int64_t steps_per_sample() const { return steps_per_sample_; }
 
  private:
   void step_once();

@@ -109,7 +109,6 @@ std::vector<Vec3> lattice_placement(const SphereSpec& s, const Box& box, bool wa
   for (int nx = 1; nx <= n; ++nx)
     for (int ny = 1; ny <= n; ++ny) {
       const int nz = (n + nx * ny - 1) / (nx * ny);
-      if (nz < 1 || (nx * ny * (nz - 1) >= n && nz > 1)) continue;
       const double spacing = std::min({box.length.x() / nx, box.length.y() / ny,
                                        walls ? (nz > 1 ? extent.z() / (nz - 1) : 1e300) : box.length.z() / nz});
       const long sites = static_cast<long>(nx) * ny * nz;

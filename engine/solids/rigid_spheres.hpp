@@ -34,7 +34,6 @@ struct RigidSpheres {
   double smallest_gap = std::numeric_limits<double>::infinity();       // at the latest evaluation
   double smallest_gap_seen = std::numeric_limits<double>::infinity();  // over the run
   double smallest_wall_gap_seen = std::numeric_limits<double>::infinity();
-  int lubrication_substeps = 0;  // of the latest half kick
 
   [[nodiscard]] std::size_t count() const { return centre.size(); }
   [[nodiscard]] std::size_t body_of(std::size_t boundary_index) const { return boundary_index / per_sphere; }

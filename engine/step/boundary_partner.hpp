@@ -23,7 +23,6 @@ class BoundaryPartner {
   [[nodiscard]] bool is_fluid(std::size_t j) const { return j < fluid_end_; }
   [[nodiscard]] bool is_sphere(std::size_t j) const { return j >= sphere_begin_; }
   [[nodiscard]] bool is_top_wall(std::size_t j) const { return j >= top_begin_ && j < sphere_begin_; }
-  [[nodiscard]] std::size_t sphere_boundary_index(std::size_t j) const { return j - sphere_begin_; }
   [[nodiscard]] std::size_t sphere_of(std::size_t j) const { return spheres_->body_of(j - sphere_begin_); }
   // x_j − X for a sphere boundary particle.
   [[nodiscard]] const Vec3& offset(std::size_t j) const { return spheres_->offset[j - sphere_begin_]; }

@@ -26,24 +26,11 @@ inline void for_each_partner(const NeighbourList& list, const Vec3* x, std::size
   }
 }
 
-// Runs per_particle(i) -> Sum for every fluid particle in parallel and returns the
-// sum of the results. The split is fixed (deterministic reduce, constant grain)
-// so that the summation order, hence every bit of the result, does not depend on
-// the number of threads.
-template <class Sum, class PerParticle>
-inline Sum parallel_sum_over(std::size_t n, PerParticle&& per_particle) {
-  constexpr std::size_t grain = 256;
-  return tbb::parallel_deterministic_reduce(
-      tbb::blocked_range<std::size_t>(0, n, grain), Sum{},
-      [&](const tbb::blocked_range<std::size_t>& r, Sum acc) {
-        for (std::size_t i = r.begin(); i < r.end(); ++i) acc += per_particle(i);
-        return acc;
-      },
-      [](Sum a, const Sum& b) { return a += b; });
-}
-
-// As parallel_sum_over, for sums too large to return per particle (per-sphere
-// force arrays): accumulate(i, acc) adds particle i's share into acc.
+// Accumulates over every fluid particle in parallel: accumulate(i, acc) adds particle
+// i's share into acc. The split is fixed (deterministic reduce, constant grain) so
+// that the summation order, hence every bit of the result, does not depend on the
+// number of threads. Sums too large to return per particle (per-sphere forces) use
+// this form directly.
 template <class Sum, class Accumulate>
 inline Sum parallel_accumulate_over(std::size_t n, Accumulate&& accumulate) {
   constexpr std::size_t grain = 256;
@@ -54,6 +41,12 @@ inline Sum parallel_accumulate_over(std::size_t n, Accumulate&& accumulate) {
         return acc;
       },
       [](Sum a, const Sum& b) { return a += b; });
+}
+
+// The sum of per_particle(i) -> Sum over every fluid particle.
+template <class Sum, class PerParticle>
+inline Sum parallel_sum_over(std::size_t n, PerParticle&& per_particle) {
+  return parallel_accumulate_over<Sum>(n, [&](std::size_t i, Sum& acc) { acc += per_particle(i); });
 }
 
 template <class PerParticle>

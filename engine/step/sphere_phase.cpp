@@ -42,7 +42,7 @@ void kick_spheres_with_lubrication(System& system, double h) {
   const SphereSpec& spec = *system.spec.spheres;
   if (!spec.lubrication.enabled) return;
   const Lubrication lubrication(spec.lubrication, s.radius, lubrication_viscosity(system.spec));
-  s.lubrication_substeps = lubrication.integrate(s.close_pairs, s.mass, s.velocity, h);
+  (void)lubrication.integrate(s.close_pairs, s.mass, s.velocity, h);
 }
 
 }  // namespace vesph

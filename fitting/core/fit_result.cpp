@@ -29,6 +29,7 @@ nlohmann::json FitResult::to_json() const {
   j["residuals"] = residual_form;
   j["loss"] = loss;
   j["converged"] = converged;
+  j["solver"] = solver_report;
   return j;
 }
 
