@@ -95,7 +95,8 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
     print_value(result, "mean_trace_c", "<Tr c>", 3.0 + 2.0 * de * de, pure_fluid);
   }
   if (const auto& s = sim.system().spheres; s && s->count() > 1)
-    std::printf("  smallest sphere gap seen %.4g\n", s->smallest_gap_seen);
+    std::printf("  smallest sphere gap seen %.4g, most contact sub-steps in one step %zu\n", s->smallest_gap_seen,
+                s->contact_substeps_most);
   std::printf("wrote %s/summary.json and %s/run.h5\n", out_dir.c_str(), out_dir.c_str());
   return 0;
 }

@@ -15,7 +15,7 @@
 #include "engine/io/hdf5_writer.hpp"
 #include "engine/run/simulation.hpp"
 #include "tests/engine/scene_helpers.hpp"
-#include "tests/reference/couette_startup_1d.hpp"
+#include "studies/reference/couette_startup_1d.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"start-up Couette error against run time"};

@@ -10,6 +10,7 @@ add_library(vesph_engine
   solids/sphere_pairs.cpp
   solids/lubrication.cpp
   solids/repulsion.cpp
+  solids/contact_drift.cpp
   system/build_spheres.cpp
   system/particles.cpp
   system/build_particles.cpp
@@ -30,6 +31,7 @@ add_library(vesph_engine
   run/simulation.cpp
   io/atomic_file.cpp
   io/hdf5_writer.cpp
+  io/hdf5_reader.cpp
   io/run_file.cpp
   io/checkpoint.cpp
   io/snapshot.cpp

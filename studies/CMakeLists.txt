@@ -6,6 +6,10 @@ add_library(vesph_studies
   study/study_runner.cpp
   study/ensemble_statistics.cpp
   study/study_output.cpp
+  convergence/convergence_spec.cpp
+  convergence/richardson.cpp
+  convergence/pareto.cpp
+  convergence/convergence_analysis.cpp
   stability/stress_test.cpp
 )
 target_include_directories(vesph_studies PUBLIC ${PROJECT_SOURCE_DIR})

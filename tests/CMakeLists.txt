@@ -20,6 +20,7 @@ vesph_test(sphere_shells_test solids/sphere_shells_test.cpp)
 vesph_test(placement_test solids/placement_test.cpp)
 vesph_test(lubrication_test solids/lubrication_test.cpp)
 vesph_test(repulsion_test solids/repulsion_test.cpp)
+vesph_test(contact_drift_test solids/contact_drift_test.cpp)
 vesph_test(single_sphere_shear_test engine/single_sphere_shear_test.cpp)
 vesph_test(suspension_contact_test engine/suspension_contact_test.cpp)
 

@@ -10,7 +10,7 @@
 
 namespace vesph {
 namespace {
-constexpr std::uint64_t kMagic = 0x3130'4b43'4850'5356ULL;  // "VSPHCK01"
+constexpr std::uint64_t kMagic = 0x3230'4b43'4850'5356ULL;  // "VSPHCK02"
 }
 
 void save_checkpoint(const std::string& path, const System& s, const CheckpointProgress& progress,
@@ -39,6 +39,8 @@ void save_checkpoint(const std::string& path, const System& s, const CheckpointP
     out.eigen_vector(q);
     out.eigen_vector(sp->force);
     out.eigen_vector(sp->torque);
+    out.eigen_vector(sp->contact_force);
+    out.value<std::uint64_t>(sp->contact_substeps_most);
     out.eigen_vector(sp->offset);
     out.eigen_vector(sp->image);
     std::vector<std::uint32_t> index;
@@ -72,7 +74,7 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
   std::ifstream f(path, std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   BinaryReader in(std::move(bytes));
-  if (in.value<std::uint64_t>() != kMagic) throw std::runtime_error(path + " is not a vesph checkpoint");
+  if (in.value<std::uint64_t>() != kMagic) throw std::runtime_error(path + " is not a checkpoint of this vesph version");
   if (in.string() != resolved_scene_json(s.spec))
     throw std::runtime_error(path + " belongs to another scene; remove it to start afresh");
   progress.next_sample = in.value<std::int64_t>();
@@ -101,6 +103,8 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
     for (std::size_t k = 0; k < q.size(); ++k) sp->orientation[k].coeffs() = q[k];
     same_size(in.eigen_vector<Vec3>(), sp->force);
     same_size(in.eigen_vector<Vec3>(), sp->torque);
+    same_size(in.eigen_vector<Vec3>(), sp->contact_force);
+    sp->contact_substeps_most = in.value<std::uint64_t>();
     same_size(in.eigen_vector<Vec3>(), sp->offset);
     same_size(in.eigen_vector<Vec3>(), sp->image);
     const auto index = in.vector<std::uint32_t>();

@@ -173,6 +173,7 @@ std::string summary_json(const System& system, const RunResult& result) {
     if (s.count() > 1)
       j["min_gap"] = {{"value", s.smallest_gap_seen}, {"over", "every step, sphere surface to sphere surface"}};
     j["min_wall_gap"] = {{"value", s.smallest_wall_gap_seen}, {"over", "every step, sphere surface to wall plane"}};
+    j["most_contact_substeps"] = s.contact_substeps_most;  // repulsion sub-steps in one fluid step
     if (result.microstructure && result.microstructure->spheres()) {
       const SphereRecord& r = *result.microstructure->spheres();
       j["spin_average_over"] = r.spin_average_over;

@@ -20,6 +20,12 @@ double Repulsion::magnitude(double gap) const {
   return strength_ * tau_ * (bare(tau_ * s) - shift_);
 }
 
+double Repulsion::stiffness(double gap) const {
+  if (gap >= reach() || gap < floor_gap_) return 0.0;
+  const double b = bare(tau_ * gap);  // d/dx [1/(eˣ − 1)] = −b(1 + b)
+  return strength_ * tau_ * tau_ * b * (1.0 + b);
+}
+
 WallForces Repulsion::apply(const std::vector<SpherePair>& pairs, const std::vector<Vec3>& centres,
                             double radius, bool walls, double wall_top, std::vector<Vec3>& force) const {
   for (const SpherePair& pair : pairs) {

@@ -16,6 +16,9 @@ class Repulsion {
 
   [[nodiscard]] double magnitude(double gap) const;  // ≥ 0, pushing the surfaces apart
   [[nodiscard]] double reach() const { return 5.0 / tau_; }
+  // k = −dF/ds (zero beyond the reach and below the floor gap, where F is constant).
+  [[nodiscard]] double stiffness(double gap) const;
+  [[nodiscard]] double floor_gap() const { return floor_gap_; }
 
   // Adds the sphere–sphere and sphere–wall repulsion to `force`; returns what the
   // walls exert on the spheres (it belongs in the wall force).

@@ -26,8 +26,12 @@ void kick_spheres(RigidSpheres& s, double h) {
 }
 
 void drift_spheres(RigidSpheres& s, Particles& p, double dt) {
+  for (std::size_t k = 0; k < s.count(); ++k) s.centre[k] += dt * s.velocity[k];
+  rotate_spheres(s, p, dt);
+}
+
+void rotate_spheres(RigidSpheres& s, Particles& p, double dt) {
   for (std::size_t k = 0; k < s.count(); ++k) {
-    s.centre[k] += dt * s.velocity[k];
     const double angle = s.spin[k].norm() * dt;
     if (angle > 0.0)
       s.orientation[k] = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, s.spin[k].normalized())) * s.orientation[k])

@@ -22,8 +22,11 @@ struct RigidSpheres {
   std::vector<Vec3> velocity;  // V
   std::vector<Vec3> spin;      // Ω
   std::vector<Eigen::Quaterniond> orientation;
-  std::vector<Vec3> force;   // F on each sphere: fluid + repulsion (lubrication is integrated apart)
-  std::vector<Vec3> torque;  // T from the fluid
+  std::vector<Vec3> force;          // F on each sphere from the fluid
+  std::vector<Vec3> torque;         // T from the fluid
+  std::vector<Vec3> contact_force;  // the repulsion (sub-stepped in the drift; lubrication is split apart)
+  std::size_t contact_substeps = 1;       // sub-steps of the latest drift
+  std::size_t contact_substeps_most = 1;  // over the run
 
   std::vector<Vec3> body_offset;  // per boundary particle of one sphere, body frame
   std::vector<Vec3> offset;       // per boundary particle, x_b − X in the lab frame

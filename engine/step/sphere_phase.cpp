@@ -2,16 +2,31 @@
 
 #include <algorithm>
 
+#include "engine/solids/contact_drift.hpp"
 #include "engine/solids/lubrication.hpp"
 #include "engine/solids/repulsion.hpp"
 #include "engine/solids/rigid_motion.hpp"
+#include "engine/step/instability.hpp"
 
 namespace vesph {
 namespace {
 
+constexpr std::size_t kMaxContactSubsteps = 100000;
+
 double lubrication_viscosity(const SceneSpec& spec) {
   return spec.spheres->lubrication.viscosity == LubricationViscosity::solvent ? spec.fluid.solvent_viscosity
                                                                               : spec.fluid.total_viscosity();
+}
+
+Repulsion make_repulsion(const System& system) {
+  const SphereSpec& spec = *system.spec.spheres;
+  return {spec.repulsion, system.spheres->radius, spec.lubrication.min_gap * system.spheres->radius};
+}
+
+ContactDriftInput contact_input(const System& system, const Repulsion& repulsion) {
+  const RigidSpheres& s = *system.spheres;
+  return {repulsion,         system.box(),     s.radius, s.mass, system.spec.boundaries == Boundaries::walls,
+          system.walls.top, kMaxContactSubsteps};
 }
 
 }  // namespace
@@ -20,7 +35,7 @@ WallForces compute_sphere_contacts(System& system) {
   const SphereSpec& spec = *system.spec.spheres;
   RigidSpheres& s = *system.spheres;
   const Lubrication lubrication(spec.lubrication, s.radius, lubrication_viscosity(system.spec));
-  const Repulsion repulsion(spec.repulsion, s.radius, spec.lubrication.min_gap * s.radius);
+  const Repulsion repulsion = make_repulsion(system);
   const double reach = std::max(spec.lubrication.enabled ? lubrication.reach() : 0.0,
                                 spec.repulsion.enabled ? repulsion.reach() : 0.0);
   SpherePairs pairs = find_sphere_pairs(s.centre, s.radius, system.box(), reach);
@@ -33,7 +48,7 @@ WallForces compute_sphere_contacts(System& system) {
       s.smallest_wall_gap_seen =
           std::min({s.smallest_wall_gap_seen, c.z() - s.radius, system.walls.top - c.z() - s.radius});
   if (!spec.repulsion.enabled) return {};
-  return repulsion.apply(s.close_pairs, s.centre, s.radius, walls, system.walls.top, s.force);
+  return repulsion_forces(contact_input(system, repulsion), s.close_pairs, s.centre, s.contact_force);
 }
 
 void kick_spheres_with_lubrication(System& system, double h) {
@@ -43,6 +58,28 @@ void kick_spheres_with_lubrication(System& system, double h) {
   if (!spec.lubrication.enabled) return;
   const Lubrication lubrication(spec.lubrication, s.radius, lubrication_viscosity(system.spec));
   (void)lubrication.integrate(s.close_pairs, s.mass, s.velocity, h);
+}
+
+WallForces drift_spheres_with_contacts(System& system, double dt) {
+  RigidSpheres& s = *system.spheres;
+  if (!system.spec.spheres->repulsion.enabled) {
+    drift_spheres(s, system.particles, dt);
+    return {};
+  }
+  const Repulsion repulsion = make_repulsion(system);
+  const ContactDriftResult r =
+      drift_with_repulsion(contact_input(system, repulsion), s.close_pairs, s.centre, s.velocity, s.contact_force, dt);
+  if (r.exceeded)
+    throw InstabilityError("contact sub-steps", r.sphere, system.step, static_cast<double>(r.substeps),
+                           "its repulsion needs sub-steps of " + std::to_string(r.substep) + " against a step of " +
+                               std::to_string(dt) + "; the spheres are being driven into contact too hard",
+                           "sphere");
+  s.contact_substeps = r.substeps;
+  s.contact_substeps_most = std::max(s.contact_substeps_most, r.substeps);
+  s.smallest_gap_seen = std::min(s.smallest_gap_seen, r.smallest_gap);
+  s.smallest_wall_gap_seen = std::min(s.smallest_wall_gap_seen, r.smallest_wall_gap);
+  rotate_spheres(s, system.particles, dt);
+  return r.wall_reaction;
 }
 
 }  // namespace vesph

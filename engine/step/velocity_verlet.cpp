@@ -18,16 +18,18 @@ void VelocityVerlet::refresh_neighbours(System& system) {
                           system.spec.numerics.neighbour_skin * system.spec.cutoff);
 }
 
-WallForces VelocityVerlet::evaluate(System& system) {
+WallForces VelocityVerlet::evaluate(System& system, WallForces& contact_reaction) {
   compute_number_density(system);
-  WallForces walls = compute_forces(system);
-  if (system.spheres) walls += compute_sphere_contacts(system);
+  const WallForces walls = compute_forces(system);
+  contact_reaction = system.spheres ? compute_sphere_contacts(system) : WallForces{};
   return walls;
 }
 
 WallForces VelocityVerlet::prepare(System& system) const {
   refresh_neighbours(system);
-  return evaluate(system);
+  WallForces contact;
+  WallForces walls = evaluate(system, contact);
+  return walls += contact;
 }
 
 void VelocityVerlet::half_kick(System& system, double h) {
@@ -51,14 +53,16 @@ WallForces VelocityVerlet::step(System& system, double dt) const {
   const double shift = dt * system.walls.speed;
   for (std::size_t j = p.first_bottom_wall(); j < p.first_top_wall(); ++j) p.position[j].x() -= shift;
   for (std::size_t j = p.first_top_wall(); j < p.first_sphere_boundary(); ++j) p.position[j].x() += shift;
-  if (system.spheres) drift_spheres(*system.spheres, p, dt);
+  // The repulsion's wall reaction is its mean over the drift's sub-steps.
+  const WallForces contact = system.spheres ? drift_spheres_with_contacts(system, dt) : WallForces{};
   system.time += dt;
   if (system.neighbours.needs_rebuild(p.position, system.time - system.neighbours_built_at))
     refresh_neighbours(system);
-  const WallForces walls = evaluate(system);
+  WallForces ignored_instantaneous_contact;
+  WallForces walls = evaluate(system, ignored_instantaneous_contact);
   half_kick(system, 0.5 * dt);
   ++system.step;
-  return walls;
+  return walls += contact;
 }
 
 }  // namespace vesph

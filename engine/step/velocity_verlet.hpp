@@ -5,9 +5,10 @@
 namespace vesph {
 
 // Velocity Verlet over (r, v, c) and the spheres' (X, V, Ω) (MODEL.md §6): half
-// kick of v, c, V, Ω (lubrication split after the sphere kick), drift of the
-// fluid, walls and spheres, neighbour list refresh, density, forces, κ and
-// contact forces, half kick.
+// kick of v, c, V, Ω by the fluid's forces (lubrication split after the sphere
+// kick), drift of the fluid, walls and spheres (the spheres' repulsion
+// sub-stepped inside their drift), neighbour list refresh, density, forces, κ
+// and contact forces, half kick.
 class VelocityVerlet {
  public:
   // Builds the neighbour list and evaluates densities, forces and κ at the
@@ -20,7 +21,8 @@ class VelocityVerlet {
 
  private:
   static void half_kick(System& system, double h);
-  static WallForces evaluate(System& system);
+  // Returns the fluid's wall forces; the repulsion's wall reaction goes to contact_reaction.
+  static WallForces evaluate(System& system, WallForces& contact_reaction);
 };
 
 }  // namespace vesph

@@ -25,6 +25,7 @@ RigidSpheres build_spheres(const SceneSpec& spec, Particles& p) {
   s.orientation.assign(n, Eigen::Quaterniond::Identity());
   s.force.assign(n, Vec3::Zero());
   s.torque.assign(n, Vec3::Zero());
+  s.contact_force.assign(n, Vec3::Zero());
   s.offset.assign(n * s.per_sphere, Vec3::Zero());
   s.image.assign(n * s.per_sphere, Vec3::Zero());
   p.sphere_boundary_count = n * s.per_sphere;

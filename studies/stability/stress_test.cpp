@@ -116,6 +116,7 @@ StressOutcome run_stress_case(const StressCase& c) {
     if (const auto& s = sim.system().spheres) {
       o.min_gap = s->count() > 1 ? s->smallest_gap_seen / s->radius : kNaN;
       o.min_wall_gap = s->smallest_wall_gap_seen / s->radius;
+      o.contact_substeps = static_cast<std::int64_t>(s->contact_substeps_most);
     }
     bool ok = o.max_kinetic_ratio < 10.0 && (std::isnan(o.min_eigenvalue) || o.min_eigenvalue > 0.0) &&
               !(o.min_gap <= 0.0) && !(o.min_wall_gap <= 0.0);
@@ -151,6 +152,7 @@ json outcome_json(const StressOutcome& o) {
           {"time_step", o.time_step},
           {"time_step_limits", {{"acoustic", o.acoustic}, {"viscous", o.viscous}, {"limited_by", o.limited_by}}},
           {"steps", o.steps},
+          {"most_contact_substeps", o.contact_substeps < 0 ? json(nullptr) : json(o.contact_substeps)},
           {"min_conformation_eigenvalue", num(o.min_eigenvalue)},
           {"max_kinetic_energy_over_couette", num(o.max_kinetic_ratio)},
           {"density_range_over_rho0", {num(o.min_density), num(o.max_density)}},
@@ -165,7 +167,8 @@ json outcome_json(const StressOutcome& o) {
 std::string outcome_table(const std::vector<StressOutcome>& outcomes) {
   std::string t =
       "| case | group | result | c update | Δt (limit) | min eig c | max KE / Couette | ρ/ρ0 range | min gap/a | "
-      "wall gap/a | η_r − 1 | (Tr c − 3)/2De² − 1 | wall s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "wall gap/a | contact sub-steps | η_r − 1 | (Tr c − 3)/2De² − 1 | wall s |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto f = [](double v, const char* fmt) {
     if (std::isnan(v)) return std::string("–");
     char b[40];
@@ -178,7 +181,9 @@ std::string outcome_table(const std::vector<StressOutcome>& outcomes) {
     t += "| " + o.name + " | " + o.group + " | " + result + " | " + o.conformation + " | " + f(o.time_step, "%.3g") +
          " (" + o.limited_by + ") | " + f(o.min_eigenvalue, "%.3g") + " | " + f(o.max_kinetic_ratio, "%.3f") + " | " +
          f(o.min_density, "%.3f") + "–" + f(o.max_density, "%.3f") + " | " + f(o.min_gap, "%.2g") + " | " +
-         f(o.min_wall_gap, "%.2g") + " | " + f(o.viscosity_error, "%+.4f") + " | " + f(o.trace_error, "%+.4f") + " | " +
+         f(o.min_wall_gap, "%.2g") + " | " +
+         (o.contact_substeps < 0 ? std::string("–") : std::to_string(o.contact_substeps)) + " | " +
+         f(o.viscosity_error, "%+.4f") + " | " + f(o.trace_error, "%+.4f") + " | " +
          f(o.wall_seconds, "%.1f") + " |\n";
   }
   return t;

@@ -34,6 +34,7 @@ struct StressOutcome {
   bool passed = false;
   double wall_seconds = 0.0;
   std::int64_t steps = 0;
+  std::int64_t contact_substeps = -1;  // most repulsion sub-steps in one step (−1 without spheres)
 };
 
 std::vector<StressCase> stress_cases();

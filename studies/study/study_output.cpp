@@ -8,6 +8,7 @@
 
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/hdf5_writer.hpp"
+#include "studies/convergence/convergence_analysis.hpp"
 #include "studies/study/ensemble_statistics.hpp"
 
 namespace vesph::studies {
@@ -22,6 +23,38 @@ nlohmann::json read_json(const fs::path& p) {
 
 // Summary quantities that are time means ({mean, stderr, samples}).
 bool is_time_mean(const nlohmann::json& v) { return v.is_object() && v.contains("mean") && v.contains("stderr"); }
+
+// /convergence/<q>/{value, stderr, reference, error, pareto} over the points,
+// /convergence/{wall_seconds, particle_steps, group}.
+void write_convergence(Hdf5Writer& h5, const nlohmann::json& c, std::size_t np) {
+  auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
+  h5.group("/convergence");
+  h5.attribute("/convergence", "reference", c["reference"].get<std::string>());
+  std::vector<double> wall(np), cost(np), group(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    wall[p] = number(c["runs"][p]["wall_seconds"]);
+    cost[p] = number(c["runs"][p]["particle_steps"]);
+    group[p] = number(c["runs"][p]["group"]);
+  }
+  h5.dataset("/convergence/wall_seconds", wall, {np});
+  h5.dataset("/convergence/particle_steps", cost, {np});
+  h5.dataset("/convergence/group", group, {np});
+  for (const auto& qn : c["quantities"]) {
+    const std::string q = qn.get<std::string>(), g = "/convergence/" + q;
+    h5.group(g);
+    for (const char* field : {"value", "stderr", "reference", "error"}) {
+      std::vector<double> column(np);
+      for (std::size_t p = 0; p < np; ++p) column[p] = number(c["runs"][p]["quantities"][q][field]);
+      h5.dataset(g + "/" + field, column, {np});
+    }
+    std::vector<double> front(np, 0.0);
+    for (const auto& per_group : c["pareto"])
+      for (const auto& id : per_group[q])
+        for (std::size_t p = 0; p < np; ++p)
+          if (c["runs"][p]["id"] == id) front[p] = 1.0;
+    h5.dataset(g + "/pareto", front, {np});
+  }
+}
 
 }  // namespace
 
@@ -73,6 +106,8 @@ nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directo
     study["points"].push_back(point);
   }
   study["runs"] = {{"total", plan.runs.size()}, {"finished", finished}, {"failed", failed}};
+  study["kind"] = plan.study.convergence ? "convergence" : "sweep";
+  if (plan.study.convergence) study["convergence"] = analyse_convergence(plan, directory);
   write_text_atomically((root / "study.json").string(), study.dump(2) + "\n");
 
   // study.h5: a table over points per quantity, and the swept parameters as columns.
@@ -117,6 +152,7 @@ nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directo
       h5.dataset(g + "/n", n, {np});
       h5.dataset(g + "/members", member_values, {np, members});
     }
+    if (plan.study.convergence) write_convergence(h5, study["convergence"], np);
   });
   return study;
 }

@@ -58,26 +58,7 @@ StudyPlan plan_study(const StudySpec& study) {
   std::size_t total = 1;
   for (auto e : extent) total *= e;
   bool any_random = false;
-  for (std::size_t flat = 0; flat < total; ++flat) {
-    PlannedPoint point;
-    nlohmann::json scene = study.scene;
-    std::size_t rest = flat;
-    // Last axis fastest, so the points come in reading order of the study file.
-    std::vector<std::size_t> index(extent.size());
-    for (std::size_t a = extent.size(); a-- > 0;) {
-      index[a] = rest % extent[a];
-      rest /= extent[a];
-    }
-    for (std::size_t a = 0; a < study.sweeps.size(); ++a) {
-      const auto& s = study.sweeps[a];
-      set_path(scene, s.path, s.values[index[a]], "sweep." + s.path);
-      point.parameters[s.path] = s.values[index[a]];
-    }
-    for (const auto& z : study.zip) {
-      const auto& v = z.values[index.back()];
-      set_path(scene, z.path, v, "zip." + z.path);
-      point.parameters[z.path] = v;
-    }
+  auto add_point = [&](PlannedPoint point, const nlohmann::json& scene) {
     // Members differ only by the seed of a random placement: a point whose
     // placement is deterministic (lattice, center, explicit, no spheres) runs once.
     const bool random = has_random_spheres(scene);
@@ -105,6 +86,50 @@ StudyPlan plan_study(const StudySpec& study) {
       plan.runs.push_back(std::move(run));
     }
     plan.points.push_back(std::move(point));
+  };
+  for (std::size_t flat = 0; flat < total; ++flat) {
+    PlannedPoint point;
+    nlohmann::json scene = study.scene;
+    std::size_t rest = flat;
+    // Last axis fastest, so the points come in reading order of the study file.
+    std::vector<std::size_t> index(extent.size());
+    for (std::size_t a = extent.size(); a-- > 0;) {
+      index[a] = rest % extent[a];
+      rest /= extent[a];
+    }
+    for (std::size_t a = 0; a < study.sweeps.size(); ++a) {
+      const auto& s = study.sweeps[a];
+      set_path(scene, s.path, s.values[index[a]], "sweep." + s.path);
+      point.parameters[s.path] = s.values[index[a]];
+    }
+    for (const auto& z : study.zip) {
+      const auto& v = z.values[index.back()];
+      set_path(scene, z.path, v, "zip." + z.path);
+      point.parameters[z.path] = v;
+    }
+    // A convergence study runs every sweep point at the base setting and at each
+    // numerical variation, one path at a time.
+    // Every setting lists every varied path, so the study tables have a column each.
+    if (study.convergence)
+      for (const auto& v : study.convergence->vary) point.parameters[v.path] = value_at_path(scene, v.path);
+    std::vector<std::pair<PlannedPoint, nlohmann::json>> settings = {{point, scene}};
+    if (study.convergence)
+      for (const auto& v : study.convergence->vary) {
+        const nlohmann::json base = value_at_path(scene, v.path);
+        for (const auto& value : v.values) {
+          if (value == base) continue;
+          PlannedPoint variant = point;
+          nlohmann::json varied = scene;
+          set_path(varied, v.path, value, "convergence.vary." + v.path);
+          variant.parameters[v.path] = value;
+          variant.varied = v.path;
+          settings.emplace_back(std::move(variant), std::move(varied));
+        }
+      }
+    for (auto& [setting, setting_scene] : settings) {
+      setting.group = flat;
+      add_point(std::move(setting), setting_scene);
+    }
   }
   if (study.members > 1 && !any_random)
     throw SceneError("ensemble.members", "members differ only by the seed of a random sphere placement, "

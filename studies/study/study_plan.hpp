@@ -23,6 +23,10 @@ struct PlannedRun {
 
 struct PlannedPoint {
   std::map<std::string, nlohmann::json> parameters;  // dotted path → value
+  // Convergence studies: the sweep point this setting belongs to, and the
+  // numerical path varied away from the base scene ("" for the base setting).
+  std::size_t group = 0;
+  std::string varied;
 };
 
 struct StudyPlan {

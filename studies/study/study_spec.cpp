@@ -31,7 +31,8 @@ std::vector<Sweep> read_sweeps(const nlohmann::json& object, const std::string& 
 bool is_study(const nlohmann::json& d) { return d.is_object() && d.contains("study") && d.contains("scene"); }
 
 StudySpec parse_study(const nlohmann::json& d, const std::string& directory) {
-  static const std::vector<std::string> known = {"study", "scene", "sweep", "zip", "ensemble", "description"};
+  static const std::vector<std::string> known = {"study", "scene",       "sweep",      "zip",
+                                                 "ensemble", "description", "kind", "convergence"};
   if (!d.is_object()) throw SceneError("", "a study file must be a JSON object");
   for (auto it = d.begin(); it != d.end(); ++it)
     if (std::find(known.begin(), known.end(), it.key()) == known.end()) throw SceneError(it.key(), "unknown key");
@@ -69,6 +70,22 @@ StudySpec parse_study(const nlohmann::json& d, const std::string& directory) {
     s.members = members;
     if (e.has("seed")) s.seed = e.unsigned_integer("seed");
     e.finish();
+  }
+  const std::string kind = d.contains("kind") ? (d["kind"].is_string() ? d["kind"].get<std::string>() : "?") : "sweep";
+  if (kind != "sweep" && kind != "convergence")
+    throw SceneError("kind", "expected \"sweep\" (the default) or \"convergence\"");
+  if (kind == "convergence") {
+    if (!d.contains("convergence")) throw SceneError("convergence", "a convergence study needs this section");
+    s.convergence = parse_convergence(d["convergence"], s.scene);
+    for (const auto& v : s.convergence->vary) {
+      for (const auto& a : s.sweeps)
+        if (a.path == v.path) throw SceneError("convergence.vary." + v.path, "also swept in 'sweep'");
+      for (const auto& z : s.zip)
+        if (z.path == v.path) throw SceneError("convergence.vary." + v.path, "also swept in 'zip'");
+    }
+    if (s.members > 1) throw SceneError("ensemble", "a convergence study runs one configuration per setting");
+  } else if (d.contains("convergence")) {
+    throw SceneError("convergence", "only a study with \"kind\": \"convergence\" takes this section");
   }
   return s;
 }

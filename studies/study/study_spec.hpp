@@ -4,8 +4,11 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "studies/convergence/convergence_spec.hpp"
 
 namespace vesph::studies {
 
@@ -21,6 +24,9 @@ struct StudySpec {
   std::vector<Sweep> zip;               // one axis: the i-th values of every list go together
   std::size_t members = 1;              // ensemble members per point
   std::uint64_t seed = 1;               // member m gets spheres.seed = seed + m
+  // "kind": "convergence": each point of the sweeps is run once per numerical
+  // variation, and errors against a reference are reported.
+  std::optional<ConvergenceSpec> convergence;
 };
 
 // True when the JSON object is a study (has "study" and "scene") rather than a scene.

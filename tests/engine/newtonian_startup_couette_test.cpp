@@ -5,7 +5,7 @@
 
 #include "engine/run/simulation.hpp"
 #include "tests/engine/scene_helpers.hpp"
-#include "tests/reference/couette_startup_1d.hpp"
+#include "studies/reference/couette_startup_1d.hpp"
 
 namespace vesph {
 namespace {
