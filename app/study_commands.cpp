@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "engine/io/atomic_file.hpp"
+#include "engine/scene/json_reader.hpp"
 #include "engine/scene/scene_error.hpp"
 #include "studies/stability/stress_test.hpp"
 #include "studies/study/study_output.hpp"
@@ -41,6 +42,51 @@ void print_table(const nlohmann::json& study) {
   }
 }
 
+// A convergence study: per sweep point, each setting's cost and errors, then
+// the settings recommended for every point.
+void print_convergence(const nlohmann::json& c) {
+  const auto& quantities = c["quantities"];
+  auto num = [](const nlohmann::json& v, const char* fmt) {
+    if (!v.is_number()) return std::string("-");
+    char b[40];
+    std::snprintf(b, sizeof b, fmt, v.get<double>());
+    return std::string(b);
+  };
+  for (std::size_t g = 0; g < c["groups"].size(); ++g) {
+    std::printf("\nconvergence (reference: %s) at %s\n", c["reference"].get<std::string>().c_str(),
+                parameters_text(c["groups"][g]["parameters"]).c_str());
+    for (const auto& q : quantities) {
+      const auto& gq = c["groups"][g]["quantities"];
+      if (gq.contains(q.get<std::string>()))
+        std::printf("  %s: reference %s, order %s%s\n", q.get<std::string>().c_str(),
+                    num(gq[q.get<std::string>()]["reference"], "%.5g").c_str(),
+                    num(gq[q.get<std::string>()].value("order", nlohmann::json()), "%.2f").c_str(),
+                    gq[q.get<std::string>()].value("order_observed", false) ? " (observed)" : "");
+    }
+    std::printf("  %-34s %9s", "setting", "wall s");
+    for (const auto& q : quantities) std::printf(" %28s", (q.get<std::string>() + " error").c_str());
+    std::printf("\n");
+    for (const auto& r : c["runs"]) {
+      if (r["group"] != g) continue;
+      std::printf("  %-34s %9s", r["setting"].get<std::string>().c_str(), num(r["wall_seconds"], "%.1f").c_str());
+      for (const auto& q : quantities) {
+        const auto& m = r["quantities"][q.get<std::string>()];
+        std::printf(" %28s", (num(m["value"], "%.5g") + " " + num(m["error"], "%.2e")).c_str());
+      }
+      std::printf("\n");
+    }
+  }
+  for (const auto& q : quantities) {
+    const std::string name = q.get<std::string>();
+    for (auto it = c["recommended"][name].begin(); it != c["recommended"][name].end(); ++it)
+      std::printf("cheapest setting with %s error <= %s at every point: %s\n", name.c_str(), it.key().c_str(),
+                  it.value().is_null() ? "none of those run"
+                                       : (it.value()["setting"].get<std::string>() + " (" +
+                                          num(it.value()["wall_seconds"], "%.1f") + " s, worst error " +
+                                          num(it.value()["worst_error"], "%.2e") + ")").c_str());
+  }
+}
+
 studies::StudyPlan plan_for(const nlohmann::json& document, const std::string& file) {
   return studies::plan_study(studies::parse_study(document, fs::path(file).parent_path().string()));
 }
@@ -59,7 +105,11 @@ int validate_study_file(const nlohmann::json& document, const std::string& file)
   for (std::size_t p = 0; p < plan.points.size(); ++p) {
     nlohmann::json params = nlohmann::json::object();
     for (const auto& [k, v] : plan.points[p].parameters) params[k] = v;
-    std::printf("  p%03zu  %s\n", p, parameters_text(params).c_str());
+    if (plan.study.convergence)
+      std::printf("  p%03zu  %s  [%s]\n", p, parameters_text(params).c_str(),
+                  plan.points[p].varied.empty() ? "base setting" : ("varies " + plan.points[p].varied).c_str());
+    else
+      std::printf("  p%03zu  %s\n", p, parameters_text(params).c_str());
   }
   std::printf("valid\n");
   return 0;
@@ -78,7 +128,8 @@ int run_study_file(const nlohmann::json& document, const std::string& file, cons
   if (!quiet) {
     std::printf("%zu runs completed, %zu already done, %zu failed, %.1f s\n", report.completed, report.skipped,
                 report.failed, report.wall_seconds);
-    print_table(study);
+    if (study.contains("convergence")) print_convergence(study["convergence"]);
+    else print_table(study);
     for (const auto& p : study["points"])
       for (const auto& m : p["members"])
         if (m["status"] == "failed")
@@ -90,7 +141,11 @@ int run_study_file(const nlohmann::json& document, const std::string& file, cons
 
 int plot_directory(const std::string& dir) {
   std::string script;
-  if (fs::exists(fs::path(dir) / "study.h5")) script = "plot_study.py";
+  if (fs::exists(fs::path(dir) / "study.h5"))
+    script = fs::exists(fs::path(dir) / "study.json") && read_json_file((fs::path(dir) / "study.json").string())
+                                                                 .value("kind", "sweep") == "convergence"
+                 ? "plot_convergence_study.py"
+                 : "plot_study.py";
   else if (fs::exists(fs::path(dir) / "run.h5")) script = "plot_run.py";
   else throw SceneError("", "'" + dir + "' holds neither study.h5 nor run.h5");
   const std::string command = "/usr/bin/python3 '" + scripts_dir() + "/figures/" + script + "' '" + dir + "'";

@@ -54,3 +54,9 @@ vesph_test(study_failure_test studies/study_failure_test.cpp)
 target_link_libraries(study_failure_test PRIVATE vesph_studies)
 # The stability matrix's CI subset: every quick case stable and within its checks.
 add_test(NAME cli.stress_test_quick COMMAND $<TARGET_FILE:vesph> stress-test --quick --out stress_quick)
+vesph_test(convergence_study_test studies/convergence_study_test.cpp)
+target_link_libraries(convergence_study_test PRIVATE vesph_studies)
+# A convergence study end to end through the command line: run, errors in
+# study.json, the error-vs-wall-time figure drawn.
+add_test(NAME cli.convergence_study_and_plot
+         COMMAND sh -c "rm -rf conv_out && $<TARGET_FILE:vesph> run ${PROJECT_SOURCE_DIR}/tests/studies/data/tiny_exact_convergence.json --out conv_out --quiet && grep -q '\"pareto\"' conv_out/study.json && $<TARGET_FILE:vesph> plot conv_out && test -s conv_out/figures/convergence.png")

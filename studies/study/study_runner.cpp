@@ -123,7 +123,7 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
   std::atomic<std::size_t> completed{0}, skipped{0}, failed{0};
   {
     ProgressBar bar(plan, states, !options.quiet && ::isatty(STDERR_FILENO));
-    tbb::parallel_for(std::size_t{0}, plan.runs.size(), [&](std::size_t k) {
+    auto execute = [&](std::size_t k) {
       const PlannedRun& run = plan.runs[k];
       const fs::path dir = root / "runs" / run.id;
       RunState& state = states[k];
@@ -166,7 +166,13 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
           ++failed;
         }
       });
-    }, tbb::simple_partitioner());
+    };
+    // A convergence study reports each run's wall time against its error, so
+    // its runs go one after another, each with every thread, and the time is the run's own.
+    if (plan.study.convergence)
+      for (std::size_t k = 0; k < plan.runs.size(); ++k) execute(k);
+    else
+      tbb::parallel_for(std::size_t{0}, plan.runs.size(), execute, tbb::simple_partitioner());
   }
   report.completed = completed;
   report.skipped = skipped;

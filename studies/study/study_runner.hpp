@@ -1,7 +1,8 @@
 #pragma once
 // Runs a planned study: one TBB task per run (the engine's parallel loops nested
 // inside, each run isolated so a waiting run never picks up another run's
-// work), resuming where a previous invocation stopped: finished runs are
+// work; a convergence study's runs one after another, so that each wall time
+// is the run's own), resuming where a previous invocation stopped: finished runs are
 // skipped, unfinished ones continue from their checkpoint.
 #include <string>
 

@@ -1,0 +1,228 @@
+// Convergence studies: Richardson extrapolation and the Pareto set on exact
+// synthetic data, the study file's validation and expansion into one-at-a-time
+// settings, the analysis on fabricated run summaries (every number known), and
+// a small start-up study run for real against the 1-D solver.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <unistd.h>
+
+#include "engine/scene/scene_error.hpp"
+#include "studies/convergence/convergence_analysis.hpp"
+#include "studies/convergence/pareto.hpp"
+#include "studies/convergence/richardson.hpp"
+#include "studies/study/study_output.hpp"
+#include "studies/study/study_plan.hpp"
+#include "studies/study/study_runner.hpp"
+
+namespace vesph::studies {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+TEST(Richardson, RecoversLimitAndOrderFromUnevenLevels) {
+  // f = 2 + 0.3 h^1.5 at h in no constant ratio, given out of order.
+  const std::vector<double> h = {0.2, 0.1, 0.15};
+  std::vector<double> f;
+  for (double x : h) f.push_back(2.0 + 0.3 * std::pow(x, 1.5));
+  const Extrapolation e = richardson_extrapolate(h, f, std::nullopt);
+  EXPECT_TRUE(e.order_observed);
+  EXPECT_NEAR(e.order, 1.5, 1e-9);
+  EXPECT_NEAR(e.limit, 2.0, 1e-10);
+}
+
+TEST(Richardson, FixedOrderOnTwoLevelsAndFallbackWhenOscillating) {
+  const Extrapolation two = richardson_extrapolate({0.1, 0.2}, {1.0 + 0.01, 1.0 + 0.04}, 2.0);
+  EXPECT_NEAR(two.limit, 1.0, 1e-12);
+  EXPECT_THROW(richardson_extrapolate({0.1, 0.2}, {1.0, 1.1}, std::nullopt), std::invalid_argument);
+  // Not monotone: 1.00, 1.05, 1.02 → first order assumed, and said so.
+  const Extrapolation osc = richardson_extrapolate({0.1, 0.2, 0.3}, {1.0, 1.05, 1.02}, std::nullopt);
+  EXPECT_FALSE(osc.order_observed);
+  EXPECT_EQ(osc.order, 1.0);
+  EXPECT_FALSE(osc.note.empty());
+  EXPECT_NEAR(osc.limit, 1.0 - 0.05 * 0.1 / (0.2 - 0.1), 1e-12);
+}
+
+TEST(Pareto, FrontAndCheapestWithinTolerance) {
+  // cost, error: (1, 0.10) (2, 0.05) (3, 0.07) (4, 0.01) (4, 0.02) (5, NaN)
+  const std::vector<CostError> runs = {{1, 0.10}, {2, 0.05}, {3, 0.07}, {4, 0.01}, {4, 0.02}, {5, std::nan("")}};
+  EXPECT_EQ(pareto_front(runs), (std::vector<std::size_t>{0, 1, 3}));
+  EXPECT_EQ(cheapest_within(runs, 0.06), std::optional<std::size_t>(1));
+  EXPECT_EQ(cheapest_within(runs, 0.015), std::optional<std::size_t>(3));
+  EXPECT_FALSE(cheapest_within(runs, 0.001).has_value());
+}
+
+// A pure-fluid shear scene small enough to run in a second.
+json small_scene() {
+  return json::parse(R"({
+    "box": [0.8, 0.8, 1.0], "dx": 0.1,
+    "fluid": { "density": 1.0, "solvent_viscosity": 0.2, "sound_speed": 20.0,
+               "polymer": { "viscosity": 0.8, "relaxation_time": 0.5 } },
+    "shear_rate": 2.0, "initial_velocity": "rest",
+    "numerics": { "time_step_safety": 1.0 },
+    "run": { "time": 0.5, "average_from_time": 0.4, "sample_every_time": 0.05 } })");
+}
+
+json convergence_study(const json& convergence, const json& extra = json::object()) {
+  json d = {{"study", "conv"}, {"kind", "convergence"}, {"scene", small_scene()}, {"convergence", convergence}};
+  // Room for dx = 0.2 (the box must span two cut-offs of 4dx): planned, not run.
+  if (convergence.contains("vary") && convergence["vary"].contains("dx") && convergence["vary"]["dx"][0] == 0.2)
+    d["scene"]["box"] = {1.6, 1.6, 2.0};
+  for (auto it = extra.begin(); it != extra.end(); ++it) d[it.key()] = it.value();
+  return d;
+}
+
+void expect_error(const json& d, const std::string& key) {
+  try {
+    plan_study(parse_study(d, "."));
+    ADD_FAILURE() << "accepted; expected an error naming " << key;
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key(), key) << e.what();
+  }
+}
+
+TEST(ConvergenceStudy, ValidationNamesTheKey) {
+  const json vary = {{"dx", {0.1, 0.05}}};
+  expect_error(convergence_study({{"vary", vary}, {"reference", "exact"}, {"quantities", {"relative_viscosity"}}, {"bogus", 1}}),
+               "convergence.bogus");
+  expect_error(convergence_study({{"vary", {{"dx", {0.2, 0.05}}}}, {"reference", "exact"}, {"quantities", {"relative_viscosity"}}}),
+               "convergence.vary.dx");  // base 0.1 missing
+  expect_error(convergence_study({{"vary", {{"run.strain", {1, 2}}}}, {"reference", "exact"}, {"quantities", {"relative_viscosity"}}}),
+               "convergence.vary.run.strain");  // not in the scene
+  expect_error(convergence_study({{"vary", vary}, {"reference", "richardson"}, {"quantities", {"relative_viscosity"}}}),
+               "convergence.refine");
+  expect_error(convergence_study({{"vary", vary}, {"reference", "richardson"}, {"refine", "fluid.sound_speed"},
+                                  {"quantities", {"relative_viscosity"}}}),
+               "convergence.refine");
+  expect_error(convergence_study({{"vary", vary}, {"reference", "startup_couette"}, {"quantities", {"mean_trace_c"}}}),
+               "convergence.quantities");
+  expect_error(convergence_study({{"vary", vary}, {"reference", "exact"}, {"quantities", {"mean_spin_over_shear_rate"}}}),
+               "convergence.quantities");
+  expect_error(convergence_study({{"vary", vary}, {"reference", "nearby"}, {"quantities", {"relative_viscosity"}}}),
+               "convergence.reference");
+  expect_error(convergence_study({{"vary", vary}, {"reference", "exact"}, {"quantities", {"relative_viscosity"}}},
+                                 {{"sweep", {{"dx", {0.1}}}}}),
+               "convergence.vary.dx");  // also swept
+  json with_spheres = convergence_study({{"vary", vary}, {"reference", "exact"}, {"quantities", {"relative_viscosity"}}});
+  with_spheres["scene"]["spheres"] = {{"radius", 0.2}, {"placement", "center"}};
+  expect_error(with_spheres, "convergence.reference");
+  json no_section = convergence_study({});
+  no_section.erase("convergence");
+  expect_error(no_section, "convergence");
+}
+
+TEST(ConvergenceStudy, ExpandsOneVariationAtATimePerSweepPoint) {
+  const json d = convergence_study({{"vary", {{"dx", {0.2, 0.1, 0.05}}, {"fluid.sound_speed", {10.0, 20.0}}}},
+                                    {"reference", "richardson"}, {"refine", "dx"}, {"quantities", {"shear_stress"}}},
+                                   {{"sweep", {{"fluid.polymer.relaxation_time", {0.5, 1.0}}}}});
+  const StudyPlan plan = plan_study(parse_study(d, "."));
+  ASSERT_EQ(plan.points.size(), 2u * 4u);  // base, dx 0.2, dx 0.05, c_s 10 — per relaxation time
+  for (std::size_t p = 0; p < plan.points.size(); ++p) {
+    EXPECT_EQ(plan.points[p].group, p / 4);
+    EXPECT_EQ(plan.points[p].parameters.size(), 3u);  // every varied path plus the sweep
+  }
+  EXPECT_EQ(plan.points[0].varied, "");
+  EXPECT_EQ(plan.points[1].varied, "dx");
+  EXPECT_EQ(plan.points[1].parameters.at("dx"), 0.2);
+  EXPECT_EQ(plan.points[1].parameters.at("fluid.sound_speed"), 20.0);
+  EXPECT_EQ(plan.points[3].varied, "fluid.sound_speed");
+  EXPECT_EQ(plan.points[3].parameters.at("dx"), 0.1);
+  EXPECT_DOUBLE_EQ(plan.runs[7].spec.fluid.polymer->relaxation_time, 1.0);
+  EXPECT_DOUBLE_EQ(plan.runs[7].spec.fluid.sound_speed, 10.0);
+}
+
+void fabricate_summary(const fs::path& dir, double value, double stderr_, double wall) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json") << json{{"relative_viscosity", {{"mean", value}, {"stderr", stderr_}}},
+                                              {"wall_seconds", wall},
+                                              {"steps", 100},
+                                              {"fluid_particles", 10}}
+                                             .dump();
+}
+
+TEST(ConvergenceStudy, AnalysisOfKnownSummaries) {
+  // η_r = 1.1 + 0.5 dx² at the base sound speed; c_s = 40 (the most accurate)
+  // moves it by −0.002. Reference = 1.1 − 0.002; every error is then known.
+  const json d = convergence_study({{"vary", {{"dx", {0.2, 0.1, 0.05}}, {"fluid.sound_speed", {10.0, 20.0, 40.0}}}},
+                                    {"reference", "richardson"}, {"refine", "dx"},
+                                    {"quantities", {"relative_viscosity"}}, {"thresholds", {0.005, 0.05}}});
+  const StudyPlan plan = plan_study(parse_study(d, "."));
+  const fs::path dir = fs::temp_directory_path() / ("vesph_conv_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  std::map<std::string, double> truth;
+  for (const auto& run : plan.runs) {
+    const auto& pt = plan.points[run.point];
+    const double dx = pt.parameters.at("dx").get<double>(), cs = pt.parameters.at("fluid.sound_speed").get<double>();
+    double v = 1.1 + 0.5 * dx * dx;
+    if (cs == 40.0) v -= 0.002;
+    if (cs == 10.0) v += 0.01;
+    const double wall = 100.0 * std::pow(0.1 / dx, 4) * cs / 20.0;
+    fabricate_summary(dir / "runs" / run.id, v, 1e-4, wall);
+    truth[run.id] = std::abs(v - 1.098) / 1.098;
+  }
+  const json c = analyse_convergence(plan, dir.string());
+  const json& g = c["groups"][0]["quantities"]["relative_viscosity"];
+  EXPECT_TRUE(g["order_observed"].get<bool>());
+  EXPECT_NEAR(g["order"].get<double>(), 2.0, 1e-8);
+  EXPECT_NEAR(g["limit"].get<double>(), 1.1, 1e-12);
+  EXPECT_NEAR(g["corrections"]["fluid.sound_speed"].get<double>(), -0.002, 1e-12);
+  EXPECT_NEAR(g["reference"].get<double>(), 1.098, 1e-12);
+  for (const auto& r : c["runs"]) {
+    EXPECT_NEAR(r["quantities"]["relative_viscosity"]["error"].get<double>(), truth[r["id"]], 1e-12) << r["id"];
+    EXPECT_NEAR(r["quantities"]["relative_viscosity"]["noise"].get<double>(), 1e-4 / 1.098, 1e-12);
+    EXPECT_EQ(r["particle_steps"], 1000.0);
+  }
+  // Settings (error, wall s): dx 0.2 (2.0 %, 6.25), c_s 10 (1.55 %, 50), base (0.64 %, 100),
+  // c_s 40 (0.46 %, 200), dx 0.05 (0.30 %, 1600): each cheaper one less accurate, so all
+  // five are on the front — checked against the definition applied by hand.
+  std::set<std::string> front;
+  for (const auto& id : c["pareto"][0]["relative_viscosity"]) front.insert(id.get<std::string>());
+  std::set<std::string> expected;
+  for (const auto& r : c["runs"]) {
+    bool dominated = false;
+    for (const auto& o : c["runs"])
+      dominated |= o["wall_seconds"] <= r["wall_seconds"] && truth[o["id"]] <= truth[r["id"]] &&
+                   (o["wall_seconds"] < r["wall_seconds"] || truth[o["id"]] < truth[r["id"]]);
+    if (!dominated) expected.insert(r["id"].get<std::string>());
+  }
+  EXPECT_EQ(front, expected);
+  EXPECT_EQ(front.size(), 5u);
+  EXPECT_EQ(c["recommended"]["relative_viscosity"]["0.005"]["setting"], "fluid.sound_speed = 40.0");
+  EXPECT_EQ(c["recommended"]["relative_viscosity"]["0.05"]["setting"], "dx = 0.2");
+  fs::remove_all(dir);
+}
+
+TEST(ConvergenceStudy, StartUpStudyRunsAndItsErrorFallsWithResolution) {
+  // L/dx = 10 and 15 of the start-up case of results/convergence (De 0.5·2 = 1
+  // here: λ = 0.5, γ̇ = 2), over t ≤ 0.5, the overshoot's rise.
+  const json d = convergence_study({{"vary", {{"dx", {0.1, 0.06666666666666667}}}}, {"reference", "startup_couette"},
+                                    {"quantities", {"shear_stress", "first_normal_stress_difference"}}});
+  const StudyPlan plan = plan_study(parse_study(d, "."));
+  const fs::path dir = fs::temp_directory_path() / ("vesph_conv_run_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const RunnerReport report = run_study(plan, dir.string(), {true, false});
+  ASSERT_EQ(report.completed, 2u);
+  const json study = aggregate_study(plan, dir.string());
+  ASSERT_EQ(study["kind"], "convergence");
+  const json& runs = study["convergence"]["runs"];
+  const double coarse = runs[0]["quantities"]["shear_stress"]["error"].get<double>();
+  const double fine = runs[1]["quantities"]["shear_stress"]["error"].get<double>();
+  // The kernel's smoothing of the wall layer makes the wall stress first order
+  // in dx: the finer run's error must fall, by at least a third of the 1.5 ratio.
+  EXPECT_LT(fine, coarse * (1.0 - 0.33 * (1.0 - 1.0 / 1.5)));
+  EXPECT_LT(coarse, 0.25);  // of η_t γ̇: the start-up is resolved at all
+  for (const auto& r : runs) {
+    EXPECT_GT(r["wall_seconds"].get<double>(), 0.0);
+    EXPECT_LT(r["quantities"]["first_normal_stress_difference"]["error"].get<double>(), 0.25);
+  }
+  EXPECT_FALSE(study["convergence"]["pareto"][0]["shear_stress"].empty());
+  EXPECT_TRUE(fs::exists(dir / "study.h5"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vesph::studies
