@@ -12,7 +12,8 @@ names=("$@")
 for name in "${names[@]}"; do
   out=out/studies/$name
   start=$(date +%s)
-  ./build/vesph run studies/$name.json --out "$out" --quiet
+  rc=0
+  ./build/vesph run studies/$name.json --out "$out" --quiet || rc=$?  # 3: some runs failed, recorded in study.json
   ./build/vesph plot "$out"
   dest=results/studies/$name
   mkdir -p "$dest"

@@ -2,6 +2,7 @@
 #include "engine/system/system.hpp"
 
 namespace vesph {
-// d_i = Σ_j W_ij over fluid and wall partners, self term included (MODEL.md §2).
+// d_i = Σ_j W_ij over fluid and wall partners, self term included (MODEL.md §2),
+// and from it 1/d_i and P_i/d_i², which the force pass reads per pair.
 void compute_number_density(System& system);
 }  // namespace vesph

@@ -30,7 +30,6 @@ template <bool Polymer, bool Spheres>
 WallForces forces(System& system) {
   Particles& p = system.particles;
   const QuinticKernel& kernel = system.kernel;
-  const EquationOfState eos = system.equation_of_state;
   const BoundaryPartner boundary(system);
   const double cutoff2 = kernel.cutoff() * kernel.cutoff();
   const double viscous = 2.0 * (kDimensions + 2.0) * system.spec.fluid.solvent_viscosity;
@@ -40,35 +39,40 @@ WallForces forces(System& system) {
   const std::size_t sphere_terms = Spheres ? 2 * system.spheres->count() : 0;
   const Vec3* x = p.position.data();
   const Vec3* v = p.velocity.data();
-  const double* d = p.number_density.data();
+  const double* inv_d = p.inverse_density.data();
+  const double* p_over_d2 = p.pressure_over_density2.data();
   const Mat3* c = Polymer ? p.conformation.data() : nullptr;
 
   const Reactions total = parallel_accumulate_over<Reactions>(nf, [&](std::size_t i, Reactions& out) {
-    const double di = d[i];
-    const double inv_di = 1.0 / di;
+    const double inv_di = inv_d[i];
     const Vec3 vi = v[i];
-    const double pi_scalar = eos.pressure(di) * inv_di * inv_di;  // P_i/d_i²
-    Mat3 pi_over_d2;                                             // Π_i/d_i²
-    if constexpr (Polymer) pi_over_d2 = system.polymer->stress_tensor(eos.pressure(di), c[i]) * (inv_di * inv_di);
+    const double pi_scalar = p_over_d2[i];  // P_i/d_i²
+    Mat3 pi_over_d2;                         // Π_i/d_i²
+    if constexpr (Polymer) {
+      const double di = p.number_density[i];
+      pi_over_d2 = system.polymer->stress_tensor(pi_scalar * di * di, c[i]) * (inv_di * inv_di);
+    }
     Vec3 force = Vec3::Zero();
     Mat3 kappa = Mat3::Zero();
 
     for_each_partner(system.neighbours, x, i, cutoff2, [&](std::uint32_t j, const Vec3& r, double r2) {
       const double rij = std::sqrt(r2);
-      const Vec3 e = r / rij;
+      const double inv_r = 1.0 / rij;  // the pair's one division
+      const Vec3 e = r * inv_r;
       const double dw = kernel.derivative(rij);
       Vec3 stress_e;  // (Π_i/d_i² + Π_j/d_j²)·e
       Vec3 vj;
       double inv_dj;
       const bool fluid = j < nf;
       if (fluid) {
-        inv_dj = 1.0 / d[j];
+        inv_dj = inv_d[j];
         vj = v[j];
-        const double pj = eos.pressure(d[j]);
-        if constexpr (Polymer)
-          stress_e = pi_over_d2 * e + ((pj + g) * e - g * (c[j] * e)) * (inv_dj * inv_dj);
-        else
-          stress_e = (pi_scalar + pj * inv_dj * inv_dj) * e;
+        if constexpr (Polymer) {
+          const double g_over_dj2 = g * inv_dj * inv_dj;
+          stress_e = pi_over_d2 * e + (p_over_d2[j] + g_over_dj2) * e - g_over_dj2 * (c[j] * e);
+        } else {
+          stress_e = (pi_scalar + p_over_d2[j]) * e;
+        }
       } else {
         inv_dj = inv_di;  // the boundary particle takes i's density and stress in this pair
         vj = boundary.velocity(i, vi, j, r);
@@ -78,7 +82,7 @@ WallForces forces(System& system) {
           stress_e = 2.0 * pi_scalar * e;
       }
       const Vec3 vij = vi - vj;
-      const Vec3 pair = -dw * stress_e + (viscous * e.dot(vij) / rij * dw * inv_di * inv_dj) * e;
+      const Vec3 pair = -dw * stress_e + (viscous * e.dot(vij) * inv_r * dw * inv_di * inv_dj) * e;
       force += pair;
       if (!fluid) {
         if (!Spheres || !boundary.is_sphere(j)) {

@@ -47,6 +47,8 @@ Particles build_particles(const SceneSpec& spec) {
       p.velocity[i].x() = spec.shear_rate * (p.position[i].z() - 0.5 * spec.box.length.z());
   p.acceleration.assign(n, Vec3::Zero());
   p.number_density.assign(n, 0.0);
+  p.inverse_density.assign(n, 0.0);
+  p.pressure_over_density2.assign(n, 0.0);
   if (spec.fluid.polymer) {
     p.conformation.assign(n, Mat3::Identity());
     p.velocity_gradient.assign(n, Mat3::Zero());
