@@ -57,11 +57,14 @@ void print_convergence(const nlohmann::json& c) {
                 parameters_text(c["groups"][g]["parameters"]).c_str());
     for (const auto& q : quantities) {
       const auto& gq = c["groups"][g]["quantities"];
-      if (gq.contains(q.get<std::string>()))
-        std::printf("  %s: reference %s, order %s%s\n", q.get<std::string>().c_str(),
-                    num(gq[q.get<std::string>()]["reference"], "%.5g").c_str(),
-                    num(gq[q.get<std::string>()].value("order", nlohmann::json()), "%.2f").c_str(),
-                    gq[q.get<std::string>()].value("order_observed", false) ? " (observed)" : "");
+      if (gq.contains(q.get<std::string>())) {
+        const auto& r = gq[q.get<std::string>()];
+        std::printf("  %s: reference %s (relative uncertainty %s), order %s%s%s\n", q.get<std::string>().c_str(),
+                    num(r["reference"], "%.5g").c_str(), num(r.value("relative_uncertainty", nlohmann::json()), "%.2g").c_str(),
+                    num(r.value("order", nlohmann::json()), "%.2f").c_str(),
+                    r.value("order_observed", false) ? " (observed)" : "",
+                    r.contains("note") ? ("; " + r["note"].get<std::string>()).c_str() : "");
+      }
     }
     std::printf("  %-34s %9s", "setting", "wall s");
     for (const auto& q : quantities) std::printf(" %28s", (q.get<std::string>() + " error").c_str());

@@ -26,19 +26,6 @@ inline void for_each_partner(const NeighbourList& list, const Vec3* x, std::size
   }
 }
 
-// Calls body(j, r_ij) for every listed partner of i, those in the list's skin
-// beyond the cutoff included: for a sum whose terms vanish there by themselves
-// (the kernel), skipping the cutoff test removes a branch that mispredicts.
-template <class Body>
-inline void for_each_listed(const NeighbourList& list, const Vec3* x, std::size_t i, Body&& body) {
-  const Vec3 xi = x[i];
-  const std::size_t end = list.end(i);
-  for (std::size_t k = list.begin(i); k < end; ++k) {
-    const std::uint32_t j = list.partner(k);
-    body(j, Vec3(xi - x[j] - list.image_shift(k)));
-  }
-}
-
 // Accumulates over every fluid particle in parallel: accumulate(i, acc) adds particle
 // i's share into acc. The split is fixed (deterministic reduce, constant grain) so
 // that the summation order, hence every bit of the result, does not depend on the

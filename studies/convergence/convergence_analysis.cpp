@@ -25,6 +25,7 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 struct Measured {
   double value = kNaN, stderr_ = kNaN;
   double reference = kNaN, error = kNaN;
+  double at_time = kNaN;  // start-up reference: when the largest deviation occurred
 };
 
 struct RunData {
@@ -78,7 +79,11 @@ Measured startup_error(const SceneSpec& s, const std::string& run_h5, const std:
       ref.advance_to(time[k]);
       expected = eta_p / lambda * (ref.mean_cxx() - 1.0);
     }
-    m.error = std::max(m.error, std::abs(sph[k] - expected) / scale);
+    const double deviation = std::abs(sph[k] - expected) / scale;
+    if (deviation > m.error) {
+      m.error = deviation;
+      m.at_time = time[k];
+    }
     m.value = sph[k];
     m.reference = expected;
     previous = time[k];
@@ -174,8 +179,9 @@ json analyse_convergence(const StudyPlan& plan, const std::string& directory) {
           const Extrapolation e = richardson_extrapolate(h, f, c.order);
           reference = e.limit;
           qj["limit"] = e.limit;
-          qj["order"] = e.order;
+          qj["order"] = number_or_null(e.order);
           qj["order_observed"] = e.order_observed;
+          qj["limit_uncertainty"] = e.uncertainty;
           if (!e.note.empty()) qj["note"] = e.note;
           // The other numerical parameters at their most accurate value, their
           // effect taken as additive (one-at-a-time design).
@@ -187,13 +193,21 @@ json analyse_convergence(const StudyPlan& plan, const std::string& directory) {
               if (plan.points[p].varied == v.path && plan.points[p].parameters.at(v.path) == best) {
                 const double delta = data[p].done ? data[p].q[q].value - data[base].q[q].value : kNaN;
                 qj["corrections"][v.path] = number_or_null(delta);
-                reference += delta;
+                if (std::isfinite(delta)) {
+                  reference += delta;
+                } else {
+                  // Said, not hidden: the reference then lacks this parameter's effect.
+                  const std::string missing = "no correction for " + v.path + " (run " + plan.runs[p].id +
+                                              (data[p].done ? " lacks the quantity)" : " did not finish)");
+                  qj["note"] = qj.contains("note") ? qj["note"].get<std::string>() + "; " + missing : missing;
+                }
               }
           }
         } catch (const std::invalid_argument& e) {
           qj["note"] = std::string("no reference yet: ") + e.what();
         }
         qj["reference"] = number_or_null(reference);
+        qj["relative_uncertainty"] = number_or_null(qj.value("limit_uncertainty", kNaN) / std::abs(reference));
         for (std::size_t p : points) {
           Measured& m = data[p].q[q];
           m.reference = reference;
@@ -227,6 +241,7 @@ json analyse_convergence(const StudyPlan& plan, const std::string& directory) {
                              {"reference", number_or_null(m.reference)},
                              {"error", number_or_null(m.error)},
                              {"noise", number_or_null(noise)}};
+      if (std::isfinite(m.at_time)) rj["quantities"][q]["at_time"] = m.at_time;
     }
     out["runs"].push_back(rj);
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 
@@ -40,12 +41,17 @@ Extrapolation richardson_extrapolate(const std::vector<double>& h, const std::ve
     const double d12 = fs[1] - fs[0], d23 = fs[2] - fs[1];
     const double target = d23 != 0.0 ? d12 / d23 : 0.0;
     if (d12 == 0.0 || d23 == 0.0 || target <= 0.0) {
-      e.order = fallback_order;
-      e.note = "convergence is not monotone over the three finest levels; order " + std::to_string(fallback_order) +
-               " assumed";
+      e.order = std::nan("");
+      e.limit = fs[0];
+      e.uncertainty = std::max({fs[0], fs[1], fs[2]}) - std::min({fs[0], fs[1], fs[2]});
+      e.note = "not monotone over the three finest levels: the finest value is the reference, uncertain by the "
+               "spread of the three";
+      return e;
     } else if (target > level_ratio(h1, h2, h3, kLowestOrder) || target < level_ratio(h1, h2, h3, kHighestOrder)) {
       e.order = fallback_order;
-      e.note = "the observed order lies outside [0.5, 4]; order " + std::to_string(fallback_order) + " assumed";
+      char b[160];
+      std::snprintf(b, sizeof b, "the observed order lies outside [0.5, 4]; order %g assumed", fallback_order);
+      e.note = b;
     } else {
       double lo = kLowestOrder, hi = kHighestOrder;
       for (int k = 0; k < 100; ++k) {
@@ -58,6 +64,7 @@ Extrapolation richardson_extrapolate(const std::vector<double>& h, const std::ve
   }
   const double p = e.order;
   e.limit = fs[0] - (fs[1] - fs[0]) * std::pow(hs[0], p) / (std::pow(hs[1], p) - std::pow(hs[0], p));
+  e.uncertainty = std::abs(e.limit - fs[0]);
   return e;
 }
 

@@ -39,12 +39,21 @@ TEST(Richardson, FixedOrderOnTwoLevelsAndFallbackWhenOscillating) {
   const Extrapolation two = richardson_extrapolate({0.1, 0.2}, {1.0 + 0.01, 1.0 + 0.04}, 2.0);
   EXPECT_NEAR(two.limit, 1.0, 1e-12);
   EXPECT_THROW(richardson_extrapolate({0.1, 0.2}, {1.0, 1.1}, std::nullopt), std::invalid_argument);
-  // Not monotone: 1.00, 1.05, 1.02 → first order assumed, and said so.
+  // Not monotone: 1.00, 1.05, 1.02 → no extrapolation: the finest value, uncertain
+  // by the spread, and said so.
   const Extrapolation osc = richardson_extrapolate({0.1, 0.2, 0.3}, {1.0, 1.05, 1.02}, std::nullopt);
   EXPECT_FALSE(osc.order_observed);
-  EXPECT_EQ(osc.order, 1.0);
+  EXPECT_TRUE(std::isnan(osc.order));
   EXPECT_FALSE(osc.note.empty());
-  EXPECT_NEAR(osc.limit, 1.0 - 0.05 * 0.1 / (0.2 - 0.1), 1e-12);
+  EXPECT_EQ(osc.limit, 1.0);
+  EXPECT_NEAR(osc.uncertainty, 0.05, 1e-12);
+  // Monotone but slower than order 0.5 (1.00, 1.04, 1.065: ratio 1.6 > 1.30 at p = 0.5): first order
+  // assumed from the two finest, and said so.
+  const Extrapolation slow = richardson_extrapolate({0.1, 0.2, 0.3}, {1.0, 1.04, 1.065}, std::nullopt);
+  EXPECT_FALSE(slow.order_observed);
+  EXPECT_EQ(slow.order, 1.0);
+  EXPECT_NEAR(slow.limit, 1.0 - 0.04, 1e-12);
+  EXPECT_NEAR(slow.uncertainty, 0.04, 1e-12);
 }
 
 TEST(Pareto, FrontAndCheapestWithinTolerance) {
@@ -193,6 +202,18 @@ TEST(ConvergenceStudy, AnalysisOfKnownSummaries) {
   EXPECT_EQ(front.size(), 5u);
   EXPECT_EQ(c["recommended"]["relative_viscosity"]["0.005"]["setting"], "fluid.sound_speed = 40.0");
   EXPECT_EQ(c["recommended"]["relative_viscosity"]["0.05"]["setting"], "dx = 0.2");
+  // The extrapolation's size, f(0.05) − f₀ = 0.5·0.05², is its uncertainty.
+  EXPECT_NEAR(g["relative_uncertainty"].get<double>(), 0.5 * 0.05 * 0.05 / 1.098, 1e-12);
+
+  // A correction run that did not finish: the reference lacks its effect, and says so.
+  for (const auto& run : plan.runs)
+    if (plan.points[run.point].varied == "fluid.sound_speed" &&
+        plan.points[run.point].parameters.at("fluid.sound_speed") == 40.0)
+      fs::remove(dir / "runs" / run.id / "summary.json");
+  const json partial = analyse_convergence(plan, dir.string());
+  const json& gp = partial["groups"][0]["quantities"]["relative_viscosity"];
+  EXPECT_NEAR(gp["reference"].get<double>(), 1.1, 1e-12);
+  EXPECT_NE(gp["note"].get<std::string>().find("fluid.sound_speed"), std::string::npos);
   fs::remove_all(dir);
 }
 
