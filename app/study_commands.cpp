@@ -8,6 +8,7 @@
 #include "engine/io/atomic_file.hpp"
 #include "engine/scene/json_reader.hpp"
 #include "engine/scene/scene_error.hpp"
+#include "engine/scene/scene_warnings.hpp"
 #include "studies/stability/stress_test.hpp"
 #include "studies/study/study_output.hpp"
 #include "studies/study/study_plan.hpp"
@@ -113,6 +114,9 @@ int validate_study_file(const nlohmann::json& document, const std::string& file)
                   plan.points[p].varied.empty() ? "base setting" : ("varies " + plan.points[p].varied).c_str());
     else
       std::printf("  p%03zu  %s\n", p, parameters_text(params).c_str());
+    for (const auto& run : plan.runs)
+      if (run.point == p && run.member == 0)
+        for (const auto& w : scene_warnings(run.spec)) std::printf("        warning: %s\n", w.c_str());
   }
   std::printf("valid\n");
   return 0;

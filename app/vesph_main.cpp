@@ -16,6 +16,7 @@
 #include "fitting/data/csv_table.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_error.hpp"
+#include "engine/scene/scene_warnings.hpp"
 #include "engine/step/instability.hpp"
 #include "engine/system/system.hpp"
 
@@ -47,6 +48,7 @@ void print_scene(const vesph::SceneSpec& spec) {
                                  : "");
   std::printf("  time step %.4g (%s; acoustic %.4g, viscous %.4g), about %.0f steps, cost %.3g particle-steps\n",
               t.chosen, t.limited_by.c_str(), t.acoustic, t.viscous, steps, steps * p.fluid_count);
+  for (const auto& w : vesph::scene_warnings(spec)) std::printf("  warning: %s\n", w.c_str());
 }
 
 void print_value(const vesph::RunResult& r, const char* name, const char* label, double exact, bool has_exact) {

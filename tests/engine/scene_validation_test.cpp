@@ -6,6 +6,7 @@
 #include "engine/scene/scene_error.hpp"
 #include "engine/scene/scene_json.hpp"
 #include "engine/scene/scene_spec.hpp"
+#include "engine/scene/scene_warnings.hpp"
 
 namespace vesph {
 namespace {
@@ -34,6 +35,26 @@ TEST(SceneValidation, AcceptsTheDocumentedExample) {
   EXPECT_DOUBLE_EQ(s.fluid.polymer->relaxation_time, 9.8);
   EXPECT_NEAR(s.run.duration, 10 / 0.051, 1e-9);
   EXPECT_NEAR(s.wall_speed(), 0.051, 1e-12);
+}
+
+TEST(SceneValidation, WarnsWhenThePolymerStressRivalsTheMatrixStiffness) {
+  EXPECT_TRUE(scene_warnings(parse_scene_text(valid_scene().dump())).empty());  // ρ0c_s²/N1 ≈ 1.3e4
+  // The single-sphere convergence study's De = 2 scene at c_s = 8.46 (ρ0c_s²/N1 = 3.9),
+  // which stopped at the density bound, and at its base c_s = 16.92 (15.6), which ran.
+  auto j = valid_scene();
+  j["shear_rate"] = 1.692;
+  j["fluid"]["polymer"].erase("relaxation_time");
+  j["fluid"]["polymer"]["deborah"] = 2.0;
+  j["fluid"]["sound_speed"] = 8.46;
+  const auto warnings = scene_warnings(parse_scene_text(j.dump()));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind("fluid.sound_speed", 0), 0u);
+  EXPECT_NE(warnings[0].find("3.9 times"), std::string::npos) << warnings[0];
+  j["fluid"]["sound_speed"] = 16.92;
+  EXPECT_TRUE(scene_warnings(parse_scene_text(j.dump())).empty());
+  j["fluid"].erase("polymer");
+  j["fluid"]["sound_speed"] = 1.0;
+  EXPECT_TRUE(scene_warnings(parse_scene_text(j.dump())).empty());  // Newtonian: no polymer stress
 }
 
 TEST(SceneValidation, DeborahReplacesTheRelaxationTime) {

@@ -1,0 +1,26 @@
+#include "engine/scene/scene_warnings.hpp"
+
+#include <cstdio>
+
+namespace vesph {
+
+std::vector<std::string> scene_warnings(const SceneSpec& spec) {
+  std::vector<std::string> out;
+  if (spec.fluid.polymer && spec.shear_rate > 0.0) {
+    const double n1 = 2.0 * spec.fluid.polymer->viscosity * spec.fluid.polymer->relaxation_time * spec.shear_rate *
+                      spec.shear_rate;
+    const double stiffness = spec.fluid.density * spec.fluid.sound_speed * spec.fluid.sound_speed;
+    if (stiffness < 10.0 * n1) {
+      char b[400];
+      std::snprintf(b, sizeof b,
+                    "fluid.sound_speed: rho0 c_s^2 = %.3g is only %.2g times the steady N1 = %.3g; the polymer "
+                    "stress will compress the matrix by about N1/(rho0 c_s^2) and may drive the density out of its "
+                    "bounds (keep rho0 c_s^2 above 10 N1: raise sound_speed, or density)",
+                    stiffness, stiffness / n1, n1);
+      out.emplace_back(b);
+    }
+  }
+  return out;
+}
+
+}  // namespace vesph
