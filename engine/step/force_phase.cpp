@@ -30,6 +30,7 @@ template <bool Polymer, bool Spheres>
 WallForces forces(System& system) {
   Particles& p = system.particles;
   const QuinticKernel& kernel = system.kernel;
+  const EquationOfState eos = system.equation_of_state;
   const BoundaryPartner boundary(system);
   const double cutoff2 = kernel.cutoff() * kernel.cutoff();
   const double viscous = 2.0 * (kDimensions + 2.0) * system.spec.fluid.solvent_viscosity;
@@ -48,10 +49,8 @@ WallForces forces(System& system) {
     const Vec3 vi = v[i];
     const double pi_scalar = p_over_d2[i];  // P_i/d_i²
     Mat3 pi_over_d2;                         // Π_i/d_i²
-    if constexpr (Polymer) {
-      const double di = p.number_density[i];
-      pi_over_d2 = system.polymer->stress_tensor(pi_scalar * di * di, c[i]) * (inv_di * inv_di);
-    }
+    if constexpr (Polymer)
+      pi_over_d2 = system.polymer->stress_tensor(eos.pressure(p.number_density[i]), c[i]) * (inv_di * inv_di);
     Vec3 force = Vec3::Zero();
     Mat3 kappa = Mat3::Zero();
 
