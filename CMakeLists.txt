@@ -9,10 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-option(VESPH_NATIVE "Tune for the build machine (-march=native)" OFF)
-if(VESPH_NATIVE)
-  add_compile_options(-march=native)
-endif()
+# The pair passes use the build machine's vector instructions (engine/CMakeLists.txt);
+# turn off for a binary that must run on other CPUs than the one that built it.
+option(VESPH_NATIVE "Vectorise the pair passes for the build machine (-march=native)" ON)
 add_compile_options(-Wall -Wextra)
 # sqrt without the errno branch: the pair loop takes one per pair.
 add_compile_options(-fno-math-errno)

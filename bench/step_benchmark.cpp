@@ -10,6 +10,8 @@
 
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_spec.hpp"
+#include "engine/step/density_phase.hpp"
+#include "engine/step/force_phase.hpp"
 #include "engine/step/pair_loop.hpp"
 
 namespace {
@@ -57,6 +59,37 @@ void full_step(benchmark::State& state) {
   state.counters["list_bytes_per_particle"] = static_cast<double>(sim.system().neighbours.bytes()) / n;
   state.SetLabel(polymer ? "Oldroyd-B" : "Newtonian");
 }
+
+// The three pieces of a step on their own (one thread, 97 336 particles): the density
+// pass, the force pass (+ κ for Oldroyd-B) and a neighbour-list build, each per
+// fluid particle, so that a change to one is measured without the others' noise.
+enum class Piece { density, forces, neighbour_build };
+
+void step_piece(benchmark::State& state, Piece piece) {
+  const bool polymer = state.range(0) != 0;
+  tbb::global_control cap(tbb::global_control::max_allowed_parallelism, 1);
+  vesph::Simulation sim(periodic_box(46, polymer));
+  sim.refresh();
+  vesph::System& s = sim.system();
+  for (auto _ : state) {
+    switch (piece) {
+      case Piece::density: vesph::compute_number_density(s); break;
+      case Piece::forces: benchmark::DoNotOptimize(vesph::compute_forces(s)); break;
+      case Piece::neighbour_build:
+        s.neighbours.build(s.particles.position, s.particles.fluid_count, s.box(), s.spec.cutoff,
+                           s.spec.numerics.neighbour_skin * s.spec.cutoff);
+        break;
+    }
+  }
+  const double n = static_cast<double>(s.particles.fluid_count);
+  state.counters["ns_per_particle"] =
+      benchmark::Counter(n * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["list_entries_per_particle"] = static_cast<double>(s.neighbours.entry_count()) / n;
+  state.SetLabel(polymer ? "Oldroyd-B" : "Newtonian");
+}
+BENCHMARK_CAPTURE(step_piece, density, Piece::density)->ArgName("polymer")->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(step_piece, forces, Piece::forces)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(step_piece, neighbour_build, Piece::neighbour_build)->ArgName("polymer")->Arg(0)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(full_step)
     ->ArgNames({"side", "threads", "polymer"})

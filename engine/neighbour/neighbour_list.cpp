@@ -68,11 +68,7 @@ void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, c
   const double reach2 = reach * reach;
   const CellGrid grid = make_grid(x, box, reach);
 
-  for (int sz = -1; sz <= 1; ++sz)
-    for (int sy = -1; sy <= 1; ++sy)
-      for (int sx = -1; sx <= 1; ++sx)
-        shifts_[(sx + 1) + 3 * (sy + 1) + 9 * (sz + 1)] =
-            Vec3(sx * box.length.x(), sy * box.length.y(), sz * box.length.z());
+  period_ = box.length;
 
   // Visits every partner of i once: neighbour cells are deduplicated so that a
   // periodic direction with fewer than three cells does not count a cell twice.
@@ -102,8 +98,8 @@ void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, c
           const auto [cy, iy] = offsets_seen[1][b];
           const auto [cz, iz] = offsets_seen[2][a];
           const std::size_t cell = grid.flat(cx, cy, cz);
-          const std::uint32_t image = static_cast<std::uint32_t>((ix + 1) + 3 * (iy + 1) + 9 * (iz + 1));
-          const Vec3& shift = shifts_[image];
+          const std::uint32_t image = static_cast<std::uint32_t>((ix + 1) | (iy + 1) << 2 | (iz + 1) << 4);
+          const Vec3 shift(ix * period_.x(), iy * period_.y(), iz * period_.z());
           for (std::size_t m = grid.cell_start[cell]; m < grid.cell_start[cell + 1]; ++m) {
             const std::uint32_t j = grid.members[m];
             if (j == i) continue;
@@ -125,10 +121,15 @@ void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, c
   offsets_.resize(fluid_count + 1);
   std::partial_sum(counts.begin(), counts.end(), offsets_.begin());
   entries_.resize(offsets_.back());
+  boundary_begin_.resize(fluid_count);
+  // Fluid partners fill the particle's range from the front, boundary ones from the back.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, fluid_count), [&](const auto& r) {
     for (std::size_t i = r.begin(); i < r.end(); ++i) {
-      std::size_t k = offsets_[i];
-      visit(i, [&](std::uint32_t j, std::uint32_t image) { entries_[k++] = j | (image << index_bits); });
+      std::size_t front = offsets_[i], back = offsets_[i + 1];
+      visit(i, [&](std::uint32_t j, std::uint32_t image) {
+        entries_[j < fluid_count ? front++ : --back] = j | (image << index_bits);
+      });
+      boundary_begin_[i] = front;
     }
   });
   reference_positions_ = x;
@@ -156,7 +157,8 @@ bool NeighbourList::needs_rebuild(const std::vector<Vec3>& x, double elapsed) co
 }
 
 std::size_t NeighbourList::bytes() const {
-  return offsets_.capacity() * sizeof(std::size_t) + entries_.capacity() * sizeof(std::uint32_t) +
+  return (offsets_.capacity() + boundary_begin_.capacity()) * sizeof(std::size_t) +
+         entries_.capacity() * sizeof(std::uint32_t) +
          reference_positions_.capacity() * sizeof(Vec3);
 }
 

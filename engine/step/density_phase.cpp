@@ -5,18 +5,28 @@
 #include "engine/step/pair_loop.hpp"
 
 namespace vesph {
+namespace {
+
+// Σ_k W(r_k) over listed entries [begin, end): one vectorised loop (arguments by
+// value so that nothing in it is reached through a pointer the compiler must reload).
+double kernel_sum(const PairFrame pair, std::size_t begin, std::size_t end, const QuinticKernel kernel) {
+  double d = 0.0;
+  VESPH_PAIR_SIMD_PRAGMA(reduction(+ : d))
+  for (std::size_t k = begin; k < end; ++k) d += kernel.value(std::sqrt(pair(k).r2));
+  return d;
+}
+
+}  // namespace
 
 void compute_number_density(System& system) {
   Particles& p = system.particles;
   const QuinticKernel& kernel = system.kernel;
   const double self = kernel.value(0.0);
   const Vec3* x = p.position.data();
-  const double cutoff2 = kernel.cutoff() * kernel.cutoff();
   const EquationOfState eos = system.equation_of_state;
   const NeighbourList& list = system.neighbours;
   parallel_over(p.fluid_count, [&](std::size_t i) {
-    double d = self;
-    for_each_partner(list, x, i, cutoff2, [&](std::uint32_t, const Vec3&, double r2) { d += kernel.value(std::sqrt(r2)); });
+    const double d = self + kernel_sum(PairFrame(list, x, i), list.begin(i), list.end(i), kernel);
     p.number_density[i] = d;
     const double inverse = 1.0 / d;
     p.inverse_density[i] = inverse;

@@ -23,9 +23,79 @@ struct Reactions {
   }
 };
 
-// The state a partner j presents to fluid particle i: its own, or, for a
-// boundary particle (wall or sphere), the no-slip velocity of the pair and the
-// fluid partner's density and stress.
+// What the fluid–fluid pair loop reads, by value and as plain arrays so that the
+// loop vectorises (gathers over the listed partners).
+struct FluidPairData {
+  QuinticKernel kernel;
+  double viscous;    // 2(D+2)η_s
+  double g_modulus;  // G = η_p/λ (Oldroyd-B)
+  const double* inv_d;
+  const double* p_over_d2;
+  const double* v;  // 3 per particle
+  const double* c;  // 9 per particle, column-major (Oldroyd-B)
+};
+
+// Sums over the fluid partners of i of the pair force less its Π_i part (f), of
+// −W' e (a, which Π_i/d_i² multiplies once), and of κ_i's terms −(W'/d_j) v_ij eᵀ.
+// The pair force is −W'(Π_i/d_i² + Π_j/d_j²)·e + (2(D+2)η_s W' e·v_ij / (r d_i d_j)) e,
+// Π_j = P_j I − G(c_j − I).
+template <bool Polymer>
+struct FluidPairSums {
+  double fx = 0, fy = 0, fz = 0;
+  double ax = 0, ay = 0, az = 0;
+  double k00 = 0, k01 = 0, k02 = 0, k10 = 0, k11 = 0, k12 = 0, k20 = 0, k21 = 0, k22 = 0;
+};
+
+template <bool Polymer>
+FluidPairSums<Polymer> fluid_pair_sums(const PairFrame pair, std::size_t begin, std::size_t end,
+                                       const FluidPairData in, const Vec3 vi, const double inv_di,
+                                       const double pi_scalar) {
+  const QuinticKernel kernel = in.kernel;
+  const double* inv_d = in.inv_d;
+  const double* p_over_d2 = in.p_over_d2;
+  const double* vd = in.v;
+  const double* cd = in.c;
+  const double viscous = in.viscous, g_modulus = in.g_modulus;
+  const double vix = vi.x(), viy = vi.y(), viz = vi.z();
+  double fx = 0.0, fy = 0.0, fz = 0.0, ax = 0.0, ay = 0.0, az = 0.0;
+  double k00 = 0.0, k01 = 0.0, k02 = 0.0, k10 = 0.0, k11 = 0.0, k12 = 0.0, k20 = 0.0, k21 = 0.0, k22 = 0.0;
+  VESPH_PAIR_SIMD_PRAGMA(reduction(+ : fx, fy, fz, ax, ay, az, k00, k01, k02, k10, k11, k12, k20, k21, k22))
+  for (std::size_t k = begin; k < end; ++k) {
+    const PairGeometry g = pair(k);
+    const std::int32_t j = static_cast<std::int32_t>(g.j);  // 32-bit offsets: gathers
+    const double rij = std::sqrt(g.r2);
+    const double inv_r = 1.0 / rij;  // the pair's one division
+    const double ex = g.rx * inv_r, ey = g.ry * inv_r, ez = g.rz * inv_r;
+    const double dw = kernel.derivative(rij);
+    const double inv_dj = inv_d[j];
+    const double vx = vix - vd[3 * j], vy = viy - vd[3 * j + 1], vz = viz - vd[3 * j + 2];
+    const double viscous_part = viscous * (ex * vx + ey * vy + ez * vz) * inv_r * dw * inv_di * inv_dj;
+    if constexpr (Polymer) {
+      const double g_over_dj2 = g_modulus * inv_dj * inv_dj;
+      const std::int32_t o = 9 * j;
+      const double along = -dw * (p_over_d2[j] + g_over_dj2) + viscous_part;
+      const double across = dw * g_over_dj2;  // W' G/d_j² (c_j·e)
+      fx += along * ex + across * (cd[o] * ex + cd[o + 3] * ey + cd[o + 6] * ez);
+      fy += along * ey + across * (cd[o + 1] * ex + cd[o + 4] * ey + cd[o + 7] * ez);
+      fz += along * ez + across * (cd[o + 2] * ex + cd[o + 5] * ey + cd[o + 8] * ez);
+      ax -= dw * ex;
+      ay -= dw * ey;
+      az -= dw * ez;
+      const double s = dw * inv_dj;
+      k00 -= s * vx * ex; k01 -= s * vx * ey; k02 -= s * vx * ez;
+      k10 -= s * vy * ex; k11 -= s * vy * ey; k12 -= s * vy * ez;
+      k20 -= s * vz * ex; k21 -= s * vz * ey; k22 -= s * vz * ez;
+    } else {
+      const double along = -dw * (pi_scalar + p_over_d2[j]) + viscous_part;
+      fx += along * ex;
+      fy += along * ey;
+      fz += along * ez;
+    }
+  }
+  return {fx, fy, fz, ax, ay, az, k00, k01, k02, k10, k11, k12, k20, k21, k22};
+}
+
+// Momentum (and, for Oldroyd-B, the velocity gradient κ) of every fluid particle.
 template <bool Polymer, bool Spheres>
 WallForces forces(System& system) {
   Particles& p = system.particles;
@@ -35,7 +105,7 @@ WallForces forces(System& system) {
   const double cutoff2 = kernel.cutoff() * kernel.cutoff();
   const double viscous = 2.0 * (kDimensions + 2.0) * system.spec.fluid.solvent_viscosity;
   const double inv_mass = 1.0 / system.spec.particle_mass();
-  const double g = Polymer ? system.polymer->modulus() : 0.0;
+  const double g_modulus = Polymer ? system.polymer->modulus() : 0.0;  // G = η_p/λ
   const std::size_t nf = p.fluid_count;
   const std::size_t sphere_terms = Spheres ? 2 * system.spheres->count() : 0;
   const Vec3* x = p.position.data();
@@ -43,6 +113,7 @@ WallForces forces(System& system) {
   const double* inv_d = p.inverse_density.data();
   const double* p_over_d2 = p.pressure_over_density2.data();
   const Mat3* c = Polymer ? p.conformation.data() : nullptr;
+  const FluidPairData fluid{kernel, viscous, g_modulus, inv_d, p_over_d2, v->data(), Polymer ? c->data() : nullptr};
 
   const Reactions total = parallel_accumulate_over<Reactions>(nf, [&](std::size_t i, Reactions& out) {
     const double inv_di = inv_d[i];
@@ -51,50 +122,44 @@ WallForces forces(System& system) {
     Mat3 pi_over_d2;                         // Π_i/d_i²
     if constexpr (Polymer)
       pi_over_d2 = system.polymer->stress_tensor(eos.pressure(p.number_density[i]), c[i]) * (inv_di * inv_di);
-    Vec3 force = Vec3::Zero();
-    Mat3 kappa = Mat3::Zero();
 
-    for_each_partner(system.neighbours, x, i, cutoff2, [&](std::uint32_t j, const Vec3& r, double r2) {
+    const FluidPairSums<Polymer> sums = fluid_pair_sums<Polymer>(
+        PairFrame(system.neighbours, x, i), system.neighbours.begin(i), system.neighbours.boundary_begin(i),
+        fluid, vi, inv_di, pi_scalar);
+    Vec3 force(sums.fx, sums.fy, sums.fz);
+    Mat3 kappa;
+    if constexpr (Polymer) {
+      force += pi_over_d2 * Vec3(sums.ax, sums.ay, sums.az);
+      kappa << sums.k00, sums.k01, sums.k02, sums.k10, sums.k11, sums.k12, sums.k20, sums.k21, sums.k22;
+    }
+    const std::size_t fluid_end = system.neighbours.boundary_begin(i);
+
+    // Boundary partners (walls, spheres): the no-slip velocity of the pair, i's own
+    // density and stress for the boundary particle, and the reaction on the body.
+    for_each_listed_partner(system.neighbours, x, i, fluid_end, system.neighbours.end(i), cutoff2,
+                            [&](std::uint32_t j, const Vec3& r, double r2) {
       const double rij = std::sqrt(r2);
-      const double inv_r = 1.0 / rij;  // the pair's one division
+      const double inv_r = 1.0 / rij;
       const Vec3 e = r * inv_r;
       const double dw = kernel.derivative(rij);
-      Vec3 stress_e;  // (Π_i/d_i² + Π_j/d_j²)·e
-      Vec3 vj;
-      double inv_dj;
-      const bool fluid = j < nf;
-      if (fluid) {
-        inv_dj = inv_d[j];
-        vj = v[j];
-        if constexpr (Polymer) {
-          const double g_over_dj2 = g * inv_dj * inv_dj;
-          stress_e = pi_over_d2 * e + (p_over_d2[j] + g_over_dj2) * e - g_over_dj2 * (c[j] * e);
-        } else {
-          stress_e = (pi_scalar + p_over_d2[j]) * e;
-        }
-      } else {
-        inv_dj = inv_di;  // the boundary particle takes i's density and stress in this pair
-        vj = boundary.velocity(i, vi, j, r);
-        if constexpr (Polymer)
-          stress_e = 2.0 * (pi_over_d2 * e);
-        else
-          stress_e = 2.0 * pi_scalar * e;
+      const Vec3 vij = vi - boundary.velocity(i, vi, j, r);
+      Vec3 stress_e;  // 2(Π_i/d_i²)·e
+      if constexpr (Polymer)
+        stress_e = 2.0 * (pi_over_d2 * e);
+      else
+        stress_e = 2.0 * pi_scalar * e;
+      const Vec3 pair_force = -dw * stress_e + (viscous * e.dot(vij) * inv_r * dw * inv_di * inv_di) * e;
+      force += pair_force;
+      if (!Spheres || !boundary.is_sphere(j)) {
+        (boundary.is_top_wall(j) ? out.walls.top : out.walls.bottom) += pair_force;
+      } else if constexpr (Spheres) {
+        // F = Σ_b m a_b, T = Σ_b (x_b − X) × m a_b, m a_b being the reaction of the pair.
+        if (out.sphere.empty()) out.sphere.assign(sphere_terms, Vec3::Zero());
+        const std::size_t k = boundary.sphere_of(j);
+        out.sphere[2 * k] -= pair_force;
+        out.sphere[2 * k + 1] -= boundary.offset(j).cross(pair_force);
       }
-      const Vec3 vij = vi - vj;
-      const Vec3 pair = -dw * stress_e + (viscous * e.dot(vij) * inv_r * dw * inv_di * inv_dj) * e;
-      force += pair;
-      if (!fluid) {
-        if (!Spheres || !boundary.is_sphere(j)) {
-          (boundary.is_top_wall(j) ? out.walls.top : out.walls.bottom) += pair;
-        } else if constexpr (Spheres) {
-          // F = Σ_b m a_b, T = Σ_b (x_b − X) × m a_b, m a_b being the reaction of the pair.
-          if (out.sphere.empty()) out.sphere.assign(sphere_terms, Vec3::Zero());
-          const std::size_t k = boundary.sphere_of(j);
-          out.sphere[2 * k] -= pair;
-          out.sphere[2 * k + 1] -= boundary.offset(j).cross(pair);
-        }
-      }
-      if constexpr (Polymer) kappa.noalias() -= (dw * inv_dj) * vij * e.transpose();
+      if constexpr (Polymer) kappa.noalias() -= (dw * inv_di) * vij * e.transpose();
     });
 
     p.acceleration[i] = force * inv_mass;

@@ -9,21 +9,71 @@
 
 #include "engine/neighbour/neighbour_list.hpp"
 
+// The fluid–fluid pair loops are vectorised over the listed partners with gathers.
+// Measured on the project's machine (results/BENCHMARKS.md): with AVX-512 the density
+// and force passes run 1.9× faster than the scalar loop; with AVX2's 4-wide gathers
+// they run slower than it, so below AVX-512 the loops stay scalar.
+#define VESPH_PRAGMA(x) _Pragma(#x)
+#if defined(__AVX512F__) && !defined(VESPH_SCALAR_PAIRS)
+#define VESPH_PAIR_SIMD_PRAGMA(clause) VESPH_PRAGMA(omp simd clause)
+#else
+#define VESPH_PAIR_SIMD_PRAGMA(clause)
+#endif
+
 namespace vesph {
 
-// Calls body(j, r_ij, |r_ij|²) for each listed partner j of fluid particle i that
-// lies within the cutoff; r_ij = x_i − x_j taken through the listed periodic image.
+// The pair geometry of listed entry k seen from fluid particle i, in a form a loop
+// over k vectorises (plain doubles, the image unpacked by shifts): the fluid–fluid
+// parts of the density and force passes run as `omp simd` loops over it. Entries
+// beyond the cutoff need no branch there: the kernel and its derivative are exactly
+// zero for r ≥ r_cut.
+struct PairGeometry {
+  std::uint32_t j;
+  double rx, ry, rz, r2;  // r_ij = x_i − x_j through the listed image
+};
+
+class PairFrame {
+ public:
+  PairFrame(const NeighbourList& list, const Vec3* x, std::size_t i)
+      : entries_(list.entries()),
+        x_(x->data()),
+        xi_{x[i].x(), x[i].y(), x[i].z()},
+        period_{list.period().x(), list.period().y(), list.period().z()} {}
+
+  [[nodiscard]] PairGeometry operator()(std::size_t k) const {
+    const std::uint32_t e = entries_[k];
+    const std::uint32_t j = e & NeighbourList::index_mask;
+    // 32-bit offsets (3j < 2³¹ for the list's 2²⁶ indices) so that the loads become gathers.
+    const std::int32_t o = 3 * static_cast<std::int32_t>(j);
+    const double rx = xi_[0] - x_[o] - NeighbourList::image_along(e, 0) * period_[0];
+    const double ry = xi_[1] - x_[o + 1] - NeighbourList::image_along(e, 1) * period_[1];
+    const double rz = xi_[2] - x_[o + 2] - NeighbourList::image_along(e, 2) * period_[2];
+    return {j, rx, ry, rz, rx * rx + ry * ry + rz * rz};
+  }
+
+ private:
+  const std::uint32_t* entries_;
+  const double* x_;
+  double xi_[3], period_[3];
+};
+
+// Calls body(j, r_ij, |r_ij|²) for listed entries [k_begin, k_end) of fluid particle i
+// whose partner lies within the cutoff.
+template <class Body>
+inline void for_each_listed_partner(const NeighbourList& list, const Vec3* x, std::size_t i,
+                                    std::size_t k_begin, std::size_t k_end, double cutoff2, Body&& body) {
+  const PairFrame pair(list, x, i);
+  for (std::size_t k = k_begin; k < k_end; ++k) {
+    const PairGeometry g = pair(k);
+    if (g.r2 < cutoff2) body(g.j, Vec3(g.rx, g.ry, g.rz), g.r2);
+  }
+}
+
+// Every listed partner of i within the cutoff, fluid ones first.
 template <class Body>
 inline void for_each_partner(const NeighbourList& list, const Vec3* x, std::size_t i,
                              double cutoff2, Body&& body) {
-  const Vec3 xi = x[i];
-  const std::size_t end = list.end(i);
-  for (std::size_t k = list.begin(i); k < end; ++k) {
-    const std::uint32_t j = list.partner(k);
-    const Vec3 r = xi - x[j] - list.image_shift(k);
-    const double r2 = r.squaredNorm();
-    if (r2 < cutoff2) body(j, r, r2);
-  }
+  for_each_listed_partner(list, x, i, list.begin(i), list.end(i), cutoff2, body);
 }
 
 // Accumulates over every fluid particle in parallel: accumulate(i, acc) adds particle
