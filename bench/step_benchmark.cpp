@@ -46,7 +46,9 @@ void full_step(benchmark::State& state) {
   for (auto& v : sim.system().particles.velocity) v = vesph::Vec3(noise(rng), noise(rng), noise(rng));
   sim.refresh();
   sim.advance(2);  // warm caches and the neighbour list
+  const std::size_t builds_before = sim.system().neighbours.builds();
   for (auto _ : state) sim.advance(1);
+  const std::size_t builds = sim.system().neighbours.builds() - builds_before;
   const double n = static_cast<double>(sim.system().particles.fluid_count);
   const double pairs = pairs_within_cutoff(sim.system());
   state.counters["particles"] = n;
@@ -55,6 +57,8 @@ void full_step(benchmark::State& state) {
       benchmark::Counter(n * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["pair_interactions_per_s"] =
       benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["steps_per_list_build"] =
+      builds == 0 ? 0.0 : static_cast<double>(state.iterations()) / static_cast<double>(builds);
   state.counters["bytes_per_particle"] = static_cast<double>(sim.system().particles.bytes()) / n;
   state.counters["list_bytes_per_particle"] = static_cast<double>(sim.system().neighbours.bytes()) / n;
   state.SetLabel(polymer ? "Oldroyd-B" : "Newtonian");

@@ -69,6 +69,11 @@ void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, c
   const CellGrid grid = make_grid(x, box, reach);
 
   period_ = box.length;
+  for (std::uint32_t code = 0; code < 64; ++code) {
+    const std::uint32_t e = code << index_bits;
+    shift_of_image_[code] = Vec3(image_along(e, 0) * period_.x(), image_along(e, 1) * period_.y(),
+                                 image_along(e, 2) * period_.z());
+  }
 
   // Visits every partner of i once: neighbour cells are deduplicated so that a
   // periodic direction with fewer than three cells does not count a cell twice.
@@ -110,27 +115,37 @@ void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, c
         }
   };
 
-  std::vector<std::size_t> counts(fluid_count + 1, 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, fluid_count), [&](const auto& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) {
-      std::size_t n = 0;
-      visit(i, [&](std::uint32_t, std::uint32_t) { ++n; });
-      counts[i + 1] = n;
+  // One visit per particle: each chunk of particles lists into its own buffer (fluid
+  // partners, then boundary ones), and the buffers are copied into place once the
+  // offsets are known. A particle's entries do not depend on the chunking.
+  constexpr std::size_t chunk = 512;
+  const std::size_t chunks = (fluid_count + chunk - 1) / chunk;
+  std::vector<std::vector<std::uint32_t>> listed(chunks);
+  std::vector<std::size_t> counts(fluid_count + 1, 0), fluid_counts(fluid_count, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks), [&](const auto& r) {
+    std::vector<std::uint32_t> boundary;
+    for (std::size_t c = r.begin(); c < r.end(); ++c) {
+      std::vector<std::uint32_t>& out = listed[c];
+      for (std::size_t i = c * chunk; i < std::min(fluid_count, (c + 1) * chunk); ++i) {
+        const std::size_t start = out.size();
+        boundary.clear();
+        visit(i, [&](std::uint32_t j, std::uint32_t image) {
+          (j < fluid_count ? out : boundary).push_back(j | (image << index_bits));
+        });
+        fluid_counts[i] = out.size() - start;
+        out.insert(out.end(), boundary.begin(), boundary.end());
+        counts[i + 1] = out.size() - start;
+      }
     }
   });
   offsets_.resize(fluid_count + 1);
   std::partial_sum(counts.begin(), counts.end(), offsets_.begin());
   entries_.resize(offsets_.back());
   boundary_begin_.resize(fluid_count);
-  // Fluid partners fill the particle's range from the front, boundary ones from the back.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, fluid_count), [&](const auto& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) {
-      std::size_t front = offsets_[i], back = offsets_[i + 1];
-      visit(i, [&](std::uint32_t j, std::uint32_t image) {
-        entries_[j < fluid_count ? front++ : --back] = j | (image << index_bits);
-      });
-      boundary_begin_[i] = front;
-    }
+  for (std::size_t i = 0; i < fluid_count; ++i) boundary_begin_[i] = offsets_[i] + fluid_counts[i];
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks), [&](const auto& r) {
+    for (std::size_t c = r.begin(); c < r.end(); ++c)
+      std::copy(listed[c].begin(), listed[c].end(), entries_.begin() + static_cast<std::ptrdiff_t>(offsets_[c * chunk]));
   });
   reference_positions_ = x;
   ++builds_;

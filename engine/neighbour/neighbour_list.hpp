@@ -44,10 +44,9 @@ class NeighbourList {
   // Entries [begin(i), boundary_begin(i)) are fluid partners, [boundary_begin(i), end(i)) boundary ones.
   [[nodiscard]] std::size_t boundary_begin(std::size_t i) const { return boundary_begin_[i]; }
   [[nodiscard]] std::uint32_t partner(std::size_t k) const { return entries_[k] & index_mask; }
-  [[nodiscard]] Vec3 image_shift(std::size_t k) const {
-    const std::uint32_t e = entries_[k];
-    return Vec3(image_along(e, 0) * period_.x(), image_along(e, 1) * period_.y(), image_along(e, 2) * period_.z());
-  }
+  [[nodiscard]] const Vec3& image_shift(std::size_t k) const { return shift_of_image_[entries_[k] >> index_bits]; }
+  // x_j's periodic shift by image code (entry >> index_bits): a lookup for scalar loops.
+  [[nodiscard]] const std::array<Vec3, 64>& shift_of_image() const { return shift_of_image_; }
   [[nodiscard]] const std::uint32_t* entries() const { return entries_.data(); }
   [[nodiscard]] const Vec3& period() const { return period_; }  // box lengths the images shift by
   [[nodiscard]] std::size_t entry_count() const { return entries_.size(); }
@@ -59,6 +58,7 @@ class NeighbourList {
   std::vector<std::size_t> boundary_begin_;
   std::vector<std::uint32_t> entries_;
   Vec3 period_ = Vec3::Zero();
+  std::array<Vec3, 64> shift_of_image_{};
   std::vector<Vec3> reference_positions_;
   double skin_ = 0.0;
   double reach_ = 0.0;

@@ -10,9 +10,15 @@ namespace {
 // Σ_k W(r_k) over listed entries [begin, end): one vectorised loop (arguments by
 // value so that nothing in it is reached through a pointer the compiler must reload).
 double kernel_sum(const PairFrame pair, std::size_t begin, std::size_t end, const QuinticKernel kernel) {
+  const double cutoff2 = kernel.cutoff() * kernel.cutoff();
   double d = 0.0;
   VESPH_PAIR_SIMD_PRAGMA(reduction(+ : d))
-  for (std::size_t k = begin; k < end; ++k) d += kernel.value(std::sqrt(pair(k).r2));
+  for (std::size_t k = begin; k < end; ++k) {
+    const double r2 = pair(k).r2;
+    if constexpr (!kVectorisedPairs)
+      if (r2 >= cutoff2) continue;
+    d += kernel.value(std::sqrt(r2));
+  }
   return d;
 }
 

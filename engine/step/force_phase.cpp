@@ -59,9 +59,12 @@ FluidPairSums<Polymer> fluid_pair_sums(const PairFrame pair, std::size_t begin, 
   const double vix = vi.x(), viy = vi.y(), viz = vi.z();
   double fx = 0.0, fy = 0.0, fz = 0.0, ax = 0.0, ay = 0.0, az = 0.0;
   double k00 = 0.0, k01 = 0.0, k02 = 0.0, k10 = 0.0, k11 = 0.0, k12 = 0.0, k20 = 0.0, k21 = 0.0, k22 = 0.0;
+  const double cutoff2 = kernel.cutoff() * kernel.cutoff();
   VESPH_PAIR_SIMD_PRAGMA(reduction(+ : fx, fy, fz, ax, ay, az, k00, k01, k02, k10, k11, k12, k20, k21, k22))
   for (std::size_t k = begin; k < end; ++k) {
     const PairGeometry g = pair(k);
+    if constexpr (!kVectorisedPairs)
+      if (g.r2 >= cutoff2) continue;
     const std::int32_t j = static_cast<std::int32_t>(g.j);  // 32-bit offsets: gathers
     const double rij = std::sqrt(g.r2);
     const double inv_r = 1.0 / rij;  // the pair's one division

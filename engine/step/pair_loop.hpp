@@ -13,11 +13,15 @@
 // Measured on the project's machine (results/BENCHMARKS.md): with AVX-512 the density
 // and force passes run 1.9× faster than the scalar loop; with AVX2's 4-wide gathers
 // they run slower than it, so below AVX-512 the loops stay scalar.
+// The scalar loops skip the skin's entries beyond the cutoff, which the vector loops
+// evaluate (to exact zeros) rather than branch on.
 #define VESPH_PRAGMA(x) _Pragma(#x)
-#if defined(__AVX512F__) && !defined(VESPH_SCALAR_PAIRS)
+#if (defined(__AVX512F__) || defined(VESPH_SIMD_PAIRS)) && !defined(VESPH_SCALAR_PAIRS)
 #define VESPH_PAIR_SIMD_PRAGMA(clause) VESPH_PRAGMA(omp simd clause)
+namespace vesph { inline constexpr bool kVectorisedPairs = true; }
 #else
 #define VESPH_PAIR_SIMD_PRAGMA(clause)
+namespace vesph { inline constexpr bool kVectorisedPairs = false; }
 #endif
 
 namespace vesph {
@@ -37,6 +41,7 @@ class PairFrame {
   PairFrame(const NeighbourList& list, const Vec3* x, std::size_t i)
       : entries_(list.entries()),
         x_(x->data()),
+        shift_of_image_(list.shift_of_image().data()),
         xi_{x[i].x(), x[i].y(), x[i].z()},
         period_{list.period().x(), list.period().y(), list.period().z()} {}
 
@@ -45,15 +50,25 @@ class PairFrame {
     const std::uint32_t j = e & NeighbourList::index_mask;
     // 32-bit offsets (3j < 2³¹ for the list's 2²⁶ indices) so that the loads become gathers.
     const std::int32_t o = 3 * static_cast<std::int32_t>(j);
-    const double rx = xi_[0] - x_[o] - NeighbourList::image_along(e, 0) * period_[0];
-    const double ry = xi_[1] - x_[o + 1] - NeighbourList::image_along(e, 1) * period_[1];
-    const double rz = xi_[2] - x_[o + 2] - NeighbourList::image_along(e, 2) * period_[2];
+    double sx, sy, sz;  // the image's shift: unpacked arithmetically in vector loops, looked up in scalar ones
+    if constexpr (kVectorisedPairs) {
+      sx = NeighbourList::image_along(e, 0) * period_[0];
+      sy = NeighbourList::image_along(e, 1) * period_[1];
+      sz = NeighbourList::image_along(e, 2) * period_[2];
+    } else {
+      const Vec3& s = shift_of_image_[e >> NeighbourList::index_bits];
+      sx = s.x(), sy = s.y(), sz = s.z();
+    }
+    const double rx = xi_[0] - x_[o] - sx;
+    const double ry = xi_[1] - x_[o + 1] - sy;
+    const double rz = xi_[2] - x_[o + 2] - sz;
     return {j, rx, ry, rz, rx * rx + ry * ry + rz * rz};
   }
 
  private:
   const std::uint32_t* entries_;
   const double* x_;
+  const Vec3* shift_of_image_;
   double xi_[3], period_[3];
 };
 
