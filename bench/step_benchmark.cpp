@@ -91,7 +91,7 @@ void step_piece(benchmark::State& state, Piece piece) {
   state.counters["list_entries_per_particle"] = static_cast<double>(s.neighbours.entry_count()) / n;
   state.SetLabel(polymer ? "Oldroyd-B" : "Newtonian");
 }
-BENCHMARK_CAPTURE(step_piece, density, Piece::density)->ArgName("polymer")->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(step_piece, density, Piece::density)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(step_piece, forces, Piece::forces)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(step_piece, neighbour_build, Piece::neighbour_build)->ArgName("polymer")->Arg(0)->Unit(benchmark::kMillisecond);
 

@@ -31,12 +31,20 @@ void compute_number_density(System& system) {
   const Vec3* x = p.position.data();
   const EquationOfState eos = system.equation_of_state;
   const NeighbourList& list = system.neighbours;
+  const OldroydB* polymer = system.polymer ? &*system.polymer : nullptr;
   parallel_over(p.fluid_count, [&](std::size_t i) {
     const double d = self + kernel_sum(PairFrame(list, x, i), list.begin(i), list.end(i), kernel);
     p.number_density[i] = d;
     const double inverse = 1.0 / d;
     p.inverse_density[i] = inverse;
-    p.pressure_over_density2[i] = eos.pressure(d) * inverse * inverse;
+    const double pressure = eos.pressure(d);
+    p.pressure_over_density2[i] = pressure * inverse * inverse;
+    if (polymer) {
+      // c is symmetric to round-off (exactly so in the direct scheme): Π's symmetric part.
+      const Mat3 pi = polymer->stress_tensor(pressure, p.conformation[i]) * (inverse * inverse);
+      p.stress_over_density2[i] = {pi(0, 0), pi(1, 1), pi(2, 2), 0.5 * (pi(0, 1) + pi(1, 0)),
+                                   0.5 * (pi(0, 2) + pi(2, 0)), 0.5 * (pi(1, 2) + pi(2, 1))};
+    }
   });
 }
 

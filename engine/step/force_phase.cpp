@@ -27,18 +27,17 @@ struct Reactions {
 // loop vectorises (gathers over the listed partners).
 struct FluidPairData {
   QuinticKernel kernel;
-  double viscous;    // 2(D+2)η_s
-  double g_modulus;  // G = η_p/λ (Oldroyd-B)
+  double viscous;  // 2(D+2)η_s
   const double* inv_d;
   const double* p_over_d2;
-  const double* v;  // 3 per particle
-  const double* c;  // 9 per particle, column-major (Oldroyd-B)
+  const double* v;       // 3 per particle
+  const double* stress;  // Oldroyd-B: Π/d², 6 per particle (xx, yy, zz, xy, xz, yz)
 };
 
 // Sums over the fluid partners of i of the pair force less its Π_i part (f), of
 // −W' e (a, which Π_i/d_i² multiplies once), and of κ_i's terms −(W'/d_j) v_ij eᵀ.
 // The pair force is −W'(Π_i/d_i² + Π_j/d_j²)·e + (2(D+2)η_s W' e·v_ij / (r d_i d_j)) e,
-// Π_j = P_j I − G(c_j − I).
+// Π_j = P_j I − G(c_j − I) (Newtonian: Π = P I).
 template <bool Polymer>
 struct FluidPairSums {
   double fx = 0, fy = 0, fz = 0;
@@ -54,8 +53,8 @@ FluidPairSums<Polymer> fluid_pair_sums(const PairFrame pair, std::size_t begin, 
   const double* inv_d = in.inv_d;
   const double* p_over_d2 = in.p_over_d2;
   const double* vd = in.v;
-  const double* cd = in.c;
-  const double viscous = in.viscous, g_modulus = in.g_modulus;
+  const double* stress = in.stress;
+  const double viscous = in.viscous;
   const double vix = vi.x(), viy = vi.y(), viz = vi.z();
   double fx = 0.0, fy = 0.0, fz = 0.0, ax = 0.0, ay = 0.0, az = 0.0;
   double k00 = 0.0, k01 = 0.0, k02 = 0.0, k10 = 0.0, k11 = 0.0, k12 = 0.0, k20 = 0.0, k21 = 0.0, k22 = 0.0;
@@ -74,13 +73,12 @@ FluidPairSums<Polymer> fluid_pair_sums(const PairFrame pair, std::size_t begin, 
     const double vx = vix - vd[3 * j], vy = viy - vd[3 * j + 1], vz = viz - vd[3 * j + 2];
     const double viscous_part = viscous * (ex * vx + ey * vy + ez * vz) * inv_r * dw * inv_di * inv_dj;
     if constexpr (Polymer) {
-      const double g_over_dj2 = g_modulus * inv_dj * inv_dj;
-      const std::int32_t o = 9 * j;
-      const double along = -dw * (p_over_d2[j] + g_over_dj2) + viscous_part;
-      const double across = dw * g_over_dj2;  // W' G/d_j² (c_j·e)
-      fx += along * ex + across * (cd[o] * ex + cd[o + 3] * ey + cd[o + 6] * ez);
-      fy += along * ey + across * (cd[o + 1] * ex + cd[o + 4] * ey + cd[o + 7] * ez);
-      fz += along * ez + across * (cd[o + 2] * ex + cd[o + 5] * ey + cd[o + 8] * ez);
+      const std::int32_t o = 6 * j;  // Π_j/d_j², indexed (not a pointer) so that the loads gather
+      const double sxx = stress[o], syy = stress[o + 1], szz = stress[o + 2];
+      const double sxy = stress[o + 3], sxz = stress[o + 4], syz = stress[o + 5];
+      fx += viscous_part * ex - dw * (sxx * ex + sxy * ey + sxz * ez);
+      fy += viscous_part * ey - dw * (sxy * ex + syy * ey + syz * ez);
+      fz += viscous_part * ez - dw * (sxz * ex + syz * ey + szz * ez);
       ax -= dw * ex;
       ay -= dw * ey;
       az -= dw * ez;
@@ -103,28 +101,28 @@ template <bool Polymer, bool Spheres>
 WallForces forces(System& system) {
   Particles& p = system.particles;
   const QuinticKernel& kernel = system.kernel;
-  const EquationOfState eos = system.equation_of_state;
   const BoundaryPartner boundary(system);
   const double cutoff2 = kernel.cutoff() * kernel.cutoff();
   const double viscous = 2.0 * (kDimensions + 2.0) * system.spec.fluid.solvent_viscosity;
   const double inv_mass = 1.0 / system.spec.particle_mass();
-  const double g_modulus = Polymer ? system.polymer->modulus() : 0.0;  // G = η_p/λ
   const std::size_t nf = p.fluid_count;
   const std::size_t sphere_terms = Spheres ? 2 * system.spheres->count() : 0;
   const Vec3* x = p.position.data();
   const Vec3* v = p.velocity.data();
   const double* inv_d = p.inverse_density.data();
   const double* p_over_d2 = p.pressure_over_density2.data();
-  const Mat3* c = Polymer ? p.conformation.data() : nullptr;
-  const FluidPairData fluid{kernel, viscous, g_modulus, inv_d, p_over_d2, v->data(), Polymer ? c->data() : nullptr};
+  const FluidPairData fluid{kernel, viscous, inv_d, p_over_d2, v->data(),
+                            Polymer ? p.stress_over_density2.data()->data() : nullptr};
 
   const Reactions total = parallel_accumulate_over<Reactions>(nf, [&](std::size_t i, Reactions& out) {
     const double inv_di = inv_d[i];
     const Vec3 vi = v[i];
     const double pi_scalar = p_over_d2[i];  // P_i/d_i²
     Mat3 pi_over_d2;                         // Π_i/d_i²
-    if constexpr (Polymer)
-      pi_over_d2 = system.polymer->stress_tensor(eos.pressure(p.number_density[i]), c[i]) * (inv_di * inv_di);
+    if constexpr (Polymer) {
+      const std::array<double, 6>& m = p.stress_over_density2[i];
+      pi_over_d2 << m[0], m[3], m[4], m[3], m[1], m[5], m[4], m[5], m[2];
+    }
 
     const FluidPairSums<Polymer> sums = fluid_pair_sums<Polymer>(
         PairFrame(system.neighbours, x, i), system.neighbours.begin(i), system.neighbours.boundary_begin(i),

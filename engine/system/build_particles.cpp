@@ -52,6 +52,7 @@ Particles build_particles(const SceneSpec& spec) {
   if (spec.fluid.polymer) {
     p.conformation.assign(n, Mat3::Identity());
     p.velocity_gradient.assign(n, Mat3::Zero());
+    p.stress_over_density2.assign(n, {});
   }
   return p;
 }

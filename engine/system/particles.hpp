@@ -3,6 +3,7 @@
 // wall particles follow, bottom wall first, then the spheres' boundary particles,
 // sphere by sphere: each kind is a contiguous range so the hot loop needs no
 // per-particle kind field.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -27,6 +28,9 @@ struct Particles {
   // Present only when the matrix is viscoelastic (empty otherwise):
   std::vector<Mat3> conformation;       // c_i
   std::vector<Mat3> velocity_gradient;  // κ_i, κ_αβ ≈ ∂v_α/∂x_β
+  // Π_i/d_i² from the density pass, symmetric (xx, yy, zz, xy, xz, yz): the force
+  // pass gathers 6 numbers per partner instead of P_j/d_j² and all of c_j.
+  std::vector<std::array<double, 6>> stress_over_density2;
 
   [[nodiscard]] std::size_t size() const { return position.size(); }
   [[nodiscard]] std::size_t first_bottom_wall() const { return fluid_count; }

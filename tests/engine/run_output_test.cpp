@@ -67,7 +67,9 @@ TEST(SceneComposition, NewtonianSceneStoresNoConformationOrVelocityGradient) {
   EXPECT_TRUE(newtonian.system().particles.velocity_gradient.empty());
   EXPECT_FALSE(newtonian.system().polymer.has_value());
   const std::size_t nf = newtonian.system().particles.fluid_count;
-  EXPECT_EQ(viscoelastic.system().particles.bytes() - newtonian.system().particles.bytes(), 2 * nf * sizeof(Mat3));
+  // c, κ and the pair loop's Π/d² (6 numbers): nothing else differs.
+  EXPECT_EQ(viscoelastic.system().particles.bytes() - newtonian.system().particles.bytes(),
+            nf * (2 * sizeof(Mat3) + 6 * sizeof(double)));
 }
 
 TEST(BlockAverage, MatchesHandComputedValues) {
