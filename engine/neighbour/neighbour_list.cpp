@@ -66,7 +66,11 @@ void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, c
   reach_ = cutoff + skin;
   const double reach = cutoff + skin;
   const double reach2 = reach * reach;
-  const CellGrid grid = make_grid(x, box, reach);
+  // Cells of at least half the reach, searched two cells either way: the 5³ stencil
+  // covers 15.6 reach³ against the 27 reach³ of 3³ cells of the full reach, so fewer
+  // candidates are tested for the (4π/3) reach³ that are kept.
+  constexpr int span = 2;
+  const CellGrid grid = make_grid(x, box, reach / span);
 
   period_ = box.length;
   for (std::uint32_t code = 0; code < 64; ++code) {
@@ -80,10 +84,10 @@ void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, c
   auto visit = [&](std::size_t i, auto&& emit) {
     const Vec3& xi = x[i];
     const int c[3] = {grid.coordinate(xi.x(), 0), grid.coordinate(xi.y(), 1), grid.coordinate(xi.z(), 2)};
-    std::array<std::pair<int, int>, 3> offsets_seen[3];  // (cell, image) per axis
+    std::array<std::pair<int, int>, 2 * span + 1> offsets_seen[3];  // (cell, image) per axis
     int n_axis[3] = {0, 0, 0};
     for (int d = 0; d < 3; ++d) {
-      for (int o = -1; o <= 1; ++o) {
+      for (int o = -span; o <= span; ++o) {
         int cell = c[d] + o, image = 0;
         if (cell < 0 || cell >= grid.count[d]) {
           if (!grid.periodic[d]) continue;
