@@ -12,6 +12,10 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # The pair passes use the build machine's vector instructions (engine/CMakeLists.txt);
 # turn off for a binary that must run on other CPUs than the one that built it.
 option(VESPH_NATIVE "Vectorise the pair passes for the build machine (-march=native)" ON)
+# Eigen's alignment of fixed-size types (a quaternion crosses between files) must be
+# the same in every file, whatever instruction set a file is compiled for, and the
+# same as in Debian's Ceres: the SSE2 baseline's 16 bytes.
+add_compile_definitions(EIGEN_MAX_STATIC_ALIGN_BYTES=16)
 add_compile_options(-Wall -Wextra)
 # sqrt without the errno branch: the pair loop takes one per pair.
 add_compile_options(-fno-math-errno)

@@ -44,9 +44,7 @@ target_link_libraries(vesph_engine
 target_include_directories(vesph_engine PRIVATE ${HDF5_C_INCLUDE_DIRS})
 # The two pair passes carry `omp simd` loops (the pragma only, no OpenMP runtime),
 # vectorised when the build machine has AVX-512 (pair_loop.hpp says why not below).
-# Only these two files get the machine's instruction set: Eigen's alignment of
-# fixed-size types must agree across the engine, the fitting code and Ceres, so it
-# is pinned to the baseline's 16 bytes in them too.
+# Only these two files get the machine's instruction set (Eigen's alignment is pinned
+# project-wide in the top-level CMakeLists.txt so that it does not change with it).
 set_source_files_properties(step/density_phase.cpp step/force_phase.cpp PROPERTIES
-  COMPILE_OPTIONS "-fopenmp-simd;$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>"
-  COMPILE_DEFINITIONS "EIGEN_MAX_STATIC_ALIGN_BYTES=16")
+  COMPILE_OPTIONS "-fopenmp-simd;$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>")

@@ -38,8 +38,9 @@ void compute_number_density(System& system) {
     const double inverse = 1.0 / d;
     p.inverse_density[i] = inverse;
     const double pressure = eos.pressure(d);
-    p.pressure_over_density2[i] = pressure * inverse * inverse;
-    if (polymer) {
+    if (!polymer) {
+      p.pressure_over_density2[i] = pressure * inverse * inverse;
+    } else {
       // c is symmetric to round-off (exactly so in the direct scheme): Π's symmetric part.
       const Mat3 pi = polymer->stress_tensor(pressure, p.conformation[i]) * (inverse * inverse);
       p.stress_over_density2[i] = {pi(0, 0), pi(1, 1), pi(2, 2), 0.5 * (pi(0, 1) + pi(1, 0)),

@@ -3,6 +3,7 @@
 
 namespace vesph {
 // d_i = Σ_j W_ij over fluid and wall partners, self term included (MODEL.md §2),
-// and from it 1/d_i and P_i/d_i², which the force pass reads per pair.
+// and from it 1/d_i and the stress over d_i² that the force pass reads per pair:
+// P_i/d_i² for a Newtonian matrix, the symmetric Π_i/d_i² for Oldroyd-B.
 void compute_number_density(System& system);
 }  // namespace vesph

@@ -29,16 +29,15 @@ struct FluidPairData {
   QuinticKernel kernel;
   double viscous;  // 2(D+2)η_s
   const double* inv_d;
-  const double* p_over_d2;
-  const double* v;       // 3 per particle
+  const double* p_over_d2;  // Newtonian: P/d²
+  const double* v;          // 3 per particle
   const double* stress;  // Oldroyd-B: Π/d², 6 per particle (xx, yy, zz, xy, xz, yz)
 };
 
 // Sums over the fluid partners of i of the pair force less its Π_i part (f), of
 // −W' e (a, which Π_i/d_i² multiplies once), and of κ_i's terms −(W'/d_j) v_ij eᵀ.
 // The pair force is −W'(Π_i/d_i² + Π_j/d_j²)·e + (2(D+2)η_s W' e·v_ij / (r d_i d_j)) e,
-// Π_j = P_j I − G(c_j − I) (Newtonian: Π = P I).
-template <bool Polymer>
+// Π_j = P_j I − G(c_j − I) (Newtonian: Π = P I, and only f is summed).
 struct FluidPairSums {
   double fx = 0, fy = 0, fz = 0;
   double ax = 0, ay = 0, az = 0;
@@ -46,7 +45,7 @@ struct FluidPairSums {
 };
 
 template <bool Polymer>
-FluidPairSums<Polymer> fluid_pair_sums(const PairFrame pair, std::size_t begin, std::size_t end,
+FluidPairSums fluid_pair_sums(const PairFrame pair, std::size_t begin, std::size_t end,
                                        const FluidPairData in, const Vec3 vi, const double inv_di,
                                        const double pi_scalar) {
   const QuinticKernel kernel = in.kernel;
@@ -110,30 +109,30 @@ WallForces forces(System& system) {
   const Vec3* x = p.position.data();
   const Vec3* v = p.velocity.data();
   const double* inv_d = p.inverse_density.data();
-  const double* p_over_d2 = p.pressure_over_density2.data();
+  const double* p_over_d2 = Polymer ? nullptr : p.pressure_over_density2.data();
   const FluidPairData fluid{kernel, viscous, inv_d, p_over_d2, v->data(),
                             Polymer ? p.stress_over_density2.data()->data() : nullptr};
 
   const Reactions total = parallel_accumulate_over<Reactions>(nf, [&](std::size_t i, Reactions& out) {
     const double inv_di = inv_d[i];
     const Vec3 vi = v[i];
-    const double pi_scalar = p_over_d2[i];  // P_i/d_i²
-    Mat3 pi_over_d2;                         // Π_i/d_i²
+    const double pi_scalar = Polymer ? 0.0 : p_over_d2[i];  // P_i/d_i² (Newtonian)
+    Mat3 pi_over_d2;                                          // Π_i/d_i² (Oldroyd-B)
     if constexpr (Polymer) {
       const std::array<double, 6>& m = p.stress_over_density2[i];
       pi_over_d2 << m[0], m[3], m[4], m[3], m[1], m[5], m[4], m[5], m[2];
     }
 
-    const FluidPairSums<Polymer> sums = fluid_pair_sums<Polymer>(
-        PairFrame(system.neighbours, x, i), system.neighbours.begin(i), system.neighbours.boundary_begin(i),
-        fluid, vi, inv_di, pi_scalar);
+    const std::size_t fluid_end = system.neighbours.boundary_begin(i);
+    const FluidPairSums sums = fluid_pair_sums<Polymer>(PairFrame(system.neighbours, x, i),
+                                                        system.neighbours.begin(i), fluid_end, fluid, vi, inv_di,
+                                                        pi_scalar);
     Vec3 force(sums.fx, sums.fy, sums.fz);
     Mat3 kappa;
     if constexpr (Polymer) {
       force += pi_over_d2 * Vec3(sums.ax, sums.ay, sums.az);
       kappa << sums.k00, sums.k01, sums.k02, sums.k10, sums.k11, sums.k12, sums.k20, sums.k21, sums.k22;
     }
-    const std::size_t fluid_end = system.neighbours.boundary_begin(i);
 
     // Boundary partners (walls, spheres): the no-slip velocity of the pair, i's own
     // density and stress for the boundary particle, and the reaction on the body.

@@ -16,7 +16,8 @@
 // The scalar loops skip the skin's entries beyond the cutoff, which the vector loops
 // evaluate (to exact zeros) rather than branch on.
 #define VESPH_PRAGMA(x) _Pragma(#x)
-#if (defined(__AVX512F__) || defined(VESPH_SIMD_PAIRS)) && !defined(VESPH_SCALAR_PAIRS)
+// VESPH_SIMD_PAIRS forces the vector loops below AVX-512 (how the AVX2 variant was measured).
+#if defined(__AVX512F__) || defined(VESPH_SIMD_PAIRS)
 #define VESPH_PAIR_SIMD_PRAGMA(clause) VESPH_PRAGMA(omp simd clause)
 namespace vesph { inline constexpr bool kVectorisedPairs = true; }
 #else

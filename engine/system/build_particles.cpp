@@ -48,7 +48,7 @@ Particles build_particles(const SceneSpec& spec) {
   p.acceleration.assign(n, Vec3::Zero());
   p.number_density.assign(n, 0.0);
   p.inverse_density.assign(n, 0.0);
-  p.pressure_over_density2.assign(n, 0.0);
+  if (!spec.fluid.polymer) p.pressure_over_density2.assign(n, 0.0);
   if (spec.fluid.polymer) {
     p.conformation.assign(n, Mat3::Identity());
     p.velocity_gradient.assign(n, Mat3::Zero());

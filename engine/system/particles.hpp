@@ -24,7 +24,7 @@ struct Particles {
   std::vector<double> number_density;  // fluid: d_i = Σ_j W_ij
   // Fluid, derived from d_i once per step so that the pair loop divides by nothing:
   std::vector<double> inverse_density;         // 1/d_i
-  std::vector<double> pressure_over_density2;  // P_i/d_i²
+  std::vector<double> pressure_over_density2;  // P_i/d_i², Newtonian only (Oldroyd-B: stress_over_density2)
   // Present only when the matrix is viscoelastic (empty otherwise):
   std::vector<Mat3> conformation;       // c_i
   std::vector<Mat3> velocity_gradient;  // κ_i, κ_αβ ≈ ∂v_α/∂x_β

@@ -67,9 +67,9 @@ TEST(SceneComposition, NewtonianSceneStoresNoConformationOrVelocityGradient) {
   EXPECT_TRUE(newtonian.system().particles.velocity_gradient.empty());
   EXPECT_FALSE(newtonian.system().polymer.has_value());
   const std::size_t nf = newtonian.system().particles.fluid_count;
-  // c, κ and the pair loop's Π/d² (6 numbers): nothing else differs.
+  // c, κ and the pair loop's Π/d² (6 numbers) in place of the Newtonian P/d²: nothing else differs.
   EXPECT_EQ(viscoelastic.system().particles.bytes() - newtonian.system().particles.bytes(),
-            nf * (2 * sizeof(Mat3) + 6 * sizeof(double)));
+            nf * (2 * sizeof(Mat3) + 6 * sizeof(double) - sizeof(double)));
 }
 
 TEST(BlockAverage, MatchesHandComputedValues) {
