@@ -42,9 +42,10 @@ target_link_libraries(vesph_engine
   PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE ${HDF5_C_LIBRARIES})
 target_include_directories(vesph_engine PRIVATE ${HDF5_C_INCLUDE_DIRS})
-# The two pair passes carry `omp simd` loops (the pragma only, no OpenMP runtime),
-# vectorised when the build machine has AVX-512 (pair_loop.hpp says why not below).
-# Only these two files get the machine's instruction set (Eigen's alignment is pinned
-# project-wide in the top-level CMakeLists.txt so that it does not change with it).
+# The two pair passes run their fluid–fluid arithmetic on vectors of eight doubles
+# (std::experimental::simd, engine/step/cluster_loop.hpp); only these two files get
+# the machine's instruction set, so that the vectors are AVX-512 registers where the
+# build machine has them (Eigen's alignment is pinned project-wide in the top-level
+# CMakeLists.txt so that it does not change with it).
 set_source_files_properties(step/density_phase.cpp step/force_phase.cpp PROPERTIES
-  COMPILE_OPTIONS "-fopenmp-simd;$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>")
+  COMPILE_OPTIONS "$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>")

@@ -1,6 +1,7 @@
 #pragma once
 // Quintic spline kernel of Morris, Fox & Zhu (1997) in 3-D (MODEL.md §2):
 // W(q) = σ[(3−q)⁵ − 6(2−q)⁵ + 15(1−q)⁵]₊, q = r/h, h = r_cut/3, σ = 1/(120πh³).
+#include <algorithm>
 #include <numbers>
 
 namespace vesph {
@@ -16,25 +17,33 @@ class QuinticKernel {
   [[nodiscard]] double cutoff() const { return cutoff_; }
   [[nodiscard]] double smoothing_length() const { return h_; }
 
-  // W(r); exactly zero for r ≥ r_cut. Branch-free: the pair loop calls it for
-  // partners at random distances, where branches on q would mispredict.
-  [[nodiscard]] double value(double r) const {
-    const double q = r * inv_h_;
-    const double a = positive(3.0 - q), b = positive(2.0 - q), c = positive(1.0 - q);
+  // W(r); exactly zero for r ≥ r_cut. Branch-free, so that it evaluates a vector of
+  // distances (Real: double, or a SIMD type with max) at once.
+  template <class Real>
+  [[nodiscard]] Real value(Real r) const {
+    const Real q = r * inv_h_;
+    const Real a = positive(3.0 - q), b = positive(2.0 - q), c = positive(1.0 - q);
     return sigma_ * (pow5(a) - 6.0 * pow5(b) + 15.0 * pow5(c));
   }
 
-  // W'(r) = dW/dr ≤ 0; exactly zero for r ≥ r_cut.
-  [[nodiscard]] double derivative(double r) const {
-    const double q = r * inv_h_;
-    const double a = positive(3.0 - q), b = positive(2.0 - q), c = positive(1.0 - q);
+  // W'(r) = dW/dr ≤ 0; exactly zero for r ≥ r_cut and at r = 0.
+  template <class Real>
+  [[nodiscard]] Real derivative(Real r) const {
+    const Real q = r * inv_h_;
+    const Real a = positive(3.0 - q), b = positive(2.0 - q), c = positive(1.0 - q);
     return sigma_ * inv_h_ * (-5.0 * pow4(a) + 30.0 * pow4(b) - 75.0 * pow4(c));
   }
 
  private:
-  static double positive(double x) { return x > 0.0 ? x : 0.0; }  // compiles to maxsd
-  static double pow4(double x) { const double x2 = x * x; return x2 * x2; }
-  static double pow5(double x) { return pow4(x) * x; }
+  template <class Real>
+  static Real positive(Real x) {
+    using std::max;  // a SIMD type's own max is found by argument-dependent lookup
+    return max(x, Real(0.0));
+  }
+  template <class Real>
+  static Real pow4(Real x) { const Real x2 = x * x; return x2 * x2; }
+  template <class Real>
+  static Real pow5(Real x) { return pow4(x) * x; }
 
   double cutoff_, h_, inv_h_, sigma_;
 };

@@ -6,72 +6,203 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 namespace vesph {
 namespace {
 
+// Cells over one subset of the particles (the fluid, or the boundary particles).
 struct CellGrid {
   std::array<int, 3> count{};
   std::array<bool, 3> periodic{};
-  Vec3 origin, size;
+  Vec3 origin = Vec3::Zero(), size = Vec3::Ones();
   std::vector<std::size_t> cell_start;  // CSR over cells
   std::vector<std::uint32_t> members;
 
-  [[nodiscard]] int coordinate(double x, int d) const {
-    const int c = static_cast<int>(std::floor((x - origin[d]) / size[d]));
-    return std::clamp(c, 0, count[d] - 1);
+  // Cell coordinate of x along d, unclamped (a query reaching past the box).
+  [[nodiscard]] int raw_coordinate(double x, int d) const {
+    return static_cast<int>(std::floor((x - origin[d]) / size[d]));
   }
+  [[nodiscard]] int coordinate(double x, int d) const { return std::clamp(raw_coordinate(x, d), 0, count[d] - 1); }
   [[nodiscard]] std::size_t flat(int cx, int cy, int cz) const {
     return (static_cast<std::size_t>(cz) * count[1] + cy) * count[0] + cx;
   }
 };
 
-CellGrid make_grid(const std::vector<Vec3>& x, const Box& box, double reach) {
+CellGrid make_grid(const std::vector<Vec3>& x, std::size_t first, std::size_t last, const Box& box,
+                   double cell_size) {
   CellGrid g;
   Vec3 lo = Vec3::Zero(), hi = box.length;
   if (!box.periodic_z) {
-    lo.z() = hi.z() = x.empty() ? 0.0 : x[0].z();
-    for (const auto& p : x) { lo.z() = std::min(lo.z(), p.z()); hi.z() = std::max(hi.z(), p.z()); }
+    lo.z() = hi.z() = first < last ? x[first].z() : 0.0;
+    for (std::size_t i = first; i < last; ++i) {
+      lo.z() = std::min(lo.z(), x[i].z());
+      hi.z() = std::max(hi.z(), x[i].z());
+    }
     hi.z() += 1e-9 * (1.0 + std::abs(hi.z()));
   }
   g.origin = lo;
   for (int d = 0; d < 3; ++d) {
     g.periodic[d] = d < 2 || box.periodic_z;
     const double extent = hi[d] - lo[d];
-    g.count[d] = std::max(1, static_cast<int>(std::floor(extent / reach)));
-    g.size[d] = std::max(extent, reach) / g.count[d];
+    g.count[d] = std::max(1, static_cast<int>(std::floor(extent / cell_size)));
+    g.size[d] = std::max(extent, cell_size) / g.count[d];
   }
   const std::size_t cells = static_cast<std::size_t>(g.count[0]) * g.count[1] * g.count[2];
-  std::vector<std::size_t> cell_of(x.size());
+  std::vector<std::size_t> cell_of(last - first);
   g.cell_start.assign(cells + 1, 0);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    cell_of[i] = g.flat(g.coordinate(x[i].x(), 0), g.coordinate(x[i].y(), 1), g.coordinate(x[i].z(), 2));
-    ++g.cell_start[cell_of[i] + 1];
+  for (std::size_t i = first; i < last; ++i) {
+    cell_of[i - first] = g.flat(g.coordinate(x[i].x(), 0), g.coordinate(x[i].y(), 1), g.coordinate(x[i].z(), 2));
+    ++g.cell_start[cell_of[i - first] + 1];
   }
   std::partial_sum(g.cell_start.begin(), g.cell_start.end(), g.cell_start.begin());
-  g.members.resize(x.size());
+  g.members.resize(last - first);
   std::vector<std::size_t> fill(g.cell_start.begin(), g.cell_start.end() - 1);
-  for (std::size_t i = 0; i < x.size(); ++i) g.members[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = first; i < last; ++i) g.members[fill[cell_of[i - first]]++] = static_cast<std::uint32_t>(i);
   return g;
+}
+
+// Calls emit(j, image) for every member j of `grid` and periodic image whose
+// position lies within `reach` of the axis-aligned box [lo, hi] (a point when
+// lo = hi), in cell order. Distinct cells of the unclamped range are distinct
+// (cell, image) pairs, so in a box of 2–3 reaches a partner found directly and
+// through an image is listed once for each.
+template <class Emit>
+void search_region(const CellGrid& grid, const std::vector<Vec3>& x, const Vec3& lo, const Vec3& hi,
+                   double reach, const Vec3& period, Emit&& emit) {
+  std::array<int, 3> from{}, to{};
+  for (int d = 0; d < 3; ++d) {
+    from[d] = grid.raw_coordinate(lo[d] - reach, d);
+    to[d] = grid.raw_coordinate(hi[d] + reach, d);
+    // A periodic axis spans [−1, +1] periods (the reach is at most one period).
+    const int low = grid.periodic[d] ? -grid.count[d] : 0;
+    const int high = grid.periodic[d] ? 2 * grid.count[d] - 1 : grid.count[d] - 1;
+    from[d] = std::max(from[d], low);
+    to[d] = std::min(to[d], high);
+  }
+  const double reach2 = reach * reach;
+  auto split = [&](int raw, int d) {  // (cell, image along d)
+    const int image = raw < 0 ? -1 : (raw >= grid.count[d] ? 1 : 0);
+    return std::pair<int, int>{raw - image * grid.count[d], image};
+  };
+  for (int rz = from[2]; rz <= to[2]; ++rz)
+    for (int ry = from[1]; ry <= to[1]; ++ry)
+      for (int rx = from[0]; rx <= to[0]; ++rx) {
+        const auto [cx, ix] = split(rx, 0);
+        const auto [cy, iy] = split(ry, 1);
+        const auto [cz, iz] = split(rz, 2);
+        const std::size_t cell = grid.flat(cx, cy, cz);
+        const std::uint32_t image = static_cast<std::uint32_t>((ix + 1) | (iy + 1) << 2 | (iz + 1) << 4);
+        const Vec3 shift(ix * period.x(), iy * period.y(), iz * period.z());
+        for (std::size_t m = grid.cell_start[cell]; m < grid.cell_start[cell + 1]; ++m) {
+          const std::uint32_t j = grid.members[m];
+          const Vec3 xj = x[j] + shift;
+          // Squared distance from the box: the gaps outside it along each axis.
+          const Vec3 gap = (lo - xj).cwiseMax(xj - hi).cwiseMax(0.0);
+          if (gap.squaredNorm() < reach2) emit(j, image);
+        }
+      }
+}
+
+// Lists for items [0, count): list(item, out) appends item's entries to out. Each
+// chunk of items lists into its own buffer, copied into place once the offsets are
+// known; an item's entries do not depend on the chunking. They go after the first
+// `base` entries, which are kept.
+template <class List>
+void list_in_chunks(std::size_t count, std::size_t chunk, std::size_t base, std::vector<std::size_t>& offsets,
+                    std::vector<std::uint32_t>& entries, List&& list) {
+  const std::size_t chunks = (count + chunk - 1) / chunk;
+  std::vector<std::vector<std::uint32_t>> listed(chunks);
+  std::vector<std::size_t> counts(count + 1, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks), [&](const auto& r) {
+    for (std::size_t c = r.begin(); c < r.end(); ++c)
+      for (std::size_t item = c * chunk; item < std::min(count, (c + 1) * chunk); ++item) {
+        const std::size_t start = listed[c].size();
+        list(item, listed[c]);
+        counts[item + 1] = listed[c].size() - start;
+      }
+  });
+  counts[0] = base;
+  offsets.resize(count + 1);
+  std::partial_sum(counts.begin(), counts.end(), offsets.begin());
+  entries.resize(offsets.back());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks), [&](const auto& r) {
+    for (std::size_t c = r.begin(); c < r.end(); ++c)
+      std::copy(listed[c].begin(), listed[c].end(), entries.begin() + static_cast<std::ptrdiff_t>(offsets[c * chunk]));
+  });
 }
 
 }  // namespace
 
+// Columns in x–y about two particle spacings wide, each sorted by z and cut into runs
+// of cluster_width: with 8 members a cluster is a block of about 2×2×2 spacings, whose
+// bounding box adds the least reach³ to the list for its width.
+void NeighbourList::form_clusters(const std::vector<Vec3>& x, std::size_t fluid_count, const Box& box) {
+  double z_lo = box.periodic_z ? 0.0 : std::numeric_limits<double>::max(), z_hi = box.periodic_z ? box.length.z() : -z_lo;
+  if (!box.periodic_z)
+    for (std::size_t i = 0; i < fluid_count; ++i) {
+      z_lo = std::min(z_lo, x[i].z());
+      z_hi = std::max(z_hi, x[i].z());
+    }
+  const double volume = box.length.x() * box.length.y() * std::max(z_hi - z_lo, 0.0);
+  const double spacing = fluid_count > 0 ? std::cbrt(volume / static_cast<double>(fluid_count)) : 1.0;
+  std::array<int, 2> columns{};
+  for (int d = 0; d < 2; ++d)
+    columns[d] = spacing > 0.0 ? std::max(1, static_cast<int>(std::lround(box.length[d] / (2.0 * spacing)))) : 1;
+  auto column_of = [&](const Vec3& p) {
+    const int cx = std::clamp(static_cast<int>(p.x() / box.length.x() * columns[0]), 0, columns[0] - 1);
+    const int cy = std::clamp(static_cast<int>(p.y() / box.length.y() * columns[1]), 0, columns[1] - 1);
+    return static_cast<std::size_t>(cy) * columns[0] + cx;
+  };
+  const std::size_t column_count = static_cast<std::size_t>(columns[0]) * columns[1];
+  std::vector<std::size_t> start(column_count + 1, 0);
+  for (std::size_t i = 0; i < fluid_count; ++i) ++start[column_of(x[i]) + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<std::uint32_t> order(fluid_count);
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < fluid_count; ++i) order[fill[column_of(x[i])]++] = static_cast<std::uint32_t>(i);
+  }
+  std::vector<std::size_t> first_cluster(column_count + 1, 0);
+  for (std::size_t c = 0; c < column_count; ++c)
+    first_cluster[c + 1] = first_cluster[c] + (start[c + 1] - start[c] + cluster_width - 1) / cluster_width;
+  const std::size_t clusters = first_cluster.back();
+  members_.assign(clusters * cluster_width, 0);
+  cluster_size_.assign(clusters, 0);
+  cluster_of_.resize(fluid_count);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, column_count), [&](const auto& r) {
+    for (std::size_t c = r.begin(); c < r.end(); ++c) {
+      const auto b = order.begin() + static_cast<std::ptrdiff_t>(start[c]);
+      const auto e = order.begin() + static_cast<std::ptrdiff_t>(start[c + 1]);
+      std::sort(b, e, [&](std::uint32_t i, std::uint32_t j) { return x[i].z() < x[j].z() || (x[i].z() == x[j].z() && i < j); });
+      const std::size_t n = start[c + 1] - start[c];
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t cluster = first_cluster[c] + k / cluster_width;
+        const std::uint32_t i = order[start[c] + k];
+        members_[cluster * cluster_width + k % cluster_width] = i;
+        cluster_of_[i] = static_cast<std::uint32_t>(cluster);
+        ++cluster_size_[cluster];
+      }
+    }
+  });
+  for (std::size_t c = 0; c < clusters; ++c)
+    for (std::size_t lane = cluster_size_[c]; lane < cluster_width; ++lane)
+      members_[c * cluster_width + lane] = members_[c * cluster_width + cluster_size_[c] - 1];
+}
+
 void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, const Box& box,
                           double cutoff, double skin) {
   if (x.size() > index_mask) throw std::length_error("too many particles for the neighbour list");
-  skin_ = skin;
-  reach_ = cutoff + skin;
   const double reach = cutoff + skin;
-  const double reach2 = reach * reach;
-  // Cells of at least half the reach, searched two cells either way: the 5³ stencil
-  // covers 15.6 reach³ against the 27 reach³ of 3³ cells of the full reach, so fewer
-  // candidates are tested for the (4π/3) reach³ that are kept.
-  constexpr int span = 2;
-  const CellGrid grid = make_grid(x, box, reach / span);
-
+  for (int d = 0; d < 3; ++d)
+    if ((d < 2 || box.periodic_z) && reach > box.length[d])
+      throw std::invalid_argument("neighbour list: cutoff + skin (" + std::to_string(reach) +
+                                  ") exceeds the box period along axis " + std::to_string(d));
+  skin_ = skin;
+  reach_ = reach;
   period_ = box.length;
   for (std::uint32_t code = 0; code < 64; ++code) {
     const std::uint32_t e = code << index_bits;
@@ -79,78 +210,32 @@ void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, c
                                  image_along(e, 2) * period_.z());
   }
 
-  // Visits every partner of i once: neighbour cells are deduplicated so that a
-  // periodic direction with fewer than three cells does not count a cell twice.
-  auto visit = [&](std::size_t i, auto&& emit) {
-    const Vec3& xi = x[i];
-    const int c[3] = {grid.coordinate(xi.x(), 0), grid.coordinate(xi.y(), 1), grid.coordinate(xi.z(), 2)};
-    std::array<std::pair<int, int>, 2 * span + 1> offsets_seen[3];  // (cell, image) per axis
-    int n_axis[3] = {0, 0, 0};
-    for (int d = 0; d < 3; ++d) {
-      for (int o = -span; o <= span; ++o) {
-        int cell = c[d] + o, image = 0;
-        if (cell < 0 || cell >= grid.count[d]) {
-          if (!grid.periodic[d]) continue;
-          image = cell < 0 ? -1 : 1;
-          cell = (cell + grid.count[d]) % grid.count[d];
-        }
-        bool duplicate = false;
-        for (int k = 0; k < n_axis[d]; ++k)
-          duplicate |= offsets_seen[d][k].first == cell && offsets_seen[d][k].second == image;
-        if (!duplicate) offsets_seen[d][n_axis[d]++] = {cell, image};
-      }
+  form_clusters(x, fluid_count, box);
+  const std::size_t clusters = cluster_count();
+  // Cells of half the reach: a query covers (extent + 2 reach) in steps of reach/2,
+  // fewer candidates for the (4π/3) reach³ kept than cells of the full reach give.
+  const CellGrid fluid_grid = make_grid(x, 0, fluid_count, box, 0.5 * reach);
+  list_in_chunks(clusters, 64, 0, cluster_offsets_, entries_, [&](std::size_t c, std::vector<std::uint32_t>& out) {
+    const std::uint32_t* m = cluster_members(c);
+    Vec3 lo = x[m[0]], hi = x[m[0]];
+    for (std::size_t lane = 1; lane < cluster_size_[c]; ++lane) {
+      lo = lo.cwiseMin(x[m[lane]]);
+      hi = hi.cwiseMax(x[m[lane]]);
     }
-    for (int a = 0; a < n_axis[2]; ++a)
-      for (int b = 0; b < n_axis[1]; ++b)
-        for (int e = 0; e < n_axis[0]; ++e) {
-          const auto [cx, ix] = offsets_seen[0][e];
-          const auto [cy, iy] = offsets_seen[1][b];
-          const auto [cz, iz] = offsets_seen[2][a];
-          const std::size_t cell = grid.flat(cx, cy, cz);
-          const std::uint32_t image = static_cast<std::uint32_t>((ix + 1) | (iy + 1) << 2 | (iz + 1) << 4);
-          const Vec3 shift(ix * period_.x(), iy * period_.y(), iz * period_.z());
-          for (std::size_t m = grid.cell_start[cell]; m < grid.cell_start[cell + 1]; ++m) {
-            const std::uint32_t j = grid.members[m];
-            if (j == i) continue;
-            // Images are checked one by one: in a box of 2–3 cutoffs a partner can
-            // sit in the next cell through the boundary and also directly.
-            if ((xi - x[j] - shift).squaredNorm() < reach2) emit(j, image);
-          }
-        }
-  };
+    search_region(fluid_grid, x, lo, hi, reach, period_,
+                  [&](std::uint32_t j, std::uint32_t image) { out.push_back(j | (image << index_bits)); });
+  });
 
-  // One visit per particle: each chunk of particles lists into its own buffer (fluid
-  // partners, then boundary ones), and the buffers are copied into place once the
-  // offsets are known. A particle's entries do not depend on the chunking.
-  constexpr std::size_t chunk = 512;
-  const std::size_t chunks = (fluid_count + chunk - 1) / chunk;
-  std::vector<std::vector<std::uint32_t>> listed(chunks);
-  std::vector<std::size_t> counts(fluid_count + 1, 0), fluid_counts(fluid_count, 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks), [&](const auto& r) {
-    std::vector<std::uint32_t> boundary;
-    for (std::size_t c = r.begin(); c < r.end(); ++c) {
-      std::vector<std::uint32_t>& out = listed[c];
-      for (std::size_t i = c * chunk; i < std::min(fluid_count, (c + 1) * chunk); ++i) {
-        const std::size_t start = out.size();
-        boundary.clear();
-        visit(i, [&](std::uint32_t j, std::uint32_t image) {
-          (j < fluid_count ? out : boundary).push_back(j | (image << index_bits));
-        });
-        fluid_counts[i] = out.size() - start;
-        out.insert(out.end(), boundary.begin(), boundary.end());
-        counts[i + 1] = out.size() - start;
-      }
-    }
-  });
-  offsets_.resize(fluid_count + 1);
-  std::partial_sum(counts.begin(), counts.end(), offsets_.begin());
-  entries_.resize(offsets_.back());
-  boundary_begin_.resize(fluid_count);
-  for (std::size_t i = 0; i < fluid_count; ++i) boundary_begin_[i] = offsets_[i] + fluid_counts[i];
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks), [&](const auto& r) {
-    for (std::size_t c = r.begin(); c < r.end(); ++c)
-      std::copy(listed[c].begin(), listed[c].end(), entries_.begin() + static_cast<std::ptrdiff_t>(offsets_[c * chunk]));
-  });
+  if (x.size() > fluid_count) {
+    const CellGrid boundary_grid = make_grid(x, fluid_count, x.size(), box, 0.5 * reach);
+    list_in_chunks(fluid_count, 512, entries_.size(), boundary_offsets_, entries_,
+                   [&](std::size_t i, std::vector<std::uint32_t>& out) {
+      search_region(boundary_grid, x, x[i], x[i], reach, period_,
+                    [&](std::uint32_t j, std::uint32_t image) { out.push_back(j | (image << index_bits)); });
+    });
+  } else {
+    boundary_offsets_.assign(fluid_count + 1, entries_.size());
+  }
   reference_positions_ = x;
   ++builds_;
 }
@@ -176,9 +261,9 @@ bool NeighbourList::needs_rebuild(const std::vector<Vec3>& x, double elapsed) co
 }
 
 std::size_t NeighbourList::bytes() const {
-  return (offsets_.capacity() + boundary_begin_.capacity()) * sizeof(std::size_t) +
-         entries_.capacity() * sizeof(std::uint32_t) +
-         reference_positions_.capacity() * sizeof(Vec3);
+  return (cluster_offsets_.capacity() + boundary_offsets_.capacity()) * sizeof(std::size_t) +
+         (entries_.capacity() + members_.capacity() + cluster_of_.capacity()) * sizeof(std::uint32_t) +
+         cluster_size_.capacity() + reference_positions_.capacity() * sizeof(Vec3);
 }
 
 }  // namespace vesph

@@ -1,13 +1,16 @@
 #pragma once
-// Verlet neighbour list (full: every fluid particle lists all its partners, fluid
-// and wall) built from a cell-linked list, periodic in x, y (and z when the box is
-// fully periodic). Each entry packs the partner index with the periodic image it
-// was found in, so that positions need not be wrapped between rebuilds and the
-// pair loop needs no minimum-image arithmetic. The image is two bits per axis
-// (0, 1, 2 for −1, 0, +1 periods) so that a vectorised pair loop unpacks it with
-// shifts instead of a table lookup. Each particle lists its fluid partners first
-// and its boundary partners after them: the fluid–fluid part of a pass is then one
-// branch-free loop.
+// Verlet neighbour lists built from cell-linked lists, periodic in x, y (and z when
+// the box is fully periodic), in two parts:
+// - fluid–fluid pairs as cluster-pair lists: the fluid particles are grouped into
+//   clusters of `cluster_width` spatially close particles (columns in x–y sorted by
+//   z), and each cluster lists every fluid particle within the reach of its bounding
+//   box, its own members included. A pair pass evaluates one listed partner against
+//   all of a cluster's members at once with contiguous vector arithmetic: the
+//   partner's data is read once per cluster instead of gathered once per particle.
+// - fluid–boundary pairs (walls, sphere shells) as a list per fluid particle.
+// Each entry packs the partner index with the periodic image it was found in, so that
+// positions need not be wrapped between rebuilds and no pair loop does minimum-image
+// arithmetic. The image is two bits per axis (0, 1, 2 for −1, 0, +1 periods).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -21,13 +24,18 @@ class NeighbourList {
   static constexpr int image_bits = 6;  // two bits per axis
   static constexpr int index_bits = 32 - image_bits;
   static constexpr std::uint32_t index_mask = (1u << index_bits) - 1u;
+  static constexpr std::uint32_t unshifted_image = 1u | 1u << 2 | 1u << 4;  // no period crossed
+  static constexpr std::size_t cluster_width = 8;  // one AVX-512 register of doubles
 
   // Periods crossed along `axis` (−1, 0, +1) by a packed entry.
   [[nodiscard]] static int image_along(std::uint32_t entry, int axis) {
     return static_cast<int>((entry >> (index_bits + 2 * axis)) & 3u) - 1;
   }
+  [[nodiscard]] static std::uint32_t index_of(std::uint32_t entry) { return entry & index_mask; }
+  [[nodiscard]] static std::uint32_t image_of(std::uint32_t entry) { return entry >> index_bits; }
 
-  // `positions` must already be wrapped into the box; only [0, fluid_count) get lists.
+  // `positions` must already be wrapped into the box; [0, fluid_count) are fluid
+  // particles, the rest boundary particles. Throws if the reach exceeds a period.
   void build(const std::vector<Vec3>& positions, std::size_t fluid_count, const Box& box,
              double cutoff, double skin);
 
@@ -39,24 +47,43 @@ class NeighbourList {
   [[nodiscard]] bool needs_rebuild(const std::vector<Vec3>& positions, double elapsed) const;
   void set_affine_shear(double shear_rate, double z_mid) { shear_rate_ = shear_rate; z_mid_ = z_mid; }
 
-  [[nodiscard]] std::size_t begin(std::size_t i) const { return offsets_[i]; }
-  [[nodiscard]] std::size_t end(std::size_t i) const { return offsets_[i + 1]; }
-  // Entries [begin(i), boundary_begin(i)) are fluid partners, [boundary_begin(i), end(i)) boundary ones.
-  [[nodiscard]] std::size_t boundary_begin(std::size_t i) const { return boundary_begin_[i]; }
-  [[nodiscard]] std::uint32_t partner(std::size_t k) const { return entries_[k] & index_mask; }
-  [[nodiscard]] const Vec3& image_shift(std::size_t k) const { return shift_of_image_[entries_[k] >> index_bits]; }
-  // x_j's periodic shift by image code (entry >> index_bits): a lookup for scalar loops.
+  // Fluid–fluid part. Cluster c has cluster_size(c) ≤ cluster_width members; its
+  // member array always holds cluster_width indices, the unused lanes repeating the
+  // last member (a pass computes them and discards the result).
+  [[nodiscard]] std::size_t cluster_count() const { return cluster_size_.size(); }
+  [[nodiscard]] std::size_t cluster_size(std::size_t c) const { return cluster_size_[c]; }
+  [[nodiscard]] const std::uint32_t* cluster_members(std::size_t c) const { return &members_[c * cluster_width]; }
+  [[nodiscard]] std::size_t cluster_of(std::size_t i) const { return cluster_of_[i]; }
+  // Entries [cluster_begin(c), cluster_end(c)): fluid partners within the reach of the
+  // cluster's bounding box, each member itself (unshifted) among them.
+  [[nodiscard]] std::size_t cluster_begin(std::size_t c) const { return cluster_offsets_[c]; }
+  [[nodiscard]] std::size_t cluster_end(std::size_t c) const { return cluster_offsets_[c + 1]; }
+
+  // Fluid–boundary part: entries [boundary_begin(i), boundary_end(i)) of fluid particle i.
+  [[nodiscard]] std::size_t boundary_begin(std::size_t i) const { return boundary_offsets_[i]; }
+  [[nodiscard]] std::size_t boundary_end(std::size_t i) const { return boundary_offsets_[i + 1]; }
+
+  [[nodiscard]] std::uint32_t partner(std::size_t k) const { return index_of(entries_[k]); }
+  [[nodiscard]] const Vec3& image_shift(std::size_t k) const { return shift_of_image_[image_of(entries_[k])]; }
+  // x_j's periodic shift by image code (entry >> index_bits).
   [[nodiscard]] const std::array<Vec3, 64>& shift_of_image() const { return shift_of_image_; }
   [[nodiscard]] const std::uint32_t* entries() const { return entries_.data(); }
   [[nodiscard]] const Vec3& period() const { return period_; }  // box lengths the images shift by
   [[nodiscard]] std::size_t entry_count() const { return entries_.size(); }
+  // Fluid–fluid pair evaluations per pass: every cluster entry against cluster_width lanes.
+  [[nodiscard]] std::size_t fluid_pair_evaluations() const { return cluster_offsets_.back() * cluster_width; }
   [[nodiscard]] std::size_t builds() const { return builds_; }
   [[nodiscard]] std::size_t bytes() const;
 
  private:
-  std::vector<std::size_t> offsets_;
-  std::vector<std::size_t> boundary_begin_;
-  std::vector<std::uint32_t> entries_;
+  void form_clusters(const std::vector<Vec3>& positions, std::size_t fluid_count, const Box& box);
+
+  std::vector<std::uint32_t> members_;       // cluster_width per cluster
+  std::vector<std::uint8_t> cluster_size_;
+  std::vector<std::uint32_t> cluster_of_;    // per fluid particle
+  std::vector<std::size_t> cluster_offsets_{0};   // into entries_, per cluster
+  std::vector<std::size_t> boundary_offsets_{0};  // into entries_, per fluid particle
+  std::vector<std::uint32_t> entries_;       // cluster entries, then boundary entries
   Vec3 period_ = Vec3::Zero();
   std::array<Vec3, 64> shift_of_image_{};
   std::vector<Vec3> reference_positions_;
