@@ -152,7 +152,12 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
         throw SceneError("numerics.time_step_safety", "must not exceed 1 (it scales the stability limits)");
     }
     spec.numerics.time_step = numerics->optional_positive("time_step");
-    if (numerics->has("neighbour_skin")) spec.numerics.neighbour_skin = numerics->non_negative("neighbour_skin");
+    if (numerics->has("neighbour_skin")) {
+      spec.numerics.neighbour_skin = numerics->non_negative("neighbour_skin");
+      // cutoff + skin ≤ 2 cutoff ≤ every period: one image either way covers the reach.
+      if (spec.numerics.neighbour_skin > 1.0)
+        throw SceneError("numerics.neighbour_skin", "must not exceed 1 (it is a fraction of the cutoff)");
+    }
     numerics->finish();
   }
 

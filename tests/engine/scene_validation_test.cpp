@@ -113,6 +113,7 @@ TEST(SceneValidation, RejectsBadInputNamingTheKey) {
       {"reference density above density", [](auto& j) { j["fluid"]["reference_density"] = 1.2; },
        "fluid.reference_density"},
       {"safety factor above one", [](auto& j) { j["numerics"]["time_step_safety"] = 2; }, "numerics.time_step_safety"},
+      {"skin above one cutoff", [](auto& j) { j["numerics"]["neighbour_skin"] = 1.5; }, "numerics.neighbour_skin"},
       {"unknown initial velocity", [](auto& j) { j["initial_velocity"] = "poiseuille"; }, "initial_velocity"},
   };
   for (const auto& c : cases) {
