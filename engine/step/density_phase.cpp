@@ -51,7 +51,7 @@ void compute_number_density(System& system) {
                                      0.5 * (pi(0, 2) + pi(2, 0)), 0.5 * (pi(1, 2) + pi(2, 1))};
       }
     }
-  });
+  }, kClusterGrain);
 }
 
 }  // namespace vesph

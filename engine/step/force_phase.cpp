@@ -163,7 +163,7 @@ WallForces forces(System& system) {
       p.acceleration[i] = force * inv_mass;
       if constexpr (Polymer) p.velocity_gradient[i] = kappa;
     }
-  });
+  }, kClusterGrain);
 
   if constexpr (Spheres) {
     RigidSpheres& s = *system.spheres;

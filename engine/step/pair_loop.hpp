@@ -60,14 +60,18 @@ inline void for_each_partner(const NeighbourList& list, const Vec3* x, std::size
   for_each_listed_partner(list, x, i, list.boundary_begin(i), list.boundary_end(i), cutoff2, body);
 }
 
-// Accumulates over every fluid particle in parallel: accumulate(i, acc) adds particle
-// i's share into acc. The split is fixed (deterministic reduce, constant grain) so
-// that the summation order, hence every bit of the result, does not depend on the
-// number of threads. Sums too large to return per particle (per-sphere forces) use
-// this form directly.
+// Items per parallel task: 256 particles, or the 32 clusters that hold as many (a
+// grain of 256 clusters left 2 threads unbalanced in a 10⁴-particle box).
+inline constexpr std::size_t kParticleGrain = 256;
+inline constexpr std::size_t kClusterGrain = kParticleGrain / NeighbourList::cluster_width;
+
+// Accumulates over items [0, n) (fluid particles, or clusters of them) in parallel:
+// accumulate(i, acc) adds item i's share into acc. The split is fixed (deterministic
+// reduce, constant grain) so that the summation order, hence every bit of the result,
+// does not depend on the number of threads. Sums too large to return per item
+// (per-sphere forces) use this form directly.
 template <class Sum, class Accumulate>
-inline Sum parallel_accumulate_over(std::size_t n, Accumulate&& accumulate) {
-  constexpr std::size_t grain = 256;
+inline Sum parallel_accumulate_over(std::size_t n, Accumulate&& accumulate, std::size_t grain = kParticleGrain) {
   return tbb::parallel_deterministic_reduce(
       tbb::blocked_range<std::size_t>(0, n, grain), Sum{},
       [&](const tbb::blocked_range<std::size_t>& r, Sum acc) {
@@ -84,8 +88,8 @@ inline Sum parallel_sum_over(std::size_t n, PerParticle&& per_particle) {
 }
 
 template <class PerParticle>
-inline void parallel_over(std::size_t n, PerParticle&& per_particle) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& r) {
+inline void parallel_over(std::size_t n, PerParticle&& per_particle, std::size_t grain = kParticleGrain) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const auto& r) {
     for (std::size_t i = r.begin(); i < r.end(); ++i) per_particle(i);
   });
 }
