@@ -47,5 +47,7 @@ target_include_directories(vesph_engine PRIVATE ${HDF5_C_INCLUDE_DIRS})
 # the machine's instruction set, so that the vectors are AVX-512 registers where the
 # build machine has them (Eigen's alignment is pinned project-wide in the top-level
 # CMakeLists.txt so that it does not change with it).
+# GCC 12 warns "'__Y' may be used uninitialized" inside its own _mm512_sqrt_pd (the
+# intrinsic's deliberately undefined pass-through operand), hence the -Wno.
 set_source_files_properties(step/density_phase.cpp step/force_phase.cpp PROPERTIES
-  COMPILE_OPTIONS "$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>")
+  COMPILE_OPTIONS "-Wno-maybe-uninitialized;$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>")

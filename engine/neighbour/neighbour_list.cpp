@@ -109,10 +109,9 @@ void search_region(const CellGrid& grid, const std::vector<Vec3>& x, const Vec3&
 
 // Lists for items [0, count): list(item, out) appends item's entries to out. Each
 // chunk of items lists into its own buffer, copied into place once the offsets are
-// known; an item's entries do not depend on the chunking. They go after the first
-// `base` entries, which are kept.
+// known; an item's entries do not depend on the chunking.
 template <class List>
-void list_in_chunks(std::size_t count, std::size_t chunk, std::size_t base, std::vector<std::size_t>& offsets,
+void list_in_chunks(std::size_t count, std::size_t chunk, std::vector<std::size_t>& offsets,
                     std::vector<std::uint32_t>& entries, List&& list) {
   const std::size_t chunks = (count + chunk - 1) / chunk;
   std::vector<std::vector<std::uint32_t>> listed(chunks);
@@ -125,7 +124,6 @@ void list_in_chunks(std::size_t count, std::size_t chunk, std::size_t base, std:
         counts[item + 1] = listed[c].size() - start;
       }
   });
-  counts[0] = base;
   offsets.resize(count + 1);
   std::partial_sum(counts.begin(), counts.end(), offsets.begin());
   entries.resize(offsets.back());
@@ -215,27 +213,29 @@ void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, c
   // Cells of half the reach: a query covers (extent + 2 reach) in steps of reach/2,
   // fewer candidates for the (4π/3) reach³ kept than cells of the full reach give.
   const CellGrid fluid_grid = make_grid(x, 0, fluid_count, box, 0.5 * reach);
-  list_in_chunks(clusters, 64, 0, cluster_offsets_, entries_, [&](std::size_t c, std::vector<std::uint32_t>& out) {
+  const bool boundaries = x.size() > fluid_count;
+  const CellGrid boundary_grid = boundaries ? make_grid(x, fluid_count, x.size(), box, 0.5 * reach) : CellGrid{};
+  std::vector<std::size_t> fluid_entries(clusters);
+  list_in_chunks(clusters, 64, cluster_offsets_, entries_, [&](std::size_t c, std::vector<std::uint32_t>& out) {
     const std::uint32_t* m = cluster_members(c);
     Vec3 lo = x[m[0]], hi = x[m[0]];
     for (std::size_t lane = 1; lane < cluster_size_[c]; ++lane) {
       lo = lo.cwiseMin(x[m[lane]]);
       hi = hi.cwiseMax(x[m[lane]]);
     }
-    search_region(fluid_grid, x, lo, hi, reach, period_,
-                  [&](std::uint32_t j, std::uint32_t image) { out.push_back(j | (image << index_bits)); });
+    const std::size_t start = out.size();
+    auto emit = [&](std::uint32_t j, std::uint32_t image) { out.push_back(j | (image << index_bits)); };
+    search_region(fluid_grid, x, lo, hi, reach, period_, emit);
+    fluid_entries[c] = out.size() - start;
+    if (boundaries) {
+      const std::size_t boundary_start = out.size();
+      search_region(boundary_grid, x, lo, hi, reach, period_, emit);
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(boundary_start), out.end(),
+                [](std::uint32_t a, std::uint32_t b) { return index_of(a) < index_of(b) || (index_of(a) == index_of(b) && a < b); });
+    }
   });
-
-  if (x.size() > fluid_count) {
-    const CellGrid boundary_grid = make_grid(x, fluid_count, x.size(), box, 0.5 * reach);
-    list_in_chunks(fluid_count, 512, entries_.size(), boundary_offsets_, entries_,
-                   [&](std::size_t i, std::vector<std::uint32_t>& out) {
-      search_region(boundary_grid, x, x[i], x[i], reach, period_,
-                    [&](std::uint32_t j, std::uint32_t image) { out.push_back(j | (image << index_bits)); });
-    });
-  } else {
-    boundary_offsets_.assign(fluid_count + 1, entries_.size());
-  }
+  boundary_begin_.resize(clusters);
+  for (std::size_t c = 0; c < clusters; ++c) boundary_begin_[c] = cluster_offsets_[c] + fluid_entries[c];
   reference_positions_ = x;
   ++builds_;
 }
@@ -261,7 +261,7 @@ bool NeighbourList::needs_rebuild(const std::vector<Vec3>& x, double elapsed) co
 }
 
 std::size_t NeighbourList::bytes() const {
-  return (cluster_offsets_.capacity() + boundary_offsets_.capacity()) * sizeof(std::size_t) +
+  return (cluster_offsets_.capacity() + boundary_begin_.capacity()) * sizeof(std::size_t) +
          (entries_.capacity() + members_.capacity() + cluster_of_.capacity()) * sizeof(std::uint32_t) +
          cluster_size_.capacity() + reference_positions_.capacity() * sizeof(Vec3);
 }

@@ -7,7 +7,9 @@
 //   box, its own members included. A pair pass evaluates one listed partner against
 //   all of a cluster's members at once with contiguous vector arithmetic: the
 //   partner's data is read once per cluster instead of gathered once per particle.
-// - fluid–boundary pairs (walls, sphere shells) as a list per fluid particle.
+//   The boundary particles (walls, sphere shells) within that reach follow the fluid
+//   ones in the cluster's list, sorted by index (so by wall and by sphere), and are
+//   evaluated the same way with the no-slip velocity of each pair.
 // Each entry packs the partner index with the periodic image it was found in, so that
 // positions need not be wrapped between rebuilds and no pair loop does minimum-image
 // arithmetic. The image is two bits per axis (0, 1, 2 for −1, 0, +1 periods).
@@ -54,14 +56,12 @@ class NeighbourList {
   [[nodiscard]] std::size_t cluster_size(std::size_t c) const { return cluster_size_[c]; }
   [[nodiscard]] const std::uint32_t* cluster_members(std::size_t c) const { return &members_[c * cluster_width]; }
   [[nodiscard]] std::size_t cluster_of(std::size_t i) const { return cluster_of_[i]; }
-  // Entries [cluster_begin(c), cluster_end(c)): fluid partners within the reach of the
-  // cluster's bounding box, each member itself (unshifted) among them.
+  // Entries [cluster_begin(c), boundary_begin(c)): fluid partners within the reach of
+  // the cluster's bounding box, each member itself (unshifted) among them;
+  // [boundary_begin(c), cluster_end(c)): boundary partners within that reach, by index.
   [[nodiscard]] std::size_t cluster_begin(std::size_t c) const { return cluster_offsets_[c]; }
+  [[nodiscard]] std::size_t boundary_begin(std::size_t c) const { return boundary_begin_[c]; }
   [[nodiscard]] std::size_t cluster_end(std::size_t c) const { return cluster_offsets_[c + 1]; }
-
-  // Fluid–boundary part: entries [boundary_begin(i), boundary_end(i)) of fluid particle i.
-  [[nodiscard]] std::size_t boundary_begin(std::size_t i) const { return boundary_offsets_[i]; }
-  [[nodiscard]] std::size_t boundary_end(std::size_t i) const { return boundary_offsets_[i + 1]; }
 
   [[nodiscard]] std::uint32_t partner(std::size_t k) const { return index_of(entries_[k]); }
   [[nodiscard]] const Vec3& image_shift(std::size_t k) const { return shift_of_image_[image_of(entries_[k])]; }
@@ -70,8 +70,8 @@ class NeighbourList {
   [[nodiscard]] const std::uint32_t* entries() const { return entries_.data(); }
   [[nodiscard]] const Vec3& period() const { return period_; }  // box lengths the images shift by
   [[nodiscard]] std::size_t entry_count() const { return entries_.size(); }
-  // Fluid–fluid pair evaluations per pass: every cluster entry against cluster_width lanes.
-  [[nodiscard]] std::size_t fluid_pair_evaluations() const { return cluster_offsets_.back() * cluster_width; }
+  // Pair evaluations per pass: every cluster entry against cluster_width lanes.
+  [[nodiscard]] std::size_t pair_evaluations() const { return cluster_offsets_.back() * cluster_width; }
   [[nodiscard]] std::size_t builds() const { return builds_; }
   [[nodiscard]] std::size_t bytes() const;
 
@@ -81,9 +81,9 @@ class NeighbourList {
   std::vector<std::uint32_t> members_;       // cluster_width per cluster
   std::vector<std::uint8_t> cluster_size_;
   std::vector<std::uint32_t> cluster_of_;    // per fluid particle
-  std::vector<std::size_t> cluster_offsets_{0};   // into entries_, per cluster
-  std::vector<std::size_t> boundary_offsets_{0};  // into entries_, per fluid particle
-  std::vector<std::uint32_t> entries_;       // cluster entries, then boundary entries
+  std::vector<std::size_t> cluster_offsets_{0};  // into entries_, per cluster
+  std::vector<std::size_t> boundary_begin_;      // into entries_, per cluster
+  std::vector<std::uint32_t> entries_;
   Vec3 period_ = Vec3::Zero();
   std::array<Vec3, 64> shift_of_image_{};
   std::vector<Vec3> reference_positions_;

@@ -3,6 +3,7 @@
 // particle i carries the rigid surface velocity at the point nearest i,
 // extrapolated through the surface like the Morris wall condition, with the
 // correction clamped to ±0.5 so that v_ij stays bounded as i reaches the surface.
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 

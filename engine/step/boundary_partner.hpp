@@ -24,6 +24,9 @@ class BoundaryPartner {
   [[nodiscard]] bool is_sphere(std::size_t j) const { return j >= sphere_begin_; }
   [[nodiscard]] bool is_top_wall(std::size_t j) const { return j >= top_begin_ && j < sphere_begin_; }
   [[nodiscard]] std::size_t sphere_of(std::size_t j) const { return spheres_->body_of(j - sphere_begin_); }
+  [[nodiscard]] double top_plane() const { return top_; }  // z of the top wall (the bottom one is z = 0)
+  [[nodiscard]] const Vec3& wall_velocity(bool top) const { return top ? v_top_ : v_bottom_; }
+  [[nodiscard]] const RigidSpheres& spheres() const { return *spheres_; }
   // x_j − X for a sphere boundary particle.
   [[nodiscard]] const Vec3& offset(std::size_t j) const { return spheres_->offset[j - sphere_begin_]; }
 

@@ -8,13 +8,13 @@
 namespace vesph {
 namespace {
 
-// Σ_j W(r_ij) over the fluid partners of each member of cluster c, the self term W(0)
-// among them. Flattened: the vector arithmetic is only fast once every call in it is
+// d_i = Σ_j W(r_ij) for each member of cluster c over its fluid and boundary partners,
+// the self term W(0) among them. Flattened: the vector arithmetic is only fast once every call in it is
 // inlined, which GCC's size heuristics otherwise stop short of.
-[[gnu::flatten]] Lanes fluid_kernel_sums(const NeighbourList& list, const Vec3* x, std::size_t c,
+[[gnu::flatten]] Lanes kernel_sums(const NeighbourList& list, const Vec3* x, std::size_t c,
                                           const QuinticKernel kernel) {
   Lanes sum = 0.0;
-  for_each_cluster_entry(list, x, c, [&](std::uint32_t, const Lanes&, const Lanes&, const Lanes&, const Lanes& r2) {
+  for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.cluster_end(c), [&](std::uint32_t, const Lanes&, const Lanes&, const Lanes&, const Lanes& r2) {
     sum += kernel.value(stdx::sqrt(r2));
   });
   return sum;
@@ -25,19 +25,16 @@ namespace {
 void compute_number_density(System& system) {
   Particles& p = system.particles;
   const QuinticKernel kernel = system.kernel;
-  const double cutoff2 = kernel.cutoff() * kernel.cutoff();
   const Vec3* x = p.position.data();
   const EquationOfState eos = system.equation_of_state;
   const NeighbourList& list = system.neighbours;
   const OldroydB* polymer = system.polymer ? &*system.polymer : nullptr;
   parallel_over(list.cluster_count(), [&](std::size_t c) {
-    const Lanes fluid_sum = fluid_kernel_sums(list, x, c, kernel);
+    const Lanes density = kernel_sums(list, x, c, kernel);
     const std::uint32_t* members = list.cluster_members(c);
     for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
       const std::size_t i = members[lane];
-      double d = fluid_sum[lane];
-      for_each_listed_partner(list, x, i, list.boundary_begin(i), list.boundary_end(i), cutoff2,
-                              [&](std::uint32_t, const Vec3&, double r2) { d += kernel.value(std::sqrt(r2)); });
+      const double d = density[lane];
       p.number_density[i] = d;
       const double inverse = 1.0 / d;
       p.inverse_density[i] = inverse;

@@ -4,6 +4,7 @@
 
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
+#include "engine/step/no_slip_lanes.hpp"
 #include "engine/step/pair_loop.hpp"
 
 namespace vesph {
@@ -62,7 +63,7 @@ template <bool Polymer>
   Lanes pi_scalar = 0.0;  // P_i/d_i² (Newtonian)
   if constexpr (!Polymer) pi_scalar = lanes_of(m, [&](std::uint32_t i) { return p_over_d2[i]; });
   FluidPairSums s;
-  for_each_cluster_entry(list, x, c, [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+  for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.boundary_begin(c), [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
                                          const Lanes& r2) {
     const Lanes rij = stdx::sqrt(r2);
     const Lanes inv_r = pair_inverse_distance(rij);  // the pair's one division
@@ -95,13 +96,128 @@ template <bool Polymer>
   return s;
 }
 
+// Adds the boundary (wall, sphere) partners of cluster c's members to their sums, and
+// their reactions to `out`: the no-slip velocity of each pair, i's own density and stress
+// for the boundary particle. The pair force is
+// −2W'(Π_i/d_i²)·e + (2(D+2)η_s W' e·v_ij / (r d_i²)) e, and κ_i gains −(W'/d_i) v_ij eᵀ.
+// The entries come sorted by index, so a sphere's are consecutive and its force and
+// torque are summed over the lanes once per run of them.
+template <bool Polymer, bool Spheres>
+[[gnu::flatten]] void add_boundary_pairs(const NeighbourList& list, const Vec3* x, std::size_t c,
+                                         const FluidPairData in, const BoundaryPartner& boundary,
+                                         std::size_t sphere_terms, FluidPairSums& s, Reactions& out) {
+  const std::size_t begin = list.boundary_begin(c), end = list.cluster_end(c);
+  if (begin == end) return;
+  const QuinticKernel kernel = in.kernel;
+  const std::uint32_t* m = list.cluster_members(c);
+  const std::size_t members = list.cluster_size(c);
+  const double* vd = in.v;
+  const Lanes3 vi{lanes_of(m, [&](std::uint32_t i) { return vd[3 * i]; }),
+                  lanes_of(m, [&](std::uint32_t i) { return vd[3 * i + 1]; }),
+                  lanes_of(m, [&](std::uint32_t i) { return vd[3 * i + 2]; })};
+  const Lanes inv_di = lanes_of(m, [&](std::uint32_t i) { return in.inv_d[i]; });
+  const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
+  const Lanes viscous_inv_di2 = in.viscous * inv_di * inv_di;
+  // 2Π_i/d_i²: P_i/d_i² (Newtonian) or its six components (Oldroyd-B).
+  std::array<Lanes, 6> two_stress;
+  if constexpr (Polymer) {
+    for (int k = 0; k < 6; ++k) two_stress[k] = 2.0 * lanes_of(m, [&](std::uint32_t i) { return in.stress[6 * i + k]; });
+  } else {
+    two_stress[0] = 2.0 * lanes_of(m, [&](std::uint32_t i) { return in.p_over_d2[i]; });
+  }
+  const double top = boundary.top_plane();
+  Lanes3 top_wall{0.0, 0.0, 0.0}, bottom_wall{0.0, 0.0, 0.0};
+  constexpr std::size_t no_sphere = ~std::size_t{0};
+  std::size_t run_sphere = no_sphere;
+  Lanes3 run_force{0.0, 0.0, 0.0}, run_torque{0.0, 0.0, 0.0};
+  auto end_run = [&] {
+    if (run_sphere == no_sphere) return;
+    if (out.sphere.empty()) out.sphere.assign(sphere_terms, Vec3::Zero());
+    // F = Σ_b m a_b, T = Σ_b (x_b − X) × m a_b, m a_b being the reaction of the pair.
+    out.sphere[2 * run_sphere] -= Vec3(sum_of_lanes(run_force.x, members), sum_of_lanes(run_force.y, members),
+                                       sum_of_lanes(run_force.z, members));
+    out.sphere[2 * run_sphere + 1] -= Vec3(sum_of_lanes(run_torque.x, members), sum_of_lanes(run_torque.y, members),
+                                           sum_of_lanes(run_torque.z, members));
+    run_force = run_torque = {0.0, 0.0, 0.0};
+  };
+  for_each_cluster_entry(list, x, c, begin, end, [&](std::uint32_t j, const Lanes& rx, const Lanes& ry,
+                                                    const Lanes& rz, const Lanes& r2) {
+    const Lanes rij = stdx::sqrt(r2);
+    const Lanes inv_r = pair_inverse_distance(rij);
+    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
+    const Lanes dw = kernel.derivative(rij);
+    const bool sphere = Spheres && boundary.is_sphere(j);
+    const Lanes3 vj = [&]() -> Lanes3 {
+      if constexpr (Spheres) {
+        if (sphere) {
+          const std::size_t k = boundary.sphere_of(j);
+          const Vec3& rj = boundary.offset(j);
+          const RigidSpheres& bodies = boundary.spheres();
+          return sphere_partner_velocity(vi, {rx + rj.x(), ry + rj.y(), rz + rj.z()}, rj, bodies.radius,
+                                         bodies.velocity[k], bodies.spin[k]);
+        }
+      }
+      const bool top_wall_j = boundary.is_top_wall(j);
+      const Lanes fluid_distance = top_wall_j ? top - zi : zi;
+      const double wall_distance = top_wall_j ? x[j].z() - top : -x[j].z();
+      return wall_partner_velocity(vi, boundary.wall_velocity(top_wall_j), fluid_distance, wall_distance);
+    }();
+    const Lanes vx = vi.x - vj.x, vy = vi.y - vj.y, vz = vi.z - vj.z;
+    const Lanes viscous_part = (ex * vx + ey * vy + ez * vz) * inv_r * dw * viscous_inv_di2;
+    const Lanes3 f = [&]() -> Lanes3 {
+      if constexpr (Polymer) {
+        const auto& [sxx, syy, szz, sxy, sxz, syz] = two_stress;
+        return {viscous_part * ex - dw * (sxx * ex + sxy * ey + sxz * ez),
+                viscous_part * ey - dw * (sxy * ex + syy * ey + syz * ez),
+                viscous_part * ez - dw * (sxz * ex + syz * ey + szz * ez)};
+      } else {
+        const Lanes along = viscous_part - dw * two_stress[0];
+        return {along * ex, along * ey, along * ez};
+      }
+    }();
+    if constexpr (Polymer) {
+      const Lanes w = dw * inv_di;
+      const Lanes wx = w * vx, wy = w * vy, wz = w * vz;
+      s.k00 -= wx * ex; s.k01 -= wx * ey; s.k02 -= wx * ez;
+      s.k10 -= wy * ex; s.k11 -= wy * ey; s.k12 -= wy * ez;
+      s.k20 -= wz * ex; s.k21 -= wz * ey; s.k22 -= wz * ez;
+    }
+    s.fx += f.x;
+    s.fy += f.y;
+    s.fz += f.z;
+    if (!sphere) {
+      Lanes3& wall = boundary.is_top_wall(j) ? top_wall : bottom_wall;
+      wall.x += f.x;
+      wall.y += f.y;
+      wall.z += f.z;
+    } else if constexpr (Spheres) {
+      const std::size_t k = boundary.sphere_of(j);
+      if (k != run_sphere) {
+        end_run();
+        run_sphere = k;
+      }
+      const Vec3& rj = boundary.offset(j);
+      run_force.x += f.x;
+      run_force.y += f.y;
+      run_force.z += f.z;
+      run_torque.x += rj.y() * f.z - rj.z() * f.y;
+      run_torque.y += rj.z() * f.x - rj.x() * f.z;
+      run_torque.z += rj.x() * f.y - rj.y() * f.x;
+    }
+  });
+  end_run();
+  out.walls.top += Vec3(sum_of_lanes(top_wall.x, members), sum_of_lanes(top_wall.y, members),
+                        sum_of_lanes(top_wall.z, members));
+  out.walls.bottom += Vec3(sum_of_lanes(bottom_wall.x, members), sum_of_lanes(bottom_wall.y, members),
+                           sum_of_lanes(bottom_wall.z, members));
+}
+
 // Momentum (and, for Oldroyd-B, the velocity gradient κ) of every fluid particle.
 template <bool Polymer, bool Spheres>
 WallForces forces(System& system) {
   Particles& p = system.particles;
   const QuinticKernel& kernel = system.kernel;
   const BoundaryPartner boundary(system);
-  const double cutoff2 = kernel.cutoff() * kernel.cutoff();
   const double viscous = 2.0 * (kDimensions + 2.0) * system.spec.fluid.solvent_viscosity;
   const double inv_mass = 1.0 / system.spec.particle_mass();
   const std::size_t sphere_terms = Spheres ? 2 * system.spheres->count() : 0;
@@ -114,54 +230,21 @@ WallForces forces(System& system) {
 
   const NeighbourList& list = system.neighbours;
   const Reactions total = parallel_accumulate_over<Reactions>(list.cluster_count(), [&](std::size_t c, Reactions& out) {
-    const FluidPairSums sums = fluid_pair_sums<Polymer>(list, x, c, fluid);
+    FluidPairSums sums = fluid_pair_sums<Polymer>(list, x, c, fluid);
+    add_boundary_pairs<Polymer, Spheres>(list, x, c, fluid, boundary, sphere_terms, sums, out);
     const std::uint32_t* members = list.cluster_members(c);
     for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
       const std::size_t i = members[lane];
-      const double inv_di = inv_d[i];
-      const Vec3 vi = v[i];
-      const double pi_scalar = Polymer ? 0.0 : p_over_d2[i];  // P_i/d_i² (Newtonian)
-      Mat3 pi_over_d2;                                          // Π_i/d_i² (Oldroyd-B)
       Vec3 force(sums.fx[lane], sums.fy[lane], sums.fz[lane]);
-      Mat3 kappa;
       if constexpr (Polymer) {
         const std::array<double, 6>& m = p.stress_over_density2[i];
+        Mat3 pi_over_d2;  // Π_i/d_i²
         pi_over_d2 << m[0], m[3], m[4], m[3], m[1], m[5], m[4], m[5], m[2];
         force += pi_over_d2 * Vec3(sums.ax[lane], sums.ay[lane], sums.az[lane]);
-        kappa << sums.k00[lane], sums.k01[lane], sums.k02[lane], sums.k10[lane], sums.k11[lane], sums.k12[lane],
-            sums.k20[lane], sums.k21[lane], sums.k22[lane];
+        p.velocity_gradient[i] << sums.k00[lane], sums.k01[lane], sums.k02[lane], sums.k10[lane], sums.k11[lane],
+            sums.k12[lane], sums.k20[lane], sums.k21[lane], sums.k22[lane];
       }
-
-      // Boundary partners (walls, spheres): the no-slip velocity of the pair, i's own
-      // density and stress for the boundary particle, and the reaction on the body.
-      for_each_listed_partner(list, x, i, list.boundary_begin(i), list.boundary_end(i), cutoff2,
-                              [&](std::uint32_t j, const Vec3& r, double r2) {
-        const double rij = std::sqrt(r2);
-        const double inv_r = 1.0 / rij;
-        const Vec3 e = r * inv_r;
-        const double dw = kernel.derivative(rij);
-        const Vec3 vij = vi - boundary.velocity(i, vi, j, r);
-        Vec3 stress_e;  // 2(Π_i/d_i²)·e
-        if constexpr (Polymer)
-          stress_e = 2.0 * (pi_over_d2 * e);
-        else
-          stress_e = 2.0 * pi_scalar * e;
-        const Vec3 pair_force = -dw * stress_e + (viscous * e.dot(vij) * inv_r * dw * inv_di * inv_di) * e;
-        force += pair_force;
-        if (!Spheres || !boundary.is_sphere(j)) {
-          (boundary.is_top_wall(j) ? out.walls.top : out.walls.bottom) += pair_force;
-        } else if constexpr (Spheres) {
-          // F = Σ_b m a_b, T = Σ_b (x_b − X) × m a_b, m a_b being the reaction of the pair.
-          if (out.sphere.empty()) out.sphere.assign(sphere_terms, Vec3::Zero());
-          const std::size_t k = boundary.sphere_of(j);
-          out.sphere[2 * k] -= pair_force;
-          out.sphere[2 * k + 1] -= boundary.offset(j).cross(pair_force);
-        }
-        if constexpr (Polymer) kappa.noalias() -= (dw * inv_di) * vij * e.transpose();
-      });
-
       p.acceleration[i] = force * inv_mass;
-      if constexpr (Polymer) p.velocity_gradient[i] = kappa;
     }
   }, kClusterGrain);
 

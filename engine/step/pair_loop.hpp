@@ -50,14 +50,13 @@ inline void for_each_listed_partner(const NeighbourList& list, const Vec3* x, st
   }
 }
 
-// Every partner of fluid particle i within the cutoff, fluid ones (from its cluster's
-// list) first, then boundary ones.
+// Every partner of fluid particle i within the cutoff, read from its cluster's list:
+// fluid ones first, then boundary ones.
 template <class Body>
 inline void for_each_partner(const NeighbourList& list, const Vec3* x, std::size_t i,
                              double cutoff2, Body&& body) {
   const std::size_t c = list.cluster_of(i);
   for_each_listed_partner(list, x, i, list.cluster_begin(c), list.cluster_end(c), cutoff2, body);
-  for_each_listed_partner(list, x, i, list.boundary_begin(i), list.boundary_end(i), cutoff2, body);
 }
 
 // Items per parallel task: 256 particles, or the 32 clusters that hold as many (a

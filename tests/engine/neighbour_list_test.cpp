@@ -74,7 +74,8 @@ std::vector<Vec3> random_positions(std::size_t n, const Vec3& lo, const Vec3& hi
 
 // Every fluid particle is a member of exactly one cluster, the one cluster_of names;
 // unused lanes repeat the last member; each cluster lists exactly the fluid particles
-// and images within the reach of its members' bounding box.
+// and images within the reach of its members' bounding box, then exactly the boundary
+// ones, those sorted by index.
 void expect_clusters_match_brute_force(const NeighbourList& list, const std::vector<Vec3>& x, std::size_t fluid,
                                        const Box& box, double reach) {
   std::vector<int> seen(fluid, 0);
@@ -95,11 +96,27 @@ void expect_clusters_match_brute_force(const NeighbourList& list, const std::vec
       lo = lo.cwiseMin(x[m[lane]]);
       hi = hi.cwiseMax(x[m[lane]]);
     }
-    ASSERT_EQ(listed(list, list.cluster_begin(c), list.cluster_end(c)),
+    ASSERT_EQ(listed(list, list.cluster_begin(c), list.boundary_begin(c)),
               brute_force_pairs(x, 0, fluid, lo, hi, box, reach))
         << "cluster " << c << " in box " << box.length.transpose();
+    ASSERT_EQ(listed(list, list.boundary_begin(c), list.cluster_end(c)),
+              brute_force_pairs(x, fluid, x.size(), lo, hi, box, reach))
+        << "boundary partners of cluster " << c;
+    for (std::size_t k = list.boundary_begin(c); k + 1 < list.cluster_end(c); ++k)
+      EXPECT_LE(list.partner(k), list.partner(k + 1));
   }
   for (std::size_t i = 0; i < fluid; ++i) EXPECT_EQ(seen[i], 1) << "particle " << i;
+}
+
+// What a particle's scalar traversal visits: every partner and image within the reach
+// (here the cutoff passed), itself left out.
+void expect_traversal_matches_brute_force(const NeighbourList& list, const std::vector<Vec3>& x, std::size_t fluid,
+                                          const Box& box, double reach) {
+  for (std::size_t i = 0; i < fluid; ++i) {
+    std::vector<Pair> expected = brute_force_pairs(x, 0, x.size(), x[i], x[i], box, reach);
+    expected.erase(std::find(expected.begin(), expected.end(), Pair{static_cast<std::uint32_t>(i), 0, 0, 0}));
+    ASSERT_EQ(traversed_pairs(list, x, i, reach), expected) << "particle " << i << " in box " << box.length.transpose();
+  }
 }
 
 // Boxes from the thinnest the scene validation accepts (2 cutoffs, where a partner can
@@ -115,18 +132,14 @@ TEST(NeighbourList, MatchesBruteForceInFullyPeriodicBoxes) {
     NeighbourList list;
     list.build(x, x.size(), box, cutoff, skin);
     expect_clusters_match_brute_force(list, x, x.size(), box, reach);
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      std::vector<Pair> expected = brute_force_pairs(x, 0, x.size(), x[i], x[i], box, reach);
-      expected.erase(std::find(expected.begin(), expected.end(), Pair{static_cast<std::uint32_t>(i), 0, 0, 0}));
-      ASSERT_EQ(traversed_pairs(list, x, i, reach), expected) << "particle " << i << " in box " << length.transpose();
-      EXPECT_EQ(list.boundary_begin(i), list.boundary_end(i));  // no boundary particles
-    }
+    expect_traversal_matches_brute_force(list, x, x.size(), box, reach);
+    for (std::size_t c = 0; c < list.cluster_count(); ++c) EXPECT_EQ(list.boundary_begin(c), list.cluster_end(c));
   }
 }
 
 // Walls: z is not periodic; boundary particles (indices from fluid_count on) sit below
-// and above the fluid and are listed per fluid particle, apart from the clusters.
-TEST(NeighbourList, ListsBoundaryPartnersPerFluidParticleBetweenWalls) {
+// and above the fluid and follow the fluid partners in each cluster's list.
+TEST(NeighbourList, ListsBoundaryPartnersAfterFluidOnesBetweenWalls) {
   const double cutoff = 0.4, skin = 0.04, reach = cutoff + skin;
   std::mt19937 rng(11);
   Box box;
@@ -139,14 +152,10 @@ TEST(NeighbourList, ListsBoundaryPartnersPerFluidParticleBetweenWalls) {
   NeighbourList list;
   list.build(x, fluid, box, cutoff, skin);
   expect_clusters_match_brute_force(list, x, fluid, box, reach);
+  expect_traversal_matches_brute_force(list, x, fluid, box, reach);
   std::size_t with_boundary = 0;
-  for (std::size_t i = 0; i < fluid; ++i) {
-    ASSERT_EQ(listed(list, list.boundary_begin(i), list.boundary_end(i)),
-              brute_force_pairs(x, fluid, x.size(), x[i], x[i], box, reach))
-        << "particle " << i;
-    with_boundary += list.boundary_begin(i) < list.boundary_end(i);
-  }
-  EXPECT_GT(with_boundary, fluid / 4);  // the case is exercised
+  for (std::size_t c = 0; c < list.cluster_count(); ++c) with_boundary += list.boundary_begin(c) < list.cluster_end(c);
+  EXPECT_GT(with_boundary, list.cluster_count() / 4);  // the case is exercised
   for (std::size_t k = 0; k < list.entry_count(); ++k) EXPECT_EQ(NeighbourList::image_along(list.entries()[k], 2), 0);
 }
 
