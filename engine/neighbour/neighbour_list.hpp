@@ -1,15 +1,13 @@
 #pragma once
 // Verlet neighbour lists built from cell-linked lists, periodic in x, y (and z when
-// the box is fully periodic), in two parts:
-// - fluid–fluid pairs as cluster-pair lists: the fluid particles are grouped into
-//   clusters of `cluster_width` spatially close particles (columns in x–y sorted by
-//   z), and each cluster lists every fluid particle within the reach of its bounding
-//   box, its own members included. A pair pass evaluates one listed partner against
-//   all of a cluster's members at once with contiguous vector arithmetic: the
-//   partner's data is read once per cluster instead of gathered once per particle.
-//   The boundary particles (walls, sphere shells) within that reach follow the fluid
-//   ones in the cluster's list, sorted by index (so by wall and by sphere), and are
-//   evaluated the same way with the no-slip velocity of each pair.
+// the box is fully periodic), as cluster-pair lists: the fluid particles are grouped
+// into clusters of `cluster_width` spatially close particles (columns in x–y sorted by
+// z), and each cluster lists every fluid particle within the reach of its bounding box,
+// its own members included, then the boundary particles (walls, sphere shells) within
+// that reach, sorted by index (so by wall and by sphere). A pair pass evaluates one
+// listed partner against all of a cluster's members at once with contiguous vector
+// arithmetic: the partner's data is read once per cluster instead of gathered once per
+// particle.
 // Each entry packs the partner index with the periodic image it was found in, so that
 // positions need not be wrapped between rebuilds and no pair loop does minimum-image
 // arithmetic. The image is two bits per axis (0, 1, 2 for −1, 0, +1 periods).

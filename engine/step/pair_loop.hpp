@@ -1,8 +1,10 @@
 #pragma once
-// The one pair traversal of the engine. Every pair term (density, momentum,
-// velocity gradient, wall reaction) is evaluated inside `body`, so a step visits
-// the neighbour list once per phase that has its own data dependency (density
-// first, then everything that needs the densities).
+// Traversals over the neighbour list: one particle's partners (scalar, for observers)
+// and the parallel loops over particles or clusters that every pass runs in. The
+// passes' own traversal is cluster_loop.hpp: every pair term (density, momentum,
+// velocity gradient, wall and sphere reaction) is evaluated in its body, so a step visits
+// the list once per phase that has its own data dependency (density first, then
+// everything that needs the densities).
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
@@ -11,8 +13,9 @@
 
 namespace vesph {
 
-// The pair geometry of listed entry k seen from fluid particle i (scalar loops: the
-// boundary partners, observers; the fluid–fluid passes run over clusters, cluster_loop.hpp).
+// The pair geometry of listed entry k seen from fluid particle i, for scalar loops
+// over one particle's partners (observers); the density and force passes run over
+// whole clusters (cluster_loop.hpp).
 struct PairGeometry {
   std::uint32_t j;
   double rx, ry, rz, r2;  // r_ij = x_i − x_j through the listed image
