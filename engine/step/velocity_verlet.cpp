@@ -18,18 +18,18 @@ void VelocityVerlet::refresh_neighbours(System& system) {
                           system.spec.numerics.neighbour_skin * system.spec.cutoff);
 }
 
-WallForces VelocityVerlet::evaluate(System& system, WallForces& contact_reaction) {
+VelocityVerlet::WallReactions VelocityVerlet::evaluate(System& system) {
   compute_number_density(system);
-  const WallForces walls = compute_forces(system);
-  contact_reaction = system.spheres ? compute_sphere_contacts(system) : WallForces{};
-  return walls;
+  WallReactions r;
+  r.fluid = compute_forces(system);
+  if (system.spheres) r.contact = compute_sphere_contacts(system);
+  return r;
 }
 
 WallForces VelocityVerlet::prepare(System& system) const {
   refresh_neighbours(system);
-  WallForces contact;
-  WallForces walls = evaluate(system, contact);
-  return walls += contact;
+  WallReactions r = evaluate(system);
+  return r.fluid += r.contact;
 }
 
 void VelocityVerlet::half_kick(System& system, double h) {
@@ -58,8 +58,8 @@ WallForces VelocityVerlet::step(System& system, double dt) const {
   system.time += dt;
   if (system.neighbours.needs_rebuild(p.position, system.time - system.neighbours_built_at))
     refresh_neighbours(system);
-  WallForces ignored_instantaneous_contact;
-  WallForces walls = evaluate(system, ignored_instantaneous_contact);
+  // The step reports the repulsion's mean over the drift, not its value at the end.
+  WallForces walls = evaluate(system).fluid;
   half_kick(system, 0.5 * dt);
   ++system.step;
   return walls += contact;

@@ -20,9 +20,13 @@ class VelocityVerlet {
   static void refresh_neighbours(System& system);
 
  private:
+  struct WallReactions {
+    WallForces fluid;    // of the fluid–wall pairs
+    WallForces contact;  // of the sphere–wall repulsion at this instant
+  };
   static void half_kick(System& system, double h);
-  // Returns the fluid's wall forces; the repulsion's wall reaction goes to contact_reaction.
-  static WallForces evaluate(System& system, WallForces& contact_reaction);
+  // Densities, forces, κ and sphere contacts at the current state.
+  static WallReactions evaluate(System& system);
 };
 
 }  // namespace vesph
