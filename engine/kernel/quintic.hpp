@@ -35,15 +35,17 @@ class QuinticKernel {
   }
 
  private:
+  // Always inlined: in the vectorised passes an out-of-line call per pair and lane
+  // vector costs more than the arithmetic (GCC's flattening does not reach every site).
   template <class Real>
-  static Real positive(Real x) {
+  [[gnu::always_inline]] static Real positive(Real x) {
     using std::max;  // a SIMD type's own max is found by argument-dependent lookup
     return max(x, Real(0.0));
   }
   template <class Real>
-  static Real pow4(Real x) { const Real x2 = x * x; return x2 * x2; }
+  [[gnu::always_inline]] static Real pow4(Real x) { const Real x2 = x * x; return x2 * x2; }
   template <class Real>
-  static Real pow5(Real x) { return pow4(x) * x; }
+  [[gnu::always_inline]] static Real pow5(Real x) { return pow4(x) * x; }
 
   double cutoff_, h_, inv_h_, sigma_;
 };

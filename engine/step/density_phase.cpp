@@ -11,7 +11,7 @@ namespace {
 // d_i = Σ_j W(r_ij) for each member of cluster c over its fluid and boundary partners,
 // the self term W(0) among them. Flattened: the vector arithmetic is only fast once every call in it is
 // inlined, which GCC's size heuristics otherwise stop short of.
-[[gnu::flatten]] Lanes kernel_sums(const NeighbourList& list, const Vec3* x, std::size_t c,
+[[gnu::flatten, gnu::noinline]] Lanes kernel_sums(const NeighbourList& list, const Vec3* x, std::size_t c,
                                           const QuinticKernel kernel) {
   Lanes sum = 0.0;
   for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.cluster_end(c), [&](std::uint32_t, const Lanes&, const Lanes&, const Lanes&, const Lanes& r2) {

@@ -48,7 +48,7 @@ struct FluidPairSums {
 
 // Flattened for the reason fluid_kernel_sums (density_phase.cpp) is.
 template <bool Polymer>
-[[gnu::flatten]] FluidPairSums fluid_pair_sums(const NeighbourList& list, const Vec3* x, std::size_t c, const FluidPairData in) {
+[[gnu::flatten, gnu::noinline]] FluidPairSums fluid_pair_sums(const NeighbourList& list, const Vec3* x, std::size_t c, const FluidPairData in) {
   const QuinticKernel kernel = in.kernel;
   const double* inv_d = in.inv_d;
   const double* p_over_d2 = in.p_over_d2;
@@ -103,7 +103,7 @@ template <bool Polymer>
 // The entries come sorted by index, so a sphere's are consecutive and its force and
 // torque are summed over the lanes once per run of them.
 template <bool Polymer, bool Spheres>
-[[gnu::flatten]] void add_boundary_pairs(const NeighbourList& list, const Vec3* x, std::size_t c,
+[[gnu::flatten, gnu::noinline]] void add_boundary_pairs(const NeighbourList& list, const Vec3* x, std::size_t c,
                                          const FluidPairData in, const BoundaryPartner& boundary,
                                          std::size_t sphere_terms, FluidPairSums& s, Reactions& out) {
   const std::size_t begin = list.boundary_begin(c), end = list.cluster_end(c);
