@@ -42,12 +42,12 @@ target_link_libraries(vesph_engine
   PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE ${HDF5_C_LIBRARIES})
 target_include_directories(vesph_engine PRIVATE ${HDF5_C_INCLUDE_DIRS})
-# The two pair passes run their fluid–fluid arithmetic on vectors of eight doubles
-# (std::experimental::simd, engine/step/cluster_loop.hpp); only these two files get
+# The two pair passes (and the flow-field observer) run their pair arithmetic on vectors
+# of eight doubles (std::experimental::simd, engine/core/lanes.hpp); only these files get
 # the machine's instruction set, so that the vectors are AVX-512 registers where the
 # build machine has them (Eigen's alignment is pinned project-wide in the top-level
 # CMakeLists.txt so that it does not change with it).
 # GCC 12 warns "'__Y' may be used uninitialized" inside its own _mm512_sqrt_pd (the
 # intrinsic's deliberately undefined pass-through operand), hence the -Wno.
-set_source_files_properties(step/density_phase.cpp step/force_phase.cpp PROPERTIES
+set_source_files_properties(step/density_phase.cpp step/force_phase.cpp observe/flow_fields.cpp PROPERTIES
   COMPILE_OPTIONS "-Wno-maybe-uninitialized;$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>")

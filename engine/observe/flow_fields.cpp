@@ -4,6 +4,7 @@
 
 #include "engine/fluid/oldroyd_b.hpp"
 #include "engine/step/boundary_partner.hpp"
+#include "engine/step/cluster_loop.hpp"
 #include "engine/step/pair_loop.hpp"
 
 namespace vesph {
@@ -18,6 +19,96 @@ struct Totals {
     return *this;
   }
 };
+// Over the partners of each member of a cluster (one per lane): Σ_j −(W'/d_j)(e·v_ij)²/r
+// (θ^visc before its factor (D+2)η_s) and κ = −Σ_j (W'/d_j) v_ij eᵀ, a boundary
+// partner carrying its no-slip velocity and i's own density.
+struct ClusterFlowSums {
+  Lanes theta = 0.0;
+  std::array<Lanes, 9> kappa{};  // row-major
+};
+
+template <bool Spheres>
+[[gnu::flatten, gnu::noinline]] ClusterFlowSums cluster_flow_sums(const NeighbourList& list, const Vec3* x,
+                                                                  const double* v, const double* inv_d,
+                                                                  const QuinticKernel kernel,
+                                                                  const BoundaryPartner& boundary, std::size_t c) {
+  const std::uint32_t* m = list.cluster_members(c);
+  const Lanes3 vi{lanes_of(m, [&](std::uint32_t i) { return v[3 * i]; }),
+                  lanes_of(m, [&](std::uint32_t i) { return v[3 * i + 1]; }),
+                  lanes_of(m, [&](std::uint32_t i) { return v[3 * i + 2]; })};
+  const Lanes inv_di = lanes_of(m, [&](std::uint32_t i) { return inv_d[i]; });
+  const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
+  ClusterFlowSums s;
+  for (Lanes& k : s.kappa) k = 0.0;
+  auto add = [&](const Lanes3& vj, const Lanes& inv_dj, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+                 const Lanes& r2) {
+    const Lanes rij = stdx::sqrt(r2);
+    const Lanes inv_r = pair_inverse_distance(rij);
+    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
+    const Lanes w = kernel.derivative(rij) * inv_dj;
+    const Lanes vx = vi.x - vj.x, vy = vi.y - vj.y, vz = vi.z - vj.z;
+    const Lanes ev = ex * vx + ey * vy + ez * vz;
+    // (3.1) with the 1/r_ij that makes Σ_i θ_i/d_i the power the viscous term
+    // of (2.1) dissipates (the printed (3.1) drops it).
+    s.theta -= w * ev * ev * inv_r;
+    const Lanes wx = w * vx, wy = w * vy, wz = w * vz;
+    s.kappa[0] -= wx * ex; s.kappa[1] -= wx * ey; s.kappa[2] -= wx * ez;
+    s.kappa[3] -= wy * ex; s.kappa[4] -= wy * ey; s.kappa[5] -= wy * ez;
+    s.kappa[6] -= wz * ex; s.kappa[7] -= wz * ey; s.kappa[8] -= wz * ez;
+  };
+  for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.boundary_begin(c),
+                         [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
+    add({Lanes(v[3 * j]), Lanes(v[3 * j + 1]), Lanes(v[3 * j + 2])}, Lanes(inv_d[j]), rx, ry, rz, r2);
+  });
+  for_each_cluster_entry(list, x, c, list.boundary_begin(c), list.cluster_end(c),
+                         [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
+    add(boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz), inv_di, rx, ry, rz, r2);
+  });
+  return s;
+}
+
+template <bool Spheres>
+FlowFields flow_fields(const System& system) {
+  const Particles& p = system.particles;
+  const std::size_t n = p.fluid_count;
+  const NeighbourList& list = system.neighbours;
+  const BoundaryPartner boundary(system);
+  const double eta_s = system.spec.fluid.solvent_viscosity;
+  FlowFields f;
+  f.viscous_dissipation.resize(n);
+  f.flow_type.resize(n);
+  f.extension_rate.resize(n);
+  if (system.polymer) f.elastic_dissipation.resize(n);
+
+  const Totals t = parallel_accumulate_over<Totals>(list.cluster_count(), [&](std::size_t c, Totals& out) {
+    const ClusterFlowSums s = cluster_flow_sums<Spheres>(list, p.position.data(), p.velocity.data()->data(),
+                                                         p.inverse_density.data(), system.kernel, boundary, c);
+    const std::uint32_t* members = list.cluster_members(c);
+    for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
+      const std::size_t i = members[lane];
+      const double theta = (kDimensions + 2.0) * eta_s * s.theta[lane];
+      Mat3 kappa;
+      kappa << s.kappa[0][lane], s.kappa[1][lane], s.kappa[2][lane], s.kappa[3][lane], s.kappa[4][lane],
+          s.kappa[5][lane], s.kappa[6][lane], s.kappa[7][lane], s.kappa[8][lane];
+      f.viscous_dissipation[i] = theta;
+      f.flow_type[i] = flow_type_parameter(kappa);
+      const Mat3 d = 0.5 * (kappa + kappa.transpose());
+      f.extension_rate[i] = std::sqrt(0.5 * d.squaredNorm());
+      const double inv_di = p.inverse_density[i];
+      out.viscous += theta * inv_di;
+      if (system.polymer) {
+        const double elastic = system.polymer->elastic_dissipation(p.conformation[i]);
+        f.elastic_dissipation[i] = elastic;
+        out.elastic += elastic * inv_di;
+      }
+    }
+  }, kClusterGrain);
+  const double volume = system.box().volume();
+  f.mean_viscous_dissipation = t.viscous / volume;
+  f.mean_elastic_dissipation = t.elastic / volume;
+  return f;
+}
+
 }  // namespace
 
 double flow_type_parameter(const Mat3& k) {
@@ -27,54 +118,7 @@ double flow_type_parameter(const Mat3& k) {
 }
 
 FlowFields compute_flow_fields(const System& system) {
-  const Particles& p = system.particles;
-  const std::size_t n = p.fluid_count;
-  const QuinticKernel& kernel = system.kernel;
-  const BoundaryPartner boundary(system);
-  const double cutoff2 = kernel.cutoff() * kernel.cutoff();
-  const double eta_s = system.spec.fluid.solvent_viscosity;
-  const Vec3* x = p.position.data();
-  FlowFields f;
-  f.viscous_dissipation.resize(n);
-  f.flow_type.resize(n);
-  f.extension_rate.resize(n);
-  if (system.polymer) f.elastic_dissipation.resize(n);
-
-  const Totals t = parallel_sum_over<Totals>(n, [&](std::size_t i) {
-    const Vec3 vi = p.velocity[i];
-    const double inv_di = 1.0 / p.number_density[i];
-    double theta = 0.0;
-    Mat3 kappa = Mat3::Zero();
-    for_each_partner(system.neighbours, x, i, cutoff2, [&](std::uint32_t j, const Vec3& r, double r2) {
-      const double rij = std::sqrt(r2);
-      const Vec3 e = r / rij;
-      const double dw = kernel.derivative(rij);
-      const bool fluid = boundary.is_fluid(j);
-      const Vec3 vij = vi - (fluid ? p.velocity[j] : boundary.velocity(i, vi, j, r));
-      const double inv_dj = fluid ? 1.0 / p.number_density[j] : inv_di;
-      // (3.1) with the 1/r_ij that makes Σ_i θ_i/d_i the power the viscous term
-      // of (2.1) dissipates (the printed (3.1) drops it).
-      const double ev = e.dot(vij);
-      theta -= dw * inv_dj * ev * ev / rij;
-      kappa.noalias() -= (dw * inv_dj) * vij * e.transpose();
-    });
-    theta *= (kDimensions + 2.0) * eta_s;
-    f.viscous_dissipation[i] = theta;
-    f.flow_type[i] = flow_type_parameter(kappa);
-    const Mat3 d = 0.5 * (kappa + kappa.transpose());
-    f.extension_rate[i] = std::sqrt(0.5 * d.squaredNorm());
-    Totals out{theta * inv_di, 0.0};
-    if (system.polymer) {
-      const double elastic = system.polymer->elastic_dissipation(p.conformation[i]);
-      f.elastic_dissipation[i] = elastic;
-      out.elastic = elastic * inv_di;
-    }
-    return out;
-  });
-  const double volume = system.box().volume();
-  f.mean_viscous_dissipation = t.viscous / volume;
-  f.mean_elastic_dissipation = t.elastic / volume;
-  return f;
+  return system.spheres ? flow_fields<true>(system) : flow_fields<false>(system);
 }
 
 }  // namespace vesph

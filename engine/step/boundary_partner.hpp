@@ -1,7 +1,8 @@
 #pragma once
-// What a boundary particle (wall or sphere) presents to a fluid partner: the
-// no-slip velocity of that pair. Shared by the force pass and the dissipation
-// observer so the boundary condition is written once.
+// What a boundary particle (wall or sphere) presents to the fluid particles in the
+// lanes of a cluster: the no-slip velocity of each pair. Shared by the force pass and
+// the dissipation observer so the boundary condition is written once. Included only
+// by sources compiled for the build machine's vector width (core/lanes.hpp).
 #include "engine/boundary/wall_no_slip.hpp"
 #include "engine/solids/sphere_no_slip.hpp"
 #include "engine/system/system.hpp"
@@ -24,23 +25,27 @@ class BoundaryPartner {
   [[nodiscard]] bool is_sphere(std::size_t j) const { return j >= sphere_begin_; }
   [[nodiscard]] bool is_top_wall(std::size_t j) const { return j >= top_begin_ && j < sphere_begin_; }
   [[nodiscard]] std::size_t sphere_of(std::size_t j) const { return spheres_->body_of(j - sphere_begin_); }
-  [[nodiscard]] double top_plane() const { return top_; }  // z of the top wall (the bottom one is z = 0)
-  [[nodiscard]] const Vec3& wall_velocity(bool top) const { return top ? v_top_ : v_bottom_; }
-  [[nodiscard]] const RigidSpheres& spheres() const { return *spheres_; }
   // x_j − X for a sphere boundary particle.
   [[nodiscard]] const Vec3& offset(std::size_t j) const { return spheres_->offset[j - sphere_begin_]; }
 
-  // v_j* for boundary particle j seen by fluid particle i; r = x_i − x_j through the pair's image.
-  [[nodiscard]] Vec3 velocity(std::size_t i, const Vec3& vi, std::size_t j, const Vec3& r) const {
-    if (j < sphere_begin_) {
-      const bool top = j >= top_begin_;
-      const double fluid_distance = top ? top_ - x_[i].z() : x_[i].z();
-      const double wall_distance = top ? x_[j].z() - top_ : -x_[j].z();
-      return wall_partner_velocity(vi, top ? v_top_ : v_bottom_, fluid_distance, wall_distance);
+  // v_j* for boundary particle j seen by the fluid particles in the lanes: their
+  // velocities vi and heights zi, r = x_i − x_j through the pair's image.
+  // Spheres = false: the scene has none, so j is a wall particle.
+  template <bool Spheres>
+  [[nodiscard]] Lanes3 velocity(std::size_t j, const Lanes3& vi, const Lanes& zi, const Lanes& rx, const Lanes& ry,
+                                const Lanes& rz) const {
+    if constexpr (Spheres) {
+      if (j >= sphere_begin_) {
+        const std::size_t k = sphere_of(j);
+        const Vec3& rj = offset(j);
+        return sphere_partner_velocity(vi, {rx + rj.x(), ry + rj.y(), rz + rj.z()}, rj, spheres_->radius,
+                                       spheres_->velocity[k], spheres_->spin[k]);
+      }
     }
-    const std::size_t k = sphere_of(j);
-    const Vec3& rj = offset(j);
-    return sphere_partner_velocity(vi, r + rj, rj, spheres_->radius, spheres_->velocity[k], spheres_->spin[k]);
+    const bool top = j >= top_begin_;
+    const Lanes fluid_distance = top ? top_ - zi : zi;
+    const double wall_distance = top ? x_[j].z() - top_ : -x_[j].z();
+    return wall_partner_velocity(vi, top ? v_top_ : v_bottom_, fluid_distance, wall_distance);
   }
 
  private:

@@ -1,30 +1,14 @@
 #pragma once
-// The fluid–fluid pair traversal: a cluster's members in the lanes of one vector,
+// The pair traversal of the passes: a cluster's members in the lanes of one vector,
 // each listed partner's data read once and broadcast against all of them, so the
 // pair arithmetic runs on contiguous registers instead of gathered loads. Included
-// only by the pair passes' sources, which are compiled for the build machine's
-// vector width (eight doubles: one AVX-512 register, two AVX2 ones).
-#include <experimental/simd>
-
+// only by sources compiled for the build machine's vector width (core/lanes.hpp).
+#include "engine/core/lanes.hpp"
 #include "engine/neighbour/neighbour_list.hpp"
 
 namespace vesph {
 
-namespace stdx = std::experimental;
-using Lanes = stdx::simd<double, stdx::simd_abi::deduce_t<double, NeighbourList::cluster_width>>;
-
-// Lane l holds value(members[l]).
-template <class Value>
-[[nodiscard]] inline Lanes lanes_of(const std::uint32_t* members, Value&& value) {
-  return Lanes([&](auto lane) { return value(members[lane]); });
-}
-
-// Sum of the first `count` lanes (the cluster's members; the rest repeat the last one).
-[[nodiscard]] inline double sum_of_lanes(const Lanes& v, std::size_t count) {
-  double s = 0.0;
-  for (std::size_t lane = 0; lane < count; ++lane) s += v[lane];
-  return s;
-}
+static_assert(Lanes::size() == NeighbourList::cluster_width, "one lane per cluster member");
 
 // 1/r for the pair force: a member listed against itself (r = 0) gets a finite value,
 // which multiplies the exact zeros of e and W'(0) there.

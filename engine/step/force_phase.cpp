@@ -4,7 +4,6 @@
 
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
-#include "engine/step/no_slip_lanes.hpp"
 #include "engine/step/pair_loop.hpp"
 
 namespace vesph {
@@ -125,7 +124,6 @@ template <bool Polymer, bool Spheres>
   } else {
     two_stress[0] = 2.0 * lanes_of(m, [&](std::uint32_t i) { return in.p_over_d2[i]; });
   }
-  const double top = boundary.top_plane();
   Lanes3 top_wall{0.0, 0.0, 0.0}, bottom_wall{0.0, 0.0, 0.0};
   constexpr std::size_t no_sphere = ~std::size_t{0};
   std::size_t run_sphere = no_sphere;
@@ -147,21 +145,7 @@ template <bool Polymer, bool Spheres>
     const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
     const Lanes dw = kernel.derivative(rij);
     const bool sphere = Spheres && boundary.is_sphere(j);
-    const Lanes3 vj = [&]() -> Lanes3 {
-      if constexpr (Spheres) {
-        if (sphere) {
-          const std::size_t k = boundary.sphere_of(j);
-          const Vec3& rj = boundary.offset(j);
-          const RigidSpheres& bodies = boundary.spheres();
-          return sphere_partner_velocity(vi, {rx + rj.x(), ry + rj.y(), rz + rj.z()}, rj, bodies.radius,
-                                         bodies.velocity[k], bodies.spin[k]);
-        }
-      }
-      const bool top_wall_j = boundary.is_top_wall(j);
-      const Lanes fluid_distance = top_wall_j ? top - zi : zi;
-      const double wall_distance = top_wall_j ? x[j].z() - top : -x[j].z();
-      return wall_partner_velocity(vi, boundary.wall_velocity(top_wall_j), fluid_distance, wall_distance);
-    }();
+    const Lanes3 vj = boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz);
     const Lanes vx = vi.x - vj.x, vy = vi.y - vj.y, vz = vi.z - vj.z;
     const Lanes viscous_part = (ex * vx + ey * vy + ez * vz) * inv_r * dw * viscous_inv_di2;
     const Lanes3 f = [&]() -> Lanes3 {

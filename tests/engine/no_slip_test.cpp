@@ -1,19 +1,43 @@
-// The force pass evaluates the no-slip velocities for the eight lanes of a cluster at
-// once (engine/step/no_slip_lanes.hpp); observers use the scalar definitions. Both
-// must give the same velocity in every branch: fluid particle outside, at and inside
-// the wall plane or sphere surface, and the extrapolation below, at and beyond its caps.
+// The engine evaluates the no-slip velocities for the eight lanes of a cluster at once,
+// branch-free (engine/boundary/wall_no_slip.hpp, engine/solids/sphere_no_slip.hpp).
+// Here they are held to a plain one-particle transcription of MODEL.md §4 in every
+// branch: fluid particle outside, at and inside the wall plane or sphere surface, and
+// the extrapolation below, at and beyond its caps.
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+
 #include "engine/boundary/wall_no_slip.hpp"
 #include "engine/solids/sphere_no_slip.hpp"
-#include "engine/step/no_slip_lanes.hpp"
 
 namespace vesph {
 namespace {
 
-constexpr std::size_t kLanes = NeighbourList::cluster_width;
+// MODEL.md §4, one fluid particle i and boundary particle j at a time.
+// Wall: d_i, d_j the distances of i and j from the plane.
+Vec3 reference_wall_velocity(const Vec3& vi, const Vec3& wall_velocity, double d_i, double d_j) {
+  if (d_i <= 0.0) return wall_velocity;
+  const double ratio = std::min(d_j / d_i, 0.5);
+  return wall_velocity - ratio * (vi - wall_velocity);
+}
+
+// Sphere: from_centre = x_i − X, boundary = x_j − X.
+Vec3 reference_sphere_velocity(const Vec3& vi, const Vec3& from_centre, const Vec3& boundary, double radius,
+                               const Vec3& centre_velocity, const Vec3& spin) {
+  const double distance = from_centre.norm();
+  const double d_i = distance - radius;
+  if (d_i <= 0.0) return centre_velocity + spin.cross(boundary);
+  const Vec3 normal = from_centre / distance;
+  const double d_j = radius - boundary.dot(normal);
+  const Vec3 surface = centre_velocity + spin.cross(radius * normal);
+  return surface - std::clamp(d_j / d_i, -0.5, 0.5) * (vi - surface);
+}
+
+constexpr std::size_t kLanes = Lanes::size();
 
 Vec3 lane(const Lanes3& v, std::size_t l) { return {v.x[l], v.y[l], v.z[l]}; }
 
@@ -22,7 +46,7 @@ Lanes3 lanes3(const std::array<Vec3, kLanes>& v) {
           Lanes([&](auto l) { return v[l].z(); })};
 }
 
-TEST(NoSlipLanes, WallVelocityEqualsTheScalarDefinitionInEveryBranch) {
+TEST(NoSlip, WallVelocityFollowsTheModelInEveryBranch) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Vec3 wall_velocity(0.7, -0.1, 0.0);
@@ -37,7 +61,7 @@ TEST(NoSlipLanes, WallVelocityEqualsTheScalarDefinitionInEveryBranch) {
     }
     const Lanes3 got = wall_partner_velocity(lanes3(v), wall_velocity, Lanes([&](auto l) { return d[l]; }), wall_distance);
     for (std::size_t l = 0; l < kLanes; ++l) {
-      const Vec3 expected = wall_partner_velocity(v[l], wall_velocity, d[l], wall_distance);
+      const Vec3 expected = reference_wall_velocity(v[l], wall_velocity, d[l], wall_distance);
       EXPECT_LT((lane(got, l) - expected).norm(), 1e-15 * (1.0 + expected.norm())) << "d_i " << d[l];
       crossed += d[l] <= 0.0;
       (d[l] > 0.0 && wall_distance / d[l] >= 0.5 ? capped : extrapolated) += d[l] > 0.0;
@@ -48,7 +72,7 @@ TEST(NoSlipLanes, WallVelocityEqualsTheScalarDefinitionInEveryBranch) {
   EXPECT_GT(crossed, 50u);
 }
 
-TEST(NoSlipLanes, SphereVelocityEqualsTheScalarDefinitionInEveryBranch) {
+TEST(NoSlip, SphereVelocityFollowsTheModelInEveryBranch) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double radius = 1.0;
@@ -67,7 +91,7 @@ TEST(NoSlipLanes, SphereVelocityEqualsTheScalarDefinitionInEveryBranch) {
         sphere_partner_velocity(lanes3(v), lanes3(from_centre), boundary_from_centre, radius, centre_velocity, spin);
     for (std::size_t l = 0; l < kLanes; ++l) {
       const Vec3 expected =
-          sphere_partner_velocity(v[l], from_centre[l], boundary_from_centre, radius, centre_velocity, spin);
+          reference_sphere_velocity(v[l], from_centre[l], boundary_from_centre, radius, centre_velocity, spin);
       EXPECT_LT((lane(got, l) - expected).norm(), 1e-14 * (1.0 + expected.norm())) << "lane " << l;
       const double depth = from_centre[l].norm() - radius;
       if (depth <= 0.0) {
