@@ -1,10 +1,11 @@
 #pragma once
-// Traversals over the neighbour list: one particle's partners (scalar, for observers)
-// and the parallel loops over particles or clusters that every pass runs in. The
-// passes' own traversal is cluster_loop.hpp: every pair term (density, momentum,
-// velocity gradient, wall and sphere reaction) is evaluated in its body, so a step visits
-// the list once per phase that has its own data dependency (density first, then
-// everything that needs the densities).
+// Traversals over the neighbour list: one particle's partners (scalar, for analyses
+// that need them one particle at a time, such as the benchmark's neighbour count) and
+// the parallel loops over particles or clusters that every pass runs in. The passes'
+// own traversal is cluster_loop.hpp: every pair term (density, momentum, velocity
+// gradient, wall and sphere reaction, the observers' dissipation) is evaluated in its
+// body, so a step visits the list once per phase that has its own data dependency
+// (density first, then everything that needs the densities).
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
@@ -14,8 +15,8 @@
 namespace vesph {
 
 // The pair geometry of listed entry k seen from fluid particle i, for scalar loops
-// over one particle's partners (observers); the density and force passes run over
-// whole clusters (cluster_loop.hpp).
+// over one particle's partners; the passes and observers run over whole clusters
+// (cluster_loop.hpp).
 struct PairGeometry {
   std::uint32_t j;
   double rx, ry, rz, r2;  // r_ij = x_i − x_j through the listed image
