@@ -89,6 +89,7 @@ void step_piece(benchmark::State& state, Piece piece) {
   state.counters["ns_per_particle"] =
       benchmark::Counter(n * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["list_entries_per_particle"] = static_cast<double>(s.neighbours.entry_count()) / n;
+  state.counters["pair_evaluations_per_particle"] = static_cast<double>(s.neighbours.pair_evaluations()) / n;
   state.SetLabel(polymer ? "Oldroyd-B" : "Newtonian");
 }
 BENCHMARK_CAPTURE(step_piece, density, Piece::density)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

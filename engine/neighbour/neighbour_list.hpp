@@ -47,7 +47,7 @@ class NeighbourList {
   [[nodiscard]] bool needs_rebuild(const std::vector<Vec3>& positions, double elapsed) const;
   void set_affine_shear(double shear_rate, double z_mid) { shear_rate_ = shear_rate; z_mid_ = z_mid; }
 
-  // Fluid–fluid part. Cluster c has cluster_size(c) ≤ cluster_width members; its
+  // Cluster c has cluster_size(c) ≤ cluster_width fluid particles as members; its
   // member array always holds cluster_width indices, the unused lanes repeating the
   // last member (a pass computes them and discards the result).
   [[nodiscard]] std::size_t cluster_count() const { return cluster_size_.size(); }
@@ -62,7 +62,6 @@ class NeighbourList {
   [[nodiscard]] std::size_t cluster_end(std::size_t c) const { return cluster_offsets_[c + 1]; }
 
   [[nodiscard]] std::uint32_t partner(std::size_t k) const { return index_of(entries_[k]); }
-  [[nodiscard]] const Vec3& image_shift(std::size_t k) const { return shift_of_image_[image_of(entries_[k])]; }
   // x_j's periodic shift by image code (entry >> index_bits).
   [[nodiscard]] const std::array<Vec3, 64>& shift_of_image() const { return shift_of_image_; }
   [[nodiscard]] const std::uint32_t* entries() const { return entries_.data(); }

@@ -12,8 +12,7 @@ namespace vesph {
 class BoundaryPartner {
  public:
   explicit BoundaryPartner(const System& s)
-      : fluid_end_(s.particles.fluid_count),
-        top_begin_(s.particles.first_top_wall()),
+      : top_begin_(s.particles.first_top_wall()),
         sphere_begin_(s.particles.first_sphere_boundary()),
         top_(s.walls.top),
         v_bottom_(s.walls.bottom_velocity()),
@@ -21,7 +20,6 @@ class BoundaryPartner {
         x_(s.particles.position.data()),
         spheres_(s.spheres ? &*s.spheres : nullptr) {}
 
-  [[nodiscard]] bool is_fluid(std::size_t j) const { return j < fluid_end_; }
   [[nodiscard]] bool is_sphere(std::size_t j) const { return j >= sphere_begin_; }
   [[nodiscard]] bool is_top_wall(std::size_t j) const { return j >= top_begin_ && j < sphere_begin_; }
   [[nodiscard]] std::size_t sphere_of(std::size_t j) const { return spheres_->body_of(j - sphere_begin_); }
@@ -49,7 +47,7 @@ class BoundaryPartner {
   }
 
  private:
-  std::size_t fluid_end_, top_begin_, sphere_begin_;
+  std::size_t top_begin_, sphere_begin_;
   double top_;
   Vec3 v_bottom_, v_top_;
   const Vec3* x_;

@@ -14,53 +14,23 @@
 
 namespace vesph {
 
-// The pair geometry of listed entry k seen from fluid particle i, for scalar loops
-// over one particle's partners; the passes and observers run over whole clusters
-// (cluster_loop.hpp).
-struct PairGeometry {
-  std::uint32_t j;
-  double rx, ry, rz, r2;  // r_ij = x_i − x_j through the listed image
-};
-
-class PairFrame {
- public:
-  PairFrame(const NeighbourList& list, const Vec3* x, std::size_t i)
-      : entries_(list.entries()), x_(x), shift_of_image_(list.shift_of_image().data()), xi_(x[i]) {}
-
-  [[nodiscard]] PairGeometry operator()(std::size_t k) const {
-    const std::uint32_t e = entries_[k];
-    const std::uint32_t j = NeighbourList::index_of(e);
-    const Vec3 r = xi_ - x_[j] - shift_of_image_[NeighbourList::image_of(e)];
-    return {j, r.x(), r.y(), r.z(), r.squaredNorm()};
-  }
-
- private:
-  const std::uint32_t* entries_;
-  const Vec3* x_;
-  const Vec3* shift_of_image_;
-  Vec3 xi_;
-};
-
-// Calls body(j, r_ij, |r_ij|²) for listed entries [k_begin, k_end) seen from fluid
-// particle i whose partner lies within the cutoff (i itself excluded).
-template <class Body>
-inline void for_each_listed_partner(const NeighbourList& list, const Vec3* x, std::size_t i,
-                                    std::size_t k_begin, std::size_t k_end, double cutoff2, Body&& body) {
-  const PairFrame pair(list, x, i);
-  for (std::size_t k = k_begin; k < k_end; ++k) {
-    const PairGeometry g = pair(k);
-    if (g.r2 < cutoff2 && (g.j != i || NeighbourList::image_of(list.entries()[k]) != NeighbourList::unshifted_image))
-      body(g.j, Vec3(g.rx, g.ry, g.rz), g.r2);
-  }
-}
-
-// Every partner of fluid particle i within the cutoff, read from its cluster's list:
-// fluid ones first, then boundary ones.
+// Calls body(j, r_ij, |r_ij|²) for every partner j of fluid particle i within the
+// cutoff (i itself left out), read from its cluster's list: fluid partners first,
+// then boundary ones; r_ij = x_i − x_j through the listed periodic image.
 template <class Body>
 inline void for_each_partner(const NeighbourList& list, const Vec3* x, std::size_t i,
                              double cutoff2, Body&& body) {
   const std::size_t c = list.cluster_of(i);
-  for_each_listed_partner(list, x, i, list.cluster_begin(c), list.cluster_end(c), cutoff2, body);
+  const std::uint32_t* entries = list.entries();
+  const Vec3 xi = x[i];
+  for (std::size_t k = list.cluster_begin(c); k < list.cluster_end(c); ++k) {
+    const std::uint32_t e = entries[k], j = NeighbourList::index_of(e);
+    const std::uint32_t image = NeighbourList::image_of(e);
+    if (j == i && image == NeighbourList::unshifted_image) continue;
+    const Vec3 r = xi - x[j] - list.shift_of_image()[image];
+    const double r2 = r.squaredNorm();
+    if (r2 < cutoff2) body(j, r, r2);
+  }
 }
 
 // Items per parallel task: 256 particles, or the 32 clusters that hold as many (a

@@ -29,7 +29,7 @@ struct Particles {
   std::vector<Mat3> conformation;       // c_i
   std::vector<Mat3> velocity_gradient;  // κ_i, κ_αβ ≈ ∂v_α/∂x_β
   // Π_i/d_i² from the density pass, symmetric (xx, yy, zz, xy, xz, yz): the force
-  // pass gathers 6 numbers per partner instead of P_j/d_j² and all of c_j.
+  // pass reads 6 numbers per partner instead of P_j/d_j² and all of c_j.
   std::vector<std::array<double, 6>> stress_over_density2;
 
   [[nodiscard]] std::size_t size() const { return position.size(); }
