@@ -24,6 +24,7 @@ add_library(vesph_engine
   step/stability_check.cpp
   step/velocity_verlet.cpp
   step/sphere_phase.cpp
+  step/body_pair_phase.cpp
   observe/state_averages.cpp
   observe/block_average.cpp
   observe/flow_fields.cpp

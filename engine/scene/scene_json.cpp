@@ -45,6 +45,7 @@ std::string resolved_scene_json(const SceneSpec& spec) {
     o["wall_clearance"] = s->wall_clearance;
     o["motion"] = motion_name(s->motion);
     if (s->motion == SphereMotion::spinning) o["spin"] = {s->spin.x(), s->spin.y(), s->spin.z()};
+    o["body_pairs"] = s->body_pairs;
     o["lubrication"] = {{"enabled", s->lubrication.enabled},
                         {"normal_cutoff", s->lubrication.normal_cutoff},
                         {"tangential_cutoff", s->lubrication.tangential_cutoff},

@@ -102,6 +102,7 @@ SphereSpec parse_spheres(JsonReader& r, const SceneSpec& scene) {
   } else if (r.has("spin")) {
     throw SceneError(r.key_path("spin"), "applies to motion \"spinning\" only");
   }
+  if (r.has("body_pairs")) s.body_pairs = r.boolean("body_pairs");
   if (auto l = r.optional_object("lubrication")) s.lubrication = parse_lubrication(*l);
   if (auto p = r.optional_object("repulsion")) s.repulsion = parse_repulsion(*p);
   r.finish();

@@ -57,6 +57,10 @@ struct SphereSpec {
   double wall_clearance = 0.05;  // smallest sphere–wall gap a placement may leave, / a
   SphereMotion motion = SphereMotion::free;
   Vec3 spin = Vec3::Zero();  // spinning: Ω of every sphere
+  // SPH pairs between the boundary particles of different bodies (sphere–sphere,
+  // sphere–wall): they stand in for the fluid a gap narrower than dx has lost, so that
+  // the background pressure does not push bodies together (MODEL.md §5).
+  bool body_pairs = true;
   LubricationSpec lubrication;
   RepulsionSpec repulsion;
 

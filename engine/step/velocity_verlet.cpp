@@ -1,6 +1,7 @@
 #include "engine/step/velocity_verlet.hpp"
 
 #include "engine/solids/rigid_motion.hpp"
+#include "engine/step/body_pair_phase.hpp"
 #include "engine/step/boundary_drag.hpp"
 #include "engine/step/density_phase.hpp"
 #include "engine/step/pair_loop.hpp"
@@ -23,6 +24,7 @@ VelocityVerlet::WallReactions VelocityVerlet::evaluate(System& system) {
   compute_number_density(system);
   WallReactions r;
   r.fluid = compute_forces(system);
+  r.fluid += add_body_pair_forces(system);
   if (system.spheres) r.contact = compute_sphere_contacts(system);
   return r;
 }

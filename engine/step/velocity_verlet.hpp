@@ -21,7 +21,7 @@ class VelocityVerlet {
 
  private:
   struct WallReactions {
-    WallForces fluid;    // of the fluid–wall pairs
+    WallForces fluid;    // of the SPH pairs: fluid–wall and sphere–wall boundary pairs
     WallForces contact;  // of the sphere–wall repulsion at this instant
   };
   static void half_kick(System& system, double h);

@@ -16,6 +16,7 @@ System make_system(const SceneSpec& spec) {
                                  .particle_mass = spec.particle_mass()},
            .polymer = std::nullopt,
            .spheres = std::nullopt,
+           .body_pairs = std::nullopt,
            .neighbours = {},
            .neighbours_built_at = 0.0};
   if (spec.fluid.polymer)
@@ -23,6 +24,9 @@ System make_system(const SceneSpec& spec) {
                          .relaxation_time = spec.fluid.polymer->relaxation_time,
                          .scheme = spec.numerics.conformation};
   if (spec.spheres) s.spheres = build_spheres(spec, s.particles);
+  if (spec.spheres && spec.spheres->body_pairs)
+    s.body_pairs = BodyPairLaw::from(s.kernel, s.equation_of_state, spec.fluid.solvent_viscosity,
+                                     spec.fluid.density / spec.particle_mass());
   return s;
 }
 

@@ -11,6 +11,7 @@
 #include "engine/kernel/quintic.hpp"
 #include "engine/neighbour/neighbour_list.hpp"
 #include "engine/scene/scene_spec.hpp"
+#include "engine/solids/body_pair_law.hpp"
 #include "engine/solids/rigid_spheres.hpp"
 #include "engine/system/particles.hpp"
 
@@ -25,6 +26,7 @@ struct System {
   EquationOfState equation_of_state;
   std::optional<OldroydB> polymer;
   std::optional<RigidSpheres> spheres;  // absent ⇒ no sphere data, lubrication or repulsion
+  std::optional<BodyPairLaw> body_pairs;  // absent ⇒ boundary particles of different bodies ignore each other
   NeighbourList neighbours;
   double neighbours_built_at = 0.0;  // time of the last neighbour-list build
   double time = 0.0;

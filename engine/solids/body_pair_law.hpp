@@ -1,0 +1,39 @@
+#pragma once
+// The SPH pair between boundary particles of two different bodies (sphere–sphere,
+// sphere–wall; MODEL.md §5). A gap narrower than about dx holds no fluid particle, so
+// the bodies' boundary particles would see fluid pressure on every side but the gap's,
+// and the background pressure would push them together. Letting the two bodies'
+// boundary particles interact as fluid at the reference state fills that hole: each
+// carries the background pressure P0 = P(n0) at the number density n0 = ρ0/m of the
+// lattice, and the solvent viscous term of the momentum equation (2.1) acts on the
+// difference of their rigid-body velocities. The pair is central, so it conserves
+// linear and angular momentum. The polymer stress of the squeezed-out fluid is not
+// represented (it is what the lubrication model is for).
+#include "engine/core/box.hpp"
+#include "engine/fluid/equation_of_state.hpp"
+#include "engine/kernel/quintic.hpp"
+
+namespace vesph {
+
+struct BodyPairLaw {
+  QuinticKernel kernel;
+  double pressure_term = 0.0;  // 2 P0 / n0²
+  double viscous = 0.0;        // 2(D+2) η_s / n0²
+
+  static BodyPairLaw from(const QuinticKernel& kernel, const EquationOfState& eos, double solvent_viscosity,
+                          double reference_number_density) {
+    constexpr double kDimensions = 3.0;  // D in (2.1)
+    const double n0 = reference_number_density;
+    return {kernel, 2.0 * eos.pressure(n0) / (n0 * n0), 2.0 * (kDimensions + 2.0) * solvent_viscosity / (n0 * n0)};
+  }
+
+  // Force on particle b from b', r = x_b − x_b' (0 < |r| < r_cut), v = v_b − v_b'.
+  [[nodiscard]] Vec3 force(const Vec3& r, const Vec3& v) const {
+    const double distance = r.norm();
+    const Vec3 e = r / distance;
+    const double dw = kernel.derivative(distance);  // ≤ 0
+    return (viscous * dw * e.dot(v) / distance - dw * pressure_term) * e;
+  }
+};
+
+}  // namespace vesph
