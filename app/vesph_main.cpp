@@ -19,6 +19,8 @@
 #include "engine/scene/scene_warnings.hpp"
 #include "engine/step/instability.hpp"
 #include "engine/system/system.hpp"
+#include "engine/io/atomic_file.hpp"
+#include "studies/matrix/matrix_companion.hpp"
 
 namespace {
 
@@ -73,7 +75,15 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
   const auto result = sim.run(control);
   if (tty) std::fprintf(stderr, "\n");
   vesph::write_run_file(out_dir + "/run.h5", sim.system(), result);
-  vesph::write_summary_file(out_dir + "/summary.json", sim.system(), result);
+  nlohmann::json summary = nlohmann::json::parse(vesph::summary_json(sim.system(), result));
+  std::optional<nlohmann::json> matrix;
+  if (const auto companion = vesph::studies::matrix_companion(spec)) {
+    const std::string run = "matrix/" + vesph::studies::companion_key(*companion);
+    if (!quiet) std::printf("matrix companion (pure matrix at this dx, L_z, shear rate): %s/%s\n", out_dir.c_str(), run.c_str());
+    matrix = vesph::studies::run_matrix_companion(*companion, out_dir + "/" + run);
+    vesph::studies::normalise_by_matrix(summary, *matrix, run);
+  }
+  vesph::write_text_atomically(out_dir + "/summary.json", summary.dump(2) + "\n");
   std::filesystem::remove(control.checkpoint_file);
   if (!quiet && result.resumed_from_sample >= 0)
     std::printf("resumed from the checkpoint at sample %lld\n", static_cast<long long>(result.resumed_from_sample));
@@ -85,7 +95,19 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
               static_cast<long long>(result.steps), result.time_step, result.wall_seconds);
   const bool pure_fluid = !spec.spheres;
   print_value(result, "viscosity", "viscosity eta", eta_t, spec.shear_rate > 0 && pure_fluid);
-  print_value(result, "relative_viscosity", "relative viscosity eta_r", 1.0, spec.shear_rate > 0 && pure_fluid);
+  if (matrix) {
+    auto mean_error = [](const nlohmann::json& v) {
+      return std::pair{v["mean"].get<double>(), v["stderr"].get<double>()};
+    };
+    const auto [r, r_err] = mean_error(summary["relative_viscosity"]);
+    const auto [raw, raw_err] = mean_error(summary["relative_viscosity_raw"]);
+    const auto [m, m_err] = mean_error((*matrix)["viscosity"]);
+    std::printf("  %-34s %12.6g +/- %-10.3g\n", "relative viscosity eta_r", r, r_err);
+    std::printf("  %-34s %12.6g +/- %-10.3g\n", "  eta / eta_t (raw)", raw, raw_err);
+    std::printf("  %-34s %12.6g +/- %-10.3g  (eta_t %g)\n", "  matrix companion's eta", m, m_err, eta_t);
+  } else {
+    print_value(result, "relative_viscosity", "relative viscosity eta_r", 1.0, spec.shear_rate > 0 && pure_fluid);
+  }
   print_value(result, "dissipation_relative_viscosity", "eta_r from dissipation (3.3)", 1.0, false);
   print_value(result, "elastic_relative_viscosity", "elastic part eta_r^elast (3.4)", 0.0, false);
   print_value(result, "mean_spin_over_shear_rate", "<omega_y>/shear rate", 0.5, false);

@@ -6,6 +6,7 @@ add_library(vesph_studies
   study/study_runner.cpp
   study/ensemble_statistics.cpp
   study/study_output.cpp
+  matrix/matrix_companion.cpp
   convergence/convergence_spec.cpp
   convergence/richardson.cpp
   convergence/pareto.cpp

@@ -55,6 +55,8 @@ target_link_libraries(study_resume_test PRIVATE ${HDF5_C_LIBRARIES})
 target_include_directories(study_resume_test PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(study_resume_test PRIVATE VESPH_BINARY="$<TARGET_FILE:vesph>")
 add_dependencies(study_resume_test vesph)
+vesph_test(matrix_companion_test studies/matrix_companion_test.cpp)
+target_link_libraries(matrix_companion_test PRIVATE vesph_studies)
 vesph_test(study_failure_test studies/study_failure_test.cpp)
 target_link_libraries(study_failure_test PRIVATE vesph_studies)
 # The stability matrix's CI subset: every quick case stable and within its checks.

@@ -19,8 +19,8 @@ def main(path_in, path_out):
     ax = axes[0]
     h = [1.0 / r["a_over_dx"] for r in res]
     ax.errorbar(h, [r["relative_viscosity"] for r in res], [r["relative_viscosity_stderr"] for r in res],
-                marker="o", label="wall force / $\\eta_t$")
-    ax.plot(h, [r["slip_corrected_relative_viscosity"] for r in res], "s-", label="divided by pure fluid at same dx")
+                marker="o", label="wall force / matrix companion's (same dx)")
+    ax.plot(h, [r["raw_relative_viscosity"] for r in res], "s-", label="wall force / $\\eta_t$ (raw)")
     ax.plot(h, [r["dissipation_relative_viscosity"] for r in res], "^-", label="dissipation (3.3)")
     ax.axhline(1.146, color="k", ls="--", lw=1, label="paper SPH, a/dx = 10: 1.146")
     ax.axhline(1.141, color="gray", ls=":", lw=1, label="Batchelor & Green: 1.141")
@@ -40,8 +40,8 @@ def main(path_in, path_out):
     if de:
         x = [r["deborah"] for r in de]
         ax.errorbar(x, [r["relative_viscosity"] for r in de], [r["relative_viscosity_stderr"] for r in de],
-                    marker="o", label="wall force / $\\eta_t$")
-        ax.plot(x, [r["slip_corrected_relative_viscosity"] for r in de], "s-", label="divided by pure fluid")
+                    marker="o", label="wall force / matrix companion's")
+        ax.plot(x, [r["raw_relative_viscosity"] for r in de], "s-", label="wall force / $\\eta_t$ (raw)")
         ax.plot(x, [r["dissipation_relative_viscosity"] for r in de], "^-", label="dissipation (3.3)")
         ax.set_xscale("log")
         ax.set_xlabel("De")

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -18,6 +19,7 @@
 #include "engine/io/snapshot.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/step/instability.hpp"
+#include "studies/matrix/matrix_companion.hpp"
 
 namespace vesph::studies {
 namespace {
@@ -118,6 +120,38 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
                                ": the output directory belongs to another (or an edited) study; use another --out "
                                "or remove it");
   }
+  auto finished_or_given_up = [&](const fs::path& dir) {
+    return fs::exists(dir / "summary.json") || (!options.retry_failed && fs::exists(dir / "error.json"));
+  };
+  // The matrix companions the unfinished suspension runs need, each distinct one run once
+  // (DIR/matrix/<key>/), before the runs that divide by them.
+  std::vector<std::string> companion_of(plan.runs.size());
+  std::map<std::string, SceneSpec> companions;
+  for (std::size_t k = 0; k < plan.runs.size(); ++k)
+    if (auto c = matrix_companion(plan.runs[k].spec); c && !finished_or_given_up(root / "runs" / plan.runs[k].id)) {
+      companion_of[k] = companion_key(*c);
+      companions.emplace(companion_of[k], *c);
+    }
+  struct CompanionResult {
+    nlohmann::json summary;
+    std::string error;
+  };
+  std::map<std::string, CompanionResult> companion_results;
+  {
+    std::vector<std::pair<std::string, SceneSpec>> todo(companions.begin(), companions.end());
+    std::vector<CompanionResult> done(todo.size());
+    tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
+      tbb::this_task_arena::isolate([&] {
+        try {
+          done[i].summary = run_matrix_companion(todo[i].second, root / "matrix" / todo[i].first);
+        } catch (const std::exception& e) {
+          done[i].error = e.what();
+        }
+      });
+    }, tbb::simple_partitioner());
+    for (std::size_t i = 0; i < todo.size(); ++i) companion_results[todo[i].first] = std::move(done[i]);
+  }
+
   std::vector<RunState> states(plan.runs.size());
   RunnerReport report;
   std::atomic<std::size_t> completed{0}, skipped{0}, failed{0};
@@ -127,13 +161,20 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
       const PlannedRun& run = plan.runs[k];
       const fs::path dir = root / "runs" / run.id;
       RunState& state = states[k];
-      if (fs::exists(dir / "summary.json") || (!options.retry_failed && fs::exists(dir / "error.json"))) {
+      if (finished_or_given_up(dir)) {
         state.state = 4;
         ++skipped;
         return;
       }
       fs::create_directories(dir);
       fs::remove(dir / "error.json");
+      const CompanionResult* companion = companion_of[k].empty() ? nullptr : &companion_results.at(companion_of[k]);
+      if (companion && !companion->error.empty()) {
+        record_failure(dir, "matrix companion", "its matrix companion (matrix/" + companion_of[k] + ") failed: " + companion->error);
+        state.state = 3;
+        ++failed;
+        return;
+      }
       write_text_atomically((dir / "scene.json").string(), run.scene.dump(2) + "\n");
       state.state = 1;
       // Isolation: while this run waits inside its own parallel loops, its thread
@@ -152,7 +193,9 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
           };
           const RunResult result = sim.run(control);
           write_run_file((dir / "run.h5").string(), sim.system(), result);
-          write_summary_file((dir / "summary.json").string(), sim.system(), result);  // last: marks it finished
+          nlohmann::json summary = nlohmann::json::parse(summary_json(sim.system(), result));
+          if (companion) normalise_by_matrix(summary, companion->summary, "matrix/" + companion_of[k]);
+          write_text_atomically((dir / "summary.json").string(), summary.dump(2) + "\n");  // last: marks it finished
           fs::remove(dir / "checkpoint.bin");
           state.state = 2;
           ++completed;

@@ -22,7 +22,8 @@ struct RunnerReport {
 
 // Layout: DIR/study.json (written by aggregate_study), DIR/runs/<id>/{scene.json,
 // checkpoint.bin (while running), run.h5, summary.json, snapshots/, snapshots.xdmf,
-// error.json (failed runs)}.
+// error.json (failed runs)}, DIR/matrix/<key>/ (the suspension runs' pure-matrix
+// companions, studies/matrix/matrix_companion.hpp; run first, each distinct one once).
 RunnerReport run_study(const StudyPlan& plan, const std::string& directory, const RunnerOptions& options);
 
 }  // namespace vesph::studies

@@ -1,0 +1,95 @@
+#include "studies/matrix/matrix_companion.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "engine/io/atomic_file.hpp"
+#include "engine/io/run_file.hpp"
+#include "engine/run/simulation.hpp"
+#include "engine/scene/scene_json.hpp"
+
+namespace vesph::studies {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json read_json_file(const fs::path& file) {
+  std::ifstream in(file);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file.string() + " is not readable JSON (" + e.what() + "); remove it to rerun the matrix companion");
+  }
+}
+
+// The viscosity time mean of a summary, or an error naming what is missing.
+std::pair<double, double> viscosity_of(const nlohmann::json& summary, const std::string& whose) {
+  const auto it = summary.find("viscosity");
+  if (it == summary.end() || !it->contains("mean") || !(*it)["mean"].is_number())
+    throw std::runtime_error(whose + " summary has no wall-force viscosity");
+  return {(*it)["mean"].get<double>(), (*it)["stderr"].get<double>()};
+}
+
+}  // namespace
+
+std::optional<SceneSpec> matrix_companion(const SceneSpec& suspension) {
+  if (!suspension.spheres || suspension.boundaries != Boundaries::walls || suspension.shear_rate <= 0.0)
+    return std::nullopt;
+  SceneSpec c = suspension;
+  c.spheres.reset();
+  // Periodic over two cutoffs, on the lattice: no particle meets its own image.
+  const double thin = std::ceil(2.0 * c.cutoff / c.dx - 1e-9) * c.dx;
+  for (int d = 0; d < 2; ++d) c.box.length[d] = std::min(c.box.length[d], thin);
+  c.run.snapshot_interval = 0.0;
+  return c;
+}
+
+std::string companion_key(const SceneSpec& companion) {
+  // FNV-1a (64 bit) of the resolved scene: deterministic, and any setting that reaches the
+  // scene (dx, L_z, fluid, numerics, run window) changes it.
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char ch : resolved_scene_json(companion)) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& directory) {
+  const nlohmann::json scene = nlohmann::json::parse(resolved_scene_json(companion));
+  const fs::path scene_file = directory / "scene.json", summary_file = directory / "summary.json";
+  if (fs::exists(scene_file) && read_json_file(scene_file) != scene)
+    throw std::runtime_error(scene_file.string() + " holds another scene than this matrix companion; remove the directory");
+  if (fs::exists(summary_file)) return read_json_file(summary_file);
+  fs::create_directories(directory);
+  write_text_atomically(scene_file.string(), scene.dump(2) + "\n");
+  Simulation sim(companion);
+  RunControl control;
+  control.checkpoint_file = (directory / "checkpoint.bin").string();
+  const RunResult result = sim.run(control);
+  write_run_file((directory / "run.h5").string(), sim.system(), result);
+  write_summary_file(summary_file.string(), sim.system(), result);  // last: marks it finished
+  fs::remove(control.checkpoint_file);
+  return read_json_file(summary_file);
+}
+
+void normalise_by_matrix(nlohmann::json& summary, const nlohmann::json& matrix_summary, const std::string& matrix_run) {
+  const auto [eta, eta_error] = viscosity_of(summary, "the suspension's");
+  const auto [eta_m, eta_m_error] = viscosity_of(matrix_summary, "the matrix companion's (" + matrix_run + ")");
+  const double ratio = eta / eta_m;
+  const double error = std::abs(ratio) * std::hypot(eta_error / eta, eta_m_error / eta_m);
+  if (summary.contains("relative_viscosity")) summary["relative_viscosity_raw"] = summary["relative_viscosity"];
+  summary["relative_viscosity"] = {{"mean", ratio}, {"stderr", error}, {"samples", summary["viscosity"].value("samples", 0)}};
+  summary["matrix"] = {{"run", matrix_run},
+                       {"viscosity", matrix_summary["viscosity"]},
+                       {"relative_viscosity", matrix_summary.value("relative_viscosity", nlohmann::json())},
+                       {"wall_seconds", matrix_summary.value("wall_seconds", 0.0)},
+                       {"meaning", "relative_viscosity = viscosity / matrix.viscosity (the pure matrix at this dx, "
+                                   "cutoff, L_z, shear rate and numerics); relative_viscosity_raw = viscosity / eta_t"}};
+}
+
+}  // namespace vesph::studies
