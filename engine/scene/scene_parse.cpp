@@ -16,6 +16,23 @@ void require_divides(double length, double dx, const std::string& key) {
 }
 
 // Converts a run length given either as strain or as time into time.
+// ρ_ref when the scene gives none. The background pressure P0 = c_s²(ρ0 − ρ_ref) is there to
+// keep the pressure positive where the flow lowers it (MODEL.md §3: 0.1 ρ0 c_s², ρ_ref = 0.9 ρ0),
+// and the flow's own pressure variations scale with ρ0V_w² and its stresses, not with c_s².
+// Below Ma = V_w/c_s = 0.1 the background pressure is therefore held at its Ma = 0.1 value,
+// 10 ρ0 V_w²: tied to c_s², it grew as 1/Ma² and the wall lattice's registry made the
+// wall-force viscosity oscillate in proportion (Couette η −1.3 % at Ma 0.01 against 0.3
+// over the same window, equal once P0 is held).
+double default_reference_density(const SceneSpec& spec) {
+  constexpr double kBackgroundFraction = 0.1, kMachFloor = 0.1;
+  const double rho0 = spec.fluid.density, c2 = spec.fluid.sound_speed * spec.fluid.sound_speed;
+  const double v_wall = spec.boundaries == Boundaries::walls ? spec.wall_speed() : 0.0;
+  double background = kBackgroundFraction * rho0 * c2;
+  if (v_wall > 0.0 && v_wall < kMachFloor * spec.fluid.sound_speed)
+    background = kBackgroundFraction * rho0 * (v_wall / kMachFloor) * (v_wall / kMachFloor);
+  return rho0 - background / c2;
+}
+
 std::optional<double> run_time(JsonReader& run, const std::string& name, double shear_rate,
                                bool required) {
   const std::string strain_key = name.empty() ? "strain" : name + "_strain";
@@ -67,15 +84,15 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
   }
 
   std::optional<double> deborah;  // resolved into λ once the shear rate is known
+  bool reference_density_given = false;  // otherwise set from the flow once the shear rate is known
   {
     auto fluid = scene.object("fluid");
     spec.fluid.density = fluid.positive("density");
     spec.fluid.solvent_viscosity = fluid.positive("solvent_viscosity");
     spec.fluid.sound_speed = fluid.positive("sound_speed");
-    spec.fluid.reference_density =
-        fluid.has("reference_density") ? fluid.positive("reference_density")
-                                       : 0.9 * spec.fluid.density;
-    if (spec.fluid.reference_density > spec.fluid.density)
+    reference_density_given = fluid.has("reference_density");
+    if (reference_density_given) spec.fluid.reference_density = fluid.positive("reference_density");
+    if (reference_density_given && spec.fluid.reference_density > spec.fluid.density)
       throw SceneError("fluid.reference_density",
                        "must not exceed density (a negative background pressure is tensile-unstable)");
     if (auto polymer = fluid.optional_object("polymer")) {
@@ -109,6 +126,7 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
       throw SceneError("fluid.polymer.deborah", "needs a positive shear_rate (λ = De/γ̇)");
     spec.fluid.polymer->relaxation_time = *deborah / spec.shear_rate;
   }
+  if (!reference_density_given) spec.fluid.reference_density = default_reference_density(spec);
   spec.initial_velocity =
       scene.choice("initial_velocity", {"rest", "couette"}, "rest") == "couette"
           ? InitialVelocity::couette

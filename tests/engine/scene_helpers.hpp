@@ -20,7 +20,7 @@ struct CouetteCase {
   double relaxation_time = 0.0;
   double shear_rate = 1.0;
   double sound_speed = 10.0;
-  double reference_density_ratio = 0.9;  // ρ_ref/ρ0
+  double reference_density_ratio = 0.9;  // ρ_ref/ρ0; 0: left to the scene default
   std::string initial_velocity = "rest";
   std::string conformation = "direct";
   double duration = 1.0;
@@ -38,7 +38,7 @@ struct CouetteCase {
     return "{\"box\": [" + num(side) + ", " + num(side) + ", " + num(length) + "], \"dx\": " + num(dx) +
            ", \"cutoff\": " + num(cutoff) + ", \"fluid\": {\"density\": " + num(density) +
            ", \"solvent_viscosity\": " + num(solvent_viscosity) + ", \"sound_speed\": " + num(sound_speed) +
-           ", \"reference_density\": " + num(reference_density_ratio * density) +
+           (reference_density_ratio > 0.0 ? ", \"reference_density\": " + num(reference_density_ratio * density) : std::string()) +
            polymer + "}, \"shear_rate\": " + num(shear_rate) + ", \"initial_velocity\": \"" + initial_velocity +
            "\", \"run\": {\"time\": " + num(duration) + ", \"average_from_time\": " + num(average_from) +
            ", \"sample_every_time\": " + num(sample_every) + "}, \"numerics\": {\"conformation\": \"" +
