@@ -48,6 +48,9 @@ void print_scene(const vesph::SceneSpec& spec) {
                                     ", De " + std::to_string(spec.deborah()))
                                        .c_str()
                                  : "");
+  std::printf("  background pressure c_s^2 (rho0 - rho_ref) = %.4g (rho_ref %.6g)\n",
+              spec.fluid.sound_speed * spec.fluid.sound_speed * (spec.fluid.density - spec.fluid.reference_density),
+              spec.fluid.reference_density);
   std::printf("  time step %.4g (%s; acoustic %.4g, viscous %.4g), about %.0f steps, cost %.3g particle-steps\n",
               t.chosen, t.limited_by.c_str(), t.acoustic, t.viscous, steps, steps * p.fluid_count);
   for (const auto& w : vesph::scene_warnings(spec)) std::printf("  warning: %s\n", w.c_str());
@@ -64,9 +67,22 @@ void print_value(const vesph::RunResult& r, const char* name, const char* label,
 int run_scene(const std::string& scene_file, const std::string& out_dir, bool quiet) {
   const vesph::SceneSpec spec = vesph::parse_scene_file(scene_file);
   if (!quiet) print_scene(spec);
+  std::filesystem::create_directories(out_dir);
+  // The pure-matrix companion first (cached under DIR/matrix/<key>/): a failure stops here,
+  // before the suspension's run, and names it.
+  std::optional<nlohmann::json> matrix;
+  std::string matrix_run;
+  if (const auto companion = vesph::studies::matrix_companion(spec)) {
+    matrix_run = "matrix/" + vesph::studies::companion_key(*companion);
+    if (!quiet) std::printf("matrix companion (the pure matrix at this dx, L_z, shear rate): %s/%s\n", out_dir.c_str(), matrix_run.c_str());
+    try {
+      matrix = vesph::studies::run_matrix_companion(*companion, out_dir + "/" + matrix_run);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("the matrix companion " + out_dir + "/" + matrix_run + " failed: " + e.what());
+    }
+  }
   vesph::Simulation sim(spec);
   const bool tty = !quiet && ::isatty(STDERR_FILENO);
-  std::filesystem::create_directories(out_dir);
   vesph::RunControl control;
   control.checkpoint_file = out_dir + "/checkpoint.bin";
   control.progress = [&](double f, double strain) {
@@ -76,13 +92,7 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
   if (tty) std::fprintf(stderr, "\n");
   vesph::write_run_file(out_dir + "/run.h5", sim.system(), result);
   nlohmann::json summary = nlohmann::json::parse(vesph::summary_json(sim.system(), result));
-  std::optional<nlohmann::json> matrix;
-  if (const auto companion = vesph::studies::matrix_companion(spec)) {
-    const std::string run = "matrix/" + vesph::studies::companion_key(*companion);
-    if (!quiet) std::printf("matrix companion (pure matrix at this dx, L_z, shear rate): %s/%s\n", out_dir.c_str(), run.c_str());
-    matrix = vesph::studies::run_matrix_companion(*companion, out_dir + "/" + run);
-    vesph::studies::normalise_by_matrix(summary, *matrix, run);
-  }
+  if (matrix) vesph::studies::normalise_by_matrix(summary, *matrix, matrix_run);
   vesph::write_text_atomically(out_dir + "/summary.json", summary.dump(2) + "\n");
   std::filesystem::remove(control.checkpoint_file);
   if (!quiet && result.resumed_from_sample >= 0)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/fluid/oldroyd_b.hpp"
+#include "engine/step/body_pair_phase.hpp"
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
 #include "engine/step/pair_loop.hpp"
@@ -104,7 +105,9 @@ FlowFields flow_fields(const System& system) {
     }
   }, kClusterGrain);
   const double volume = system.box().volume();
-  f.mean_viscous_dissipation = t.viscous / volume;
+  // The pairs between different bodies' boundary particles dissipate too (they stand in
+  // for the fluid a narrow gap has lost).
+  f.mean_viscous_dissipation = (t.viscous + body_pair_viscous_dissipation(system)) / volume;
   f.mean_elastic_dissipation = t.elastic / volume;
   return f;
 }

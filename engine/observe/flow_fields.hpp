@@ -15,7 +15,7 @@ struct FlowFields {
   std::vector<double> elastic_dissipation;  // θ_i^elast (3.2); empty for a Newtonian matrix
   std::vector<double> flow_type;            // Q_i ∈ [−1, 1]: −1 rotation, 0 shear, +1 extension
   std::vector<double> extension_rate;       // λ_D,i; De_loc = λ λ_D
-  double mean_viscous_dissipation = 0.0;    // Σ θ_i^visc/d_i / V, over the whole box
+  double mean_viscous_dissipation = 0.0;    // (Σ θ_i^visc/d_i + the body pairs') / V, over the whole box
   double mean_elastic_dissipation = 0.0;    // Σ θ_i^elast/d_i / V
 };
 

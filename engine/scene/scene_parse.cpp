@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "engine/scene/json_reader.hpp"
@@ -15,24 +16,25 @@ void require_divides(double length, double dx, const std::string& key) {
                               std::to_string(length) + " (ratio " + std::to_string(n) + ")");
 }
 
-// Converts a run length given either as strain or as time into time.
 // ρ_ref when the scene gives none. The background pressure P0 = c_s²(ρ0 − ρ_ref) is there to
-// keep the pressure positive where the flow lowers it (MODEL.md §3: 0.1 ρ0 c_s², ρ_ref = 0.9 ρ0),
-// and the flow's own pressure variations scale with ρ0V_w² and its stresses, not with c_s².
-// Below Ma = V_w/c_s = 0.1 the background pressure is therefore held at its Ma = 0.1 value,
-// 10 ρ0 V_w²: tied to c_s², it grew as 1/Ma² and the wall lattice's registry made the
-// wall-force viscosity oscillate in proportion (Couette η −1.3 % at Ma 0.01 against 0.3
-// over the same window, equal once P0 is held).
+// keep the pressure positive where the flow lowers it: MODEL.md §3 takes 0.1 ρ0 c_s²
+// (ρ_ref = 0.9 ρ0). The flow's own pressure and normal-stress variations scale with its
+// stresses (ρ0V_w², η_tγ̇, N1 = 2η_pλγ̇²), not with c_s², so a sheared scene's background
+// pressure is held at ten times the largest of them where 0.1 ρ0 c_s² is more. Tied to c_s²
+// it grew as 1/Ma², and the wall lattice's registry made the wall-force viscosity oscillate
+// in proportion (Couette η −1.3 % at Ma 0.01 against 0.3 over the same window).
 double default_reference_density(const SceneSpec& spec) {
-  constexpr double kBackgroundFraction = 0.1, kMachFloor = 0.1;
+  constexpr double kBackgroundFraction = 0.1, kStressMultiple = 10.0;
   const double rho0 = spec.fluid.density, c2 = spec.fluid.sound_speed * spec.fluid.sound_speed;
-  const double v_wall = spec.boundaries == Boundaries::walls ? spec.wall_speed() : 0.0;
-  double background = kBackgroundFraction * rho0 * c2;
-  if (v_wall > 0.0 && v_wall < kMachFloor * spec.fluid.sound_speed)
-    background = kBackgroundFraction * rho0 * (v_wall / kMachFloor) * (v_wall / kMachFloor);
-  return rho0 - background / c2;
+  if (spec.boundaries != Boundaries::walls || spec.shear_rate <= 0.0) return (1.0 - kBackgroundFraction) * rho0;
+  const double v_wall = spec.wall_speed(), gamma = spec.shear_rate;
+  double stress = std::max(rho0 * v_wall * v_wall, spec.fluid.total_viscosity() * gamma);
+  if (const auto& p = spec.fluid.polymer) stress = std::max(stress, 2.0 * p->viscosity * p->relaxation_time * gamma * gamma);
+  if (kStressMultiple * stress >= kBackgroundFraction * rho0 * c2) return (1.0 - kBackgroundFraction) * rho0;
+  return rho0 - kStressMultiple * stress / c2;
 }
 
+// Converts a run length given either as strain or as time into time.
 std::optional<double> run_time(JsonReader& run, const std::string& name, double shear_rate,
                                bool required) {
   const std::string strain_key = name.empty() ? "strain" : name + "_strain";

@@ -34,6 +34,13 @@ struct BodyPairLaw {
     const double dw = kernel.derivative(distance);  // ≤ 0
     return (viscous * dw * e.dot(v) / distance - dw * pressure_term) * e;
   }
+
+  // The power the pair's viscous term dissipates, −f_visc·v ≥ 0.
+  [[nodiscard]] double viscous_dissipation(const Vec3& r, const Vec3& v) const {
+    const double distance = r.norm();
+    const double ev = r.dot(v) / distance;
+    return -viscous * kernel.derivative(distance) * ev * ev / distance;
+  }
 };
 
 }  // namespace vesph

@@ -20,10 +20,9 @@ Vec3 nearest_image(Vec3 r, const Box& box) {
   return r;
 }
 
-// Boundary particles of one sphere that can reach another body: their index in the
-// sphere range, their offset x_b − X and their rigid velocity V + Ω × (x_b − X).
+// Boundary particles of one sphere that can reach another body: their offsets x_b − X
+// and rigid velocities V + Ω × (x_b − X).
 struct Reachable {
-  std::vector<std::size_t> index;
   std::vector<Vec3> offset, velocity;
 };
 
@@ -33,18 +32,102 @@ Reachable reachable(const RigidSpheres& s, std::size_t k, Near&& near) {
   Reachable out;
   for (std::size_t b = k * s.per_sphere; b < (k + 1) * s.per_sphere; ++b) {
     if (!near(s.offset[b])) continue;
-    out.index.push_back(b);
     out.offset.push_back(s.offset[b]);
     out.velocity.push_back(s.surface_velocity(k, s.offset[b]));
   }
   return out;
 }
 
-// Per sphere force and torque, and the walls' reactions, summed over tasks.
-struct Totals {
-  std::vector<Vec3> sphere;  // force, torque per sphere (empty until a task adds to it)
+// One pair's two ends: a sphere (body ≥ 0) with the particle's offset from its centre,
+// or a wall (kBottomWall, kTopWall).
+constexpr long kBottomWall = -1, kTopWall = -2;
+struct BodySite {
+  long body;
+  Vec3 offset;
+};
+
+// Calls pair(sum, b, b', r = x_b − x_b', v = v_b − v_b') for every pair of boundary
+// particles of different bodies within the cutoff, once each, summed over tasks (a close
+// sphere pair, or a sphere and a wall within reach of it) in a fixed order.
+template <class Sum, class Pair>
+Sum sum_over_body_pairs(const System& system, Pair&& pair) {
+  const RigidSpheres& s = *system.spheres;
+  const Particles& p = system.particles;
+  const Box& box = system.box();
+  const double cutoff = system.spec.cutoff, cutoff2 = cutoff * cutoff;
+  double outer = 0.0;  // the outermost boundary particle's distance from its centre
+  for (const Vec3& o : s.body_offset) outer = std::max(outer, o.norm());
+  const double reach = outer + cutoff;  // of a sphere's particles around the other body's centre
+
+  struct Task {
+    std::uint32_t sphere = 0;
+    long other = 0;                 // the second sphere, or a wall
+    Vec3 separation = Vec3::Zero();  // sphere pair: X_sphere − X_other, nearest image
+  };
+  std::vector<Task> tasks;
+  for (const SpherePair& pair_of_spheres : find_sphere_pairs(s.centre, s.radius, box, cutoff).close)
+    tasks.push_back({pair_of_spheres.first, static_cast<long>(pair_of_spheres.second),
+                     box.separation(s.centre[pair_of_spheres.first], s.centre[pair_of_spheres.second])});
+  if (system.spec.boundaries == Boundaries::walls)
+    for (std::uint32_t k = 0; k < s.count(); ++k) {
+      if (s.centre[k].z() < reach) tasks.push_back({k, kBottomWall, Vec3::Zero()});
+      if (system.walls.top - s.centre[k].z() < reach) tasks.push_back({k, kTopWall, Vec3::Zero()});
+    }
+
+  return parallel_accumulate_over<Sum>(tasks.size(), [&](std::size_t t, Sum& out) {
+    const Task& task = tasks[t];
+    const long sphere = static_cast<long>(task.sphere);
+    const Vec3& centre = s.centre[task.sphere];
+    if (task.other >= 0) {
+      // x_b − x_b' = R + (x_b − X) − (x_b' − X'), R the centres' nearest-image separation.
+      const Vec3& R = task.separation;
+      const Reachable first = reachable(s, task.sphere, [&](const Vec3& o) {
+        return nearest_image(R + o, box).squaredNorm() < reach * reach;
+      });
+      const Reachable second = reachable(s, static_cast<std::size_t>(task.other), [&](const Vec3& o) {
+        return nearest_image(o - R, box).squaredNorm() < reach * reach;
+      });
+      for (std::size_t u = 0; u < first.offset.size(); ++u) {
+        const Vec3 from = R + first.offset[u];
+        for (std::size_t w = 0; w < second.offset.size(); ++w) {
+          const Vec3 r = nearest_image(from - second.offset[w], box);
+          const double r2 = r.squaredNorm();
+          if (r2 >= cutoff2 || r2 == 0.0) continue;
+          pair(out, BodySite{sphere, first.offset[u]}, BodySite{task.other, second.offset[w]}, r,
+               first.velocity[u] - second.velocity[w]);
+        }
+      }
+      return;
+    }
+    // Sphere and wall: the wall's particles lie within a cutoff below z = 0 or above z = L_z.
+    const bool top = task.other == kTopWall;
+    const double plane = top ? system.walls.top : 0.0;
+    const Vec3 wall_velocity = top ? system.walls.top_velocity() : system.walls.bottom_velocity();
+    const std::size_t begin = top ? p.first_top_wall() : p.first_bottom_wall();
+    const std::size_t end = top ? p.first_sphere_boundary() : p.first_top_wall();
+    const Reachable near = reachable(s, task.sphere, [&](const Vec3& o) {
+      return std::abs(centre.z() + o.z() - plane) < cutoff;
+    });
+    if (near.offset.empty()) return;
+    for (std::size_t j = begin; j < end; ++j) {
+      // x_j − X, nearest image; wall particles are wrapped into the box.
+      const Vec3 d = nearest_image(p.position[j] - centre, box);
+      if (d.squaredNorm() >= reach * reach) continue;
+      for (std::size_t u = 0; u < near.offset.size(); ++u) {
+        const Vec3 r = nearest_image(near.offset[u] - d, box);
+        const double r2 = r.squaredNorm();
+        if (r2 >= cutoff2 || r2 == 0.0) continue;
+        pair(out, BodySite{sphere, near.offset[u]}, BodySite{task.other, d}, r, near.velocity[u] - wall_velocity);
+      }
+    }
+  }, 1);
+}
+
+// Per sphere force and torque, and the walls' reactions.
+struct Reactions {
+  std::vector<Vec3> sphere;  // force, torque per sphere (empty until a pair adds to it)
   WallForces walls;
-  Totals& operator+=(const Totals& o) {
+  Reactions& operator+=(const Reactions& o) {
     if (sphere.empty()) sphere = o.sphere;
     else if (!o.sphere.empty())
       for (std::size_t k = 0; k < sphere.size(); ++k) sphere[k] += o.sphere[k];
@@ -53,11 +136,12 @@ struct Totals {
   }
 };
 
-// One task: a close pair of spheres, or one sphere and one wall within reach of it.
-struct Task {
-  std::uint32_t sphere = 0, other = 0;  // other: the second sphere, or 0 bottom / 1 top wall
-  bool wall = false;
-  Vec3 separation = Vec3::Zero();       // sphere pair: X_sphere − X_other, nearest image
+struct Power {
+  double value = 0.0;
+  Power& operator+=(const Power& o) {
+    value += o.value;
+    return *this;
+  }
 };
 
 }  // namespace
@@ -66,89 +150,35 @@ WallForces add_body_pair_forces(System& system) {
   if (!system.body_pairs) return {};
   const BodyPairLaw& law = *system.body_pairs;
   RigidSpheres& s = *system.spheres;
-  const Particles& p = system.particles;
-  const Box& box = system.box();
-  const double cutoff = law.kernel.cutoff(), cutoff2 = cutoff * cutoff;
-  double outer = 0.0;  // the outermost boundary particle's distance from its centre
-  for (const Vec3& o : s.body_offset) outer = std::max(outer, o.norm());
-  const double reach = outer + cutoff;  // of a sphere's particles around the other body's centre
-
-  std::vector<Task> tasks;
-  for (const SpherePair& pair : find_sphere_pairs(s.centre, s.radius, box, cutoff).close)
-    tasks.push_back({pair.first, pair.second, false, box.separation(s.centre[pair.first], s.centre[pair.second])});
-  const bool walls = system.spec.boundaries == Boundaries::walls;
-  if (walls)
-    for (std::uint32_t k = 0; k < s.count(); ++k) {
-      if (s.centre[k].z() < reach) tasks.push_back({k, 0, true, Vec3::Zero()});
-      if (system.walls.top - s.centre[k].z() < reach) tasks.push_back({k, 1, true, Vec3::Zero()});
-    }
-  if (tasks.empty()) return {};
-
-  const Totals total = parallel_accumulate_over<Totals>(tasks.size(), [&](std::size_t t, Totals& out) {
-    const Task& task = tasks[t];
-    if (out.sphere.empty()) out.sphere.assign(2 * s.count(), Vec3::Zero());
-    Vec3& force = out.sphere[2 * task.sphere];
-    Vec3& torque = out.sphere[2 * task.sphere + 1];
-    const Vec3& centre = s.centre[task.sphere];
-    if (!task.wall) {
-      // x_b − x_b' = R + (x_b − X) − (x_b' − X'), R the centres' nearest-image separation.
-      const Vec3& R = task.separation;
-      const Reachable first = reachable(s, task.sphere, [&](const Vec3& o) {
-        return nearest_image(R + o, box).squaredNorm() < reach * reach;
-      });
-      const Reachable second = reachable(s, task.other, [&](const Vec3& o) {
-        return nearest_image(o - R, box).squaredNorm() < reach * reach;
-      });
-      Vec3& other_force = out.sphere[2 * task.other];
-      Vec3& other_torque = out.sphere[2 * task.other + 1];
-      for (std::size_t u = 0; u < first.index.size(); ++u) {
-        const Vec3 from = R + first.offset[u];
-        for (std::size_t w = 0; w < second.index.size(); ++w) {
-          const Vec3 r = nearest_image(from - second.offset[w], box);
-          const double r2 = r.squaredNorm();
-          if (r2 >= cutoff2 || r2 == 0.0) continue;
-          const Vec3 f = law.force(r, first.velocity[u] - second.velocity[w]);
-          force += f;
-          torque += first.offset[u].cross(f);
-          other_force -= f;
-          other_torque -= second.offset[w].cross(f);
+  const std::size_t terms = 2 * s.count();
+  // f acts on the first site and −f on the second; a wall's reaction is what it exerts.
+  const Reactions total = sum_over_body_pairs<Reactions>(
+      system, [&](Reactions& out, const BodySite& b, const BodySite& other, const Vec3& r, const Vec3& v) {
+        if (out.sphere.empty()) out.sphere.assign(terms, Vec3::Zero());
+        const Vec3 f = law.force(r, v);
+        out.sphere[2 * b.body] += f;
+        out.sphere[2 * b.body + 1] += b.offset.cross(f);
+        if (other.body >= 0) {
+          out.sphere[2 * other.body] -= f;
+          out.sphere[2 * other.body + 1] -= other.offset.cross(f);
+        } else {
+          (other.body == kTopWall ? out.walls.top : out.walls.bottom) += f;
         }
-      }
-      return;
-    }
-    // Sphere and wall: the wall's particles lie within a cutoff below z = 0 or above z = L_z.
-    const bool top = task.other == 1;
-    const double plane = top ? system.walls.top : 0.0;
-    const Vec3 wall_velocity = top ? system.walls.top_velocity() : system.walls.bottom_velocity();
-    const std::size_t begin = top ? p.first_top_wall() : p.first_bottom_wall();
-    const std::size_t end = top ? p.first_sphere_boundary() : p.first_top_wall();
-    const Reachable near = reachable(s, task.sphere, [&](const Vec3& o) {
-      return std::abs(centre.z() + o.z() - plane) < cutoff;
-    });
-    if (near.index.empty()) return;
-    Vec3& reaction = top ? out.walls.top : out.walls.bottom;
-    for (std::size_t j = begin; j < end; ++j) {
-      // x_j − X, nearest image; wall particles are wrapped into the box.
-      const Vec3 d = nearest_image(p.position[j] - centre, box);
-      if (d.squaredNorm() >= reach * reach) continue;
-      for (std::size_t u = 0; u < near.index.size(); ++u) {
-        const Vec3 r = nearest_image(near.offset[u] - d, box);
-        const double r2 = r.squaredNorm();
-        if (r2 >= cutoff2 || r2 == 0.0) continue;
-        const Vec3 f = law.force(r, near.velocity[u] - wall_velocity);
-        force += f;
-        torque += near.offset[u].cross(f);
-        reaction += f;  // what the wall exerts on the sphere
-      }
-    }
-  }, 1);
-
+      });
   if (!total.sphere.empty())
     for (std::size_t k = 0; k < s.count(); ++k) {
       s.force[k] += total.sphere[2 * k];
       s.torque[k] += total.sphere[2 * k + 1];
     }
   return total.walls;
+}
+
+double body_pair_viscous_dissipation(const System& system) {
+  if (!system.body_pairs) return 0.0;
+  const BodyPairLaw& law = *system.body_pairs;
+  return sum_over_body_pairs<Power>(system, [&](Power& out, const BodySite&, const BodySite&, const Vec3& r,
+                                                const Vec3& v) { out.value += law.viscous_dissipation(r, v); })
+      .value;
 }
 
 }  // namespace vesph

@@ -9,4 +9,8 @@ namespace vesph {
 // Only bodies within a cutoff of each other are searched. A no-op without the pairs.
 WallForces add_body_pair_forces(System& system);
 
+// The power the same pairs' viscous terms dissipate at the current state (0 without
+// them): part of the discrete dissipation, as the fluid pairs' θ^visc is.
+double body_pair_viscous_dissipation(const System& system);
+
 }  // namespace vesph

@@ -27,9 +27,10 @@ nlohmann::json read_json_file(const fs::path& file) {
 // The viscosity time mean of a summary, or an error naming what is missing.
 std::pair<double, double> viscosity_of(const nlohmann::json& summary, const std::string& whose) {
   const auto it = summary.find("viscosity");
-  if (it == summary.end() || !it->contains("mean") || !(*it)["mean"].is_number())
-    throw std::runtime_error(whose + " summary has no wall-force viscosity");
-  return {(*it)["mean"].get<double>(), (*it)["stderr"].get<double>()};
+  if (it == summary.end() || !it->is_object() || !it->contains("mean") || !it->contains("stderr") ||
+      !it->at("mean").is_number() || !it->at("stderr").is_number())
+    throw std::runtime_error(whose + " summary has no wall-force viscosity {mean, stderr}");
+  return {it->at("mean").get<double>(), it->at("stderr").get<double>()};
 }
 
 }  // namespace
@@ -64,7 +65,13 @@ nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& 
   const fs::path scene_file = directory / "scene.json", summary_file = directory / "summary.json";
   if (fs::exists(scene_file) && read_json_file(scene_file) != scene)
     throw std::runtime_error(scene_file.string() + " holds another scene than this matrix companion; remove the directory");
-  if (fs::exists(summary_file)) return read_json_file(summary_file);
+  if (fs::exists(summary_file)) {
+    if (!fs::exists(scene_file))
+      throw std::runtime_error(summary_file.string() + " has no scene.json beside it, so what it ran is unknown; remove the directory");
+    const nlohmann::json summary = read_json_file(summary_file);
+    (void)viscosity_of(summary, summary_file.string());
+    return summary;
+  }
   fs::create_directories(directory);
   write_text_atomically(scene_file.string(), scene.dump(2) + "\n");
   Simulation sim(companion);

@@ -76,6 +76,9 @@ def main():
     def record(kind, dx, re_p, de, sphere_summary):
         eta, eta_err = value(sphere_summary, "relative_viscosity")
         raw, raw_err = value(sphere_summary, "relative_viscosity_raw")
+        if "matrix" not in sphere_summary:
+            sys.exit("a run under %s has no matrix companion (written by an older vesph): remove %s and rerun" %
+                     (args.work, args.work))
         matrix = sphere_summary["matrix"]
         fluid, fluid_err = value(matrix, "relative_viscosity")
         diss, diss_err = value(sphere_summary, "dissipation_relative_viscosity")

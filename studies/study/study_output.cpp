@@ -70,6 +70,10 @@ nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directo
     for (const auto& [k, v] : plan.points[p].parameters) point["parameters"][k] = v;
     std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> values;
     nlohmann::json window;
+    // The members' matrix companion (one per point: members differ only in their seed) and
+    // its relative error, which every member's η_r shares.
+    std::set<std::string> matrix_runs;
+    double matrix_relative_error = 0.0;
     for (const auto& run : plan.runs) {
       if (run.point != p) continue;
       const fs::path dir = root / "runs" / run.id;
@@ -80,6 +84,11 @@ nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directo
         member["summary"] = summary;
         ++finished;
         if (summary.contains("averaging_window")) window = summary["averaging_window"];
+        if (summary.contains("matrix")) {
+          const nlohmann::json& m = summary["matrix"];
+          matrix_runs.insert(m.value("run", ""));
+          matrix_relative_error = m["viscosity"]["stderr"].get<double>() / m["viscosity"]["mean"].get<double>();
+        }
         for (auto it = summary.begin(); it != summary.end(); ++it)
           if (is_time_mean(it.value()) && it.value()["mean"].is_number()) {
             values[it.key()].first.push_back(it.value()["mean"].get<double>());
@@ -96,7 +105,11 @@ nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directo
     }
     nlohmann::json stats = nlohmann::json::object();
     for (const auto& [name, mv] : values) {
-      const EnsembleStatistic s = ensemble_statistic(mv.first, mv.second);
+      EnsembleStatistic s = ensemble_statistic(mv.first, mv.second);
+      // With several members std/√n leaves out the companion's error they all share (one
+      // member's own error already holds it): add it in quadrature.
+      if (name == "relative_viscosity" && s.n > 1 && matrix_runs.size() == 1)
+        s.stderr_ = std::hypot(s.stderr_, s.mean * matrix_relative_error);
       stats[name] = {{"mean", s.mean}, {"std", s.std}, {"stderr", s.stderr_}, {"n", s.n}, {"members", s.members}};
       point_stats[p][name] = s;
       all_quantities.insert(name);

@@ -18,6 +18,7 @@
 #include "engine/io/run_file.hpp"
 #include "engine/io/snapshot.hpp"
 #include "engine/run/simulation.hpp"
+#include "engine/scene/scene_json.hpp"
 #include "engine/step/instability.hpp"
 #include "studies/matrix/matrix_companion.hpp"
 
@@ -127,11 +128,26 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
   // (DIR/matrix/<key>/), before the runs that divide by them.
   std::vector<std::string> companion_of(plan.runs.size());
   std::map<std::string, SceneSpec> companions;
-  for (std::size_t k = 0; k < plan.runs.size(); ++k)
-    if (auto c = matrix_companion(plan.runs[k].spec); c && !finished_or_given_up(root / "runs" / plan.runs[k].id)) {
-      companion_of[k] = companion_key(*c);
-      companions.emplace(companion_of[k], *c);
+  for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+    const auto c = matrix_companion(plan.runs[k].spec);
+    if (!c) continue;
+    const fs::path dir = root / "runs" / plan.runs[k].id;
+    // A finished suspension run whose η_r is not normalised was written before companions
+    // existed (and by an engine without the boundary pairs between bodies): not mixed in.
+    if (fs::exists(dir / "summary.json")) {
+      std::ifstream in(dir / "summary.json");
+      const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+      if (summary.is_discarded() || !summary.contains("matrix"))
+        throw std::runtime_error((dir / "summary.json").string() +
+                                 " has no matrix companion (written by an older vesph, or damaged): remove the run "
+                                 "directory to rerun it");
     }
+    if (finished_or_given_up(dir)) continue;
+    companion_of[k] = companion_key(*c);
+    const auto [it, added] = companions.emplace(companion_of[k], *c);
+    if (!added && resolved_scene_json(it->second) != resolved_scene_json(*c))
+      throw std::runtime_error("two different matrix companions share the key " + companion_of[k]);
+  }
   struct CompanionResult {
     nlohmann::json summary;
     std::string error;

@@ -1,6 +1,6 @@
 // The default background pressure (engine/scene/scene_parse.cpp default_reference_density):
-// 0.1 ρ0 c_s² down to Ma = 0.1, held at its Ma = 0.1 value 10 ρ0 V_w² below, so that the
-// Couette viscosity does not depend on the sound speed.
+// 0.1 ρ0 c_s², but in a sheared scene no more than ten times the flow's largest stress
+// (ρ0V_w², η_tγ̇, N1), so that the Couette viscosity does not depend on the sound speed.
 #include <gtest/gtest.h>
 
 #include "engine/run/simulation.hpp"
@@ -21,15 +21,22 @@ test::CouetteCase couette(double mach) {
   return c;
 }
 
-TEST(BackgroundPressure, DefaultIsATenthOfRhoCSquaredAboveMachATenthAndHeldBelow) {
-  for (double mach : {0.3, 0.1}) {
+TEST(BackgroundPressure, DefaultIsATenthOfRhoCSquaredUpToTenTimesTheFlowsLargestStress) {
+  // η_t γ̇ = 1 is the largest stress (ρ0 V_w² = 0.25): 0.1 ρ0 c_s² ≤ 10 up to c_s = 10, Ma 0.05.
+  for (double mach : {0.3, 0.1, 0.05}) {
     const SceneSpec s = couette(mach).spec();
-    EXPECT_NEAR(s.fluid.reference_density, 0.9 * s.fluid.density, 1e-12) << mach;
+    EXPECT_EQ(s.fluid.reference_density, 0.9 * s.fluid.density) << mach;
   }
   const SceneSpec low = couette(0.01).spec();
   const double c2 = low.fluid.sound_speed * low.fluid.sound_speed;
-  const double v = low.wall_speed();
-  EXPECT_NEAR(c2 * (low.fluid.density - low.fluid.reference_density), 10.0 * low.fluid.density * v * v, 1e-9 * c2);
+  EXPECT_NEAR(c2 * (low.fluid.density - low.fluid.reference_density), 10.0, 1e-9 * c2);
+  // With a polymer at De 3 (η_p = 0.5, λ = 3), N1 = 2η_pλγ̇² = 3 is the largest stress.
+  test::CouetteCase elastic = couette(0.01);
+  elastic.solvent_viscosity = 0.5;
+  elastic.polymer_viscosity = 0.5;
+  elastic.relaxation_time = 3.0;
+  const SceneSpec e = elastic.spec();
+  EXPECT_NEAR(c2 * (e.fluid.density - e.fluid.reference_density), 10.0 * 2.0 * 0.5 * 3.0, 1e-9 * c2);
   test::CouetteCase given = couette(0.01);
   given.reference_density_ratio = 0.9;
   EXPECT_EQ(given.spec().fluid.reference_density, 0.9);
@@ -38,8 +45,9 @@ TEST(BackgroundPressure, DefaultIsATenthOfRhoCSquaredAboveMachATenthAndHeldBelow
 // Newtonian steady Couette at L_z/dx = 16 over the same window at Ma = 0.3 and 0.01. The
 // wall lattice's registry makes the wall force oscillate (period about one time unit here,
 // amplitude growing with the background pressure), and both runs see the same registry:
-// with P0 = 0.1 ρ0 c_s² at both, Ma 0.01 read 1.25 % below Ma 0.3; with the default they
-// agree within the 0.3 % a sound-speed independent viscosity is asked for.
+// with P0 = 0.1 ρ0 c_s² at both (0.28 and 250 against a stress of 1), Ma 0.01 read 1.25 %
+// below Ma 0.3; with the default they must agree within the 0.3 % a sound-speed
+// independent viscosity is asked for.
 TEST(BackgroundPressure, CouetteViscosityIsTheSameFromMachPointThreeToPointZeroOne) {
   double eta[2];
   int k = 0;

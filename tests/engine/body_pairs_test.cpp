@@ -12,16 +12,18 @@
 namespace vesph {
 namespace {
 
-// Two spheres 0.3 dx apart in the middle of the box, out of reach of the walls, and a
-// third 0.25 dx above the bottom wall, out of reach of the other two.
+// Two spheres 0.3 dx apart across the periodic boundary in x, out of reach of the walls,
+// and a third 0.25 dx above the bottom wall, out of reach of the other two.
 test::SphereCase three_bodies() {
   test::SphereCase c;
   c.dx = 0.25;
   c.box = "[8.0, 4.0, 5.0]";
   c.box_height = 5.0;
-  c.spheres = R"({"radius": 1.0, "placement": "explicit", "positions": [[2.0, 2.0, 2.6], [4.075, 2.1, 2.6], [7.0, 2.0, 1.0625]]})";
+  c.spheres = R"({"radius": 1.0, "placement": "explicit", "positions": [[0.9, 2.0, 2.6], [6.825, 2.1, 2.6], [4.0, 2.0, 1.0625]]})";
   return c;
 }
+
+Vec3 viscous_force(const System& s, const Vec3& r, const Vec3& v);
 
 // MODEL.md §5 and (2.1) transcribed for one pair: both particles at n0 = 1/dx³ and
 // P0 = c_s²(ρ0 − ρ_ref); F_b = −W'(2P0/n0²) e + 2(D+2)η_s W' (e·v_bb')/(r n0²) e.
@@ -32,7 +34,14 @@ Vec3 transcribed_force(const System& s, const Vec3& r, const Vec3& v) {
   const double rr = r.norm();
   const Vec3 e = r / rr;
   const double dw = s.kernel.derivative(rr);
-  return -dw * 2.0 * p0 / (n0 * n0) * e + 2.0 * 5.0 * s.spec.fluid.solvent_viscosity * dw * e.dot(v) / (rr * n0 * n0) * e;
+  return -dw * 2.0 * p0 / (n0 * n0) * e + viscous_force(s, r, v);
+}
+
+Vec3 viscous_force(const System& s, const Vec3& r, const Vec3& v) {
+  const double n0 = 1.0 / std::pow(s.spec.dx, 3);
+  const double rr = r.norm();
+  const Vec3 e = r / rr;
+  return 2.0 * 5.0 * s.spec.fluid.solvent_viscosity * s.kernel.derivative(rr) * e.dot(v) / (rr * n0 * n0) * e;
 }
 
 TEST(BodyPairs, SumExactlyThePairsOfDifferentBodiesAndConserveMomentum) {
@@ -60,6 +69,7 @@ TEST(BodyPairs, SumExactlyThePairsOfDifferentBodiesAndConserveMomentum) {
   };
   std::vector<Vec3> force(3, Vec3::Zero()), torque(3, Vec3::Zero());
   Vec3 on_walls = Vec3::Zero();
+  double dissipation = 0.0;
   std::size_t pairs = 0, wall_pairs = 0;
   const double cutoff = s.spec.cutoff;
   for (std::size_t b = first; b < p.position.size(); ++b)
@@ -67,7 +77,9 @@ TEST(BodyPairs, SumExactlyThePairsOfDifferentBodiesAndConserveMomentum) {
       if (body(j) == body(b) || (j >= first && j <= b)) continue;  // each sphere–sphere pair once
       const Vec3 r = s.box().separation(p.position[b], p.position[j]);
       if (r.norm() >= cutoff) continue;
-      const Vec3 f = transcribed_force(s, r, velocity(b) - velocity(j));
+      const Vec3 v = velocity(b) - velocity(j);
+      const Vec3 f = transcribed_force(s, r, v);
+      dissipation -= viscous_force(s, r, v).dot(v);
       const std::size_t k = sp.body_of(b - first);
       force[k] += f;
       torque[k] += sp.offset[b - first].cross(f);
@@ -89,11 +101,39 @@ TEST(BodyPairs, SumExactlyThePairsOfDifferentBodiesAndConserveMomentum) {
     EXPECT_LT((sp.torque[k] - torque[k]).norm(), 1e-12 * scale) << "sphere " << k;
   }
   EXPECT_LT((walls.bottom + walls.top - on_walls).norm(), 1e-12 * scale);
-  // Momentum: what the spheres gain the walls lose; the pairs are central, so the
-  // two mid-box spheres' angular momentum about the origin is conserved too.
+  // Momentum: what the spheres gain the walls lose; the pairs are central, so the two
+  // spheres' angular momentum is conserved too (about any point; R the centres' image separation).
   EXPECT_LT((sp.force[0] + sp.force[1] + sp.force[2] - walls.bottom - walls.top).norm(), 1e-12 * scale);
-  const Vec3 angular = sp.centre[0].cross(sp.force[0]) + sp.torque[0] + sp.centre[1].cross(sp.force[1]) + sp.torque[1];
-  EXPECT_LT(angular.norm(), 1e-11 * scale);
+  const Vec3 R = s.box().separation(sp.centre[0], sp.centre[1]);
+  EXPECT_LT((R.cross(sp.force[0]) + sp.torque[0] + sp.torque[1]).norm(), 1e-11 * scale);
+  // The viscous power the observer adds to the dissipation.
+  EXPECT_GT(dissipation, 0.0);
+  EXPECT_NEAR(body_pair_viscous_dissipation(s), dissipation, 1e-12 * dissipation);
+}
+
+// The sign of the reaction: a sphere at rest next to the bottom wall, which moves in −x,
+// is dragged in −x by the pairs' viscous term, and the wall's reaction (what it exerts on
+// the sphere) points the same way, lowering the bottom wall's x force as fluid there would.
+TEST(BodyPairs, AMovingWallDragsARestingSphereAlong) {
+  Simulation sim(parse_scene_text(three_bodies().json()));
+  System& s = sim.system();
+  RigidSpheres& sp = *s.spheres;
+  auto drag = [&](double wall_speed) {
+    s.walls.speed = wall_speed;
+    for (std::size_t k = 0; k < 3; ++k) {
+      sp.velocity[k] = sp.spin[k] = Vec3::Zero();
+      sp.force[k] = sp.torque[k] = Vec3::Zero();
+    }
+    const WallForces walls = add_body_pair_forces(s);
+    return std::pair{sp.force[2].x(), walls.bottom.x()};
+  };
+  const double speed = s.walls.speed;
+  ASSERT_GT(speed, 0.0);
+  const auto [at_rest, at_rest_wall] = drag(0.0);
+  const auto [moving, moving_wall] = drag(speed);
+  EXPECT_LT(moving - at_rest, 0.0);
+  EXPECT_LT(moving_wall - at_rest_wall, 0.0);
+  EXPECT_DOUBLE_EQ(moving - at_rest, moving_wall - at_rest_wall);
 }
 
 TEST(BodyPairs, OffByChoiceLeaveNoLawAndNoForce) {

@@ -109,6 +109,17 @@ TEST(MatrixCompanion, StudyDividesEachRunByItsOwnCompanion) {
         << run.id;
     EXPECT_NE(summary["relative_viscosity"]["mean"], summary["relative_viscosity_raw"]["mean"]);
   }
+  // A finished suspension summary without its companion (an older vesph's) is refused, named.
+  const fs::path old_summary = root / "runs" / plan.runs[0].id / "summary.json";
+  nlohmann::json stale = read(old_summary);
+  stale.erase("matrix");
+  std::ofstream(old_summary) << stale.dump();
+  try {
+    run_study(plan, root.string(), quiet);
+    ADD_FAILURE() << "a summary without its matrix companion was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(old_summary.string()), std::string::npos) << e.what();
+  }
   fs::remove_all(root);
 }
 
