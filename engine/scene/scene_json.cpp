@@ -46,6 +46,11 @@ std::string resolved_scene_json(const SceneSpec& spec) {
     o["motion"] = motion_name(s->motion);
     if (s->motion == SphereMotion::spinning) o["spin"] = {s->spin.x(), s->spin.y(), s->spin.z()};
     o["body_pairs"] = s->body_pairs;
+    if (s->motion == SphereMotion::translating) {
+      nlohmann::json velocities = nlohmann::json::array();
+      for (const Vec3& v : s->velocities) velocities.push_back({v.x(), v.y(), v.z()});
+      o["velocities"] = velocities;
+    }
     o["lubrication"] = {{"enabled", s->lubrication.enabled},
                         {"normal_cutoff", s->lubrication.normal_cutoff},
                         {"tangential_cutoff", s->lubrication.tangential_cutoff},

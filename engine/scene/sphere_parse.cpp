@@ -102,6 +102,14 @@ SphereSpec parse_spheres(JsonReader& r, const SceneSpec& scene) {
   } else if (r.has("spin")) {
     throw SceneError(r.key_path("spin"), "applies to motion \"spinning\" only");
   }
+  if (s.motion == SphereMotion::translating) {
+    for (const auto& row : r.number_rows("velocities", 3)) s.velocities.emplace_back(row[0], row[1], row[2]);
+    if (s.velocities.size() != s.count)
+      throw SceneError(r.key_path("velocities"), "holds " + std::to_string(s.velocities.size()) +
+                                                    " velocities for " + std::to_string(s.count) + " spheres");
+  } else if (r.has("velocities")) {
+    throw SceneError(r.key_path("velocities"), "applies to motion \"translating\" only");
+  }
   if (r.has("body_pairs")) s.body_pairs = r.boolean("body_pairs");
   if (auto l = r.optional_object("lubrication")) s.lubrication = parse_lubrication(*l);
   if (auto p = r.optional_object("repulsion")) s.repulsion = parse_repulsion(*p);

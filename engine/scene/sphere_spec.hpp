@@ -13,10 +13,10 @@ namespace vesph {
 enum class Placement { random, lattice, center, explicit_positions };
 enum class LubricationViscosity { total, solvent };  // η in f(s), g(s)
 // How the spheres move: free under the fluid and contact forces, or prescribed for
-// validation (held in place, or held and spun at a given Ω); a prescribed sphere's
-// hydrodynamic force and torque are what holds it, and no lubrication or repulsion
-// acts (there is nothing for them to move).
-enum class SphereMotion { free, fixed, spinning };
+// validation (held in place, held and spun at a given Ω, or carried at given velocities
+// without turning); a prescribed sphere's hydrodynamic force and torque are what drives
+// it, and no lubrication or repulsion acts on it (nothing they could change).
+enum class SphereMotion { free, fixed, spinning, translating };
 
 // The scene file's names for them.
 struct SphereMotionName {
@@ -24,7 +24,10 @@ struct SphereMotionName {
   SphereMotion motion;
 };
 inline constexpr SphereMotionName kSphereMotionNames[] = {
-    {"free", SphereMotion::free}, {"fixed", SphereMotion::fixed}, {"spinning", SphereMotion::spinning}};
+    {"free", SphereMotion::free},
+    {"fixed", SphereMotion::fixed},
+    {"spinning", SphereMotion::spinning},
+    {"translating", SphereMotion::translating}};
 
 [[nodiscard]] inline const char* motion_name(SphereMotion m) {
   for (const auto& [name, motion] : kSphereMotionNames)
@@ -57,6 +60,7 @@ struct SphereSpec {
   double wall_clearance = 0.05;  // smallest sphere–wall gap a placement may leave, / a
   SphereMotion motion = SphereMotion::free;
   Vec3 spin = Vec3::Zero();  // spinning: Ω of every sphere
+  std::vector<Vec3> velocities;  // translating: V of each sphere, in the order of the centres
   // SPH pairs between the boundary particles of different bodies (sphere–sphere,
   // sphere–wall): they stand in for the fluid a gap narrower than dx has lost, so that
   // the background pressure does not push bodies together (MODEL.md §5).

@@ -17,7 +17,8 @@ struct RigidSpheres {
   double mass = 0.0;     // M = ρ0 (4/3)π a³
   double inertia = 0.0;  // I = 0.4 M a²
   std::size_t per_sphere = 0;
-  bool moves_freely = true;  // false: V and Ω are prescribed (held, or held and spun)
+  bool moves_freely = true;  // false: V and Ω are prescribed (held, held and spun, or translating)
+  bool translates = false;   // prescribed V ≠ 0: the centres drift at it
 
   std::vector<Vec3> centre;    // X (wrapped at neighbour rebuilds only)
   std::vector<Vec3> velocity;  // V

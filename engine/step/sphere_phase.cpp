@@ -64,8 +64,9 @@ void kick_spheres_with_lubrication(System& system, double h) {
 
 WallForces drift_spheres_with_contacts(System& system, double dt) {
   RigidSpheres& s = *system.spheres;
-  if (!s.moves_freely) {  // held in place, turned by the prescribed Ω
-    rotate_spheres(s, system.particles, dt);
+  if (!s.moves_freely) {  // carried at the prescribed V (or held), turned by the prescribed Ω
+    if (s.translates) drift_spheres(s, system.particles, dt);
+    else rotate_spheres(s, system.particles, dt);
     return {};
   }
   if (!system.spec.spheres->repulsion.enabled) {

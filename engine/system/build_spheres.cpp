@@ -16,7 +16,9 @@ RigidSpheres build_spheres(const SceneSpec& spec, Particles& p) {
   const std::size_t n = in.positions.size();
   s.centre = in.positions;
   s.velocity.assign(n, Vec3::Zero());
+  if (in.motion == SphereMotion::translating) s.velocity = in.velocities;
   s.moves_freely = in.moves_freely();
+  s.translates = in.motion == SphereMotion::translating;
   s.spin.assign(n, in.motion == SphereMotion::spinning ? in.spin : Vec3::Zero());
   if (s.moves_freely && spec.initial_velocity == InitialVelocity::couette)
     for (std::size_t k = 0; k < n; ++k) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "engine/run/simulation.hpp"
+#include "engine/scene/scene_json.hpp"
 #include "engine/scene/scene_error.hpp"
 #include "tests/engine/sphere_scenes.hpp"
 
@@ -99,6 +100,46 @@ TEST(SphereMotion, SpinKeyIsRequiredForSpinningAndRefusedOtherwise) {
   }
   c.spheres = R"({"radius": 1.0, "placement": "center", "motion": "glued"})";
   EXPECT_THROW((void)parse_scene_text(c.json()), SceneError);
+}
+
+// A translating sphere is carried at its prescribed velocity without turning, and the
+// fluid at rest around it pulls against its motion, as Stokes drag −6πηaV does.
+TEST(SphereMotion, TranslatingSphereMovesAtItsVelocityAndFeelsDragAgainstIt) {
+  test::SphereCase c;
+  c.strain = 0.3;
+  const Vec3 v(0.4, 0.0, 0.1);
+  c.spheres = R"({"radius": 1.0, "placement": "center", "motion": "translating", "velocities": [[0.4, 0.0, 0.1]]})";
+  const SceneSpec spec = parse_scene_text(c.json());
+  // The resolved scene keeps the velocities, so a run replays.
+  EXPECT_EQ(parse_scene_text(resolved_scene_json(spec)).spheres->velocities, spec.spheres->velocities);
+  Simulation sim(spec);
+  const Vec3 start = sim.system().spheres->centre[0];
+  const auto steps = static_cast<std::int64_t>(std::llround(c.strain / c.shear_rate() / sim.time_step()));
+  sim.advance(steps);
+  const RigidSpheres& s = *sim.system().spheres;
+  EXPECT_EQ(s.velocity[0], v);
+  EXPECT_EQ(s.spin[0], Vec3::Zero());
+  // The centre is wrapped at neighbour rebuilds: compare through the nearest image.
+  const Vec3 moved = sim.system().box().separation(s.centre[0], start);
+  EXPECT_LT((moved - v * sim.system().time).norm(), 1e-9);
+  // Along V the drag must oppose it (the shear adds a force across V, not along it).
+  EXPECT_LT(s.force[0].dot(v), -0.1 * 6.0 * M_PI * 8.46 * v.squaredNorm());
+}
+
+TEST(SphereMotion, VelocitiesAreRequiredForTranslatingOnePerSphereAndRefusedOtherwise) {
+  test::SphereCase c;
+  for (const char* spheres :
+       {R"({"radius": 1.0, "placement": "center", "motion": "translating"})",
+        R"({"radius": 1.0, "placement": "center", "motion": "translating", "velocities": [[1, 0, 0], [0, 1, 0]]})",
+        R"({"radius": 1.0, "placement": "center", "velocities": [[1, 0, 0]]})"}) {
+    c.spheres = spheres;
+    try {
+      (void)parse_scene_text(c.json());
+      ADD_FAILURE() << "accepted " << spheres;
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("spheres.velocities"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
