@@ -7,19 +7,26 @@
 namespace vesph {
 namespace {
 
-LubricationSpec parse_lubrication(JsonReader& r) {
+// normal_cutoff defaults to one lattice spacing (dx/a): two approaching spheres' SPH force
+// follows the exact resistance down to a gap of about dx and no further, and a cut-off of
+// dx completes it best (results/lubrication/: largest error over gaps 0.01a–0.5a 9.1 %
+// at a/dx 4 and 9.9 % at 3.33 with s_c^n = dx, against 21.5 % and 17.6 % with 0.4a).
+// r: the scene's "lubrication" object, or null when it has none.
+LubricationSpec parse_lubrication(JsonReader* r, double dx_over_a) {
   LubricationSpec l;
-  if (r.has("enabled")) l.enabled = r.boolean("enabled");
-  if (r.has("normal_cutoff")) l.normal_cutoff = r.positive("normal_cutoff");
-  if (r.has("tangential_cutoff")) l.tangential_cutoff = r.positive("tangential_cutoff");
-  if (r.has("min_gap")) l.min_gap = r.positive("min_gap");
-  l.viscosity = r.choice("viscosity", {"total", "solvent"}, "total") == "solvent" ? LubricationViscosity::solvent
-                                                                                   : LubricationViscosity::total;
-  if (r.has("sweep_tolerance")) l.sweep_tolerance = r.positive("sweep_tolerance");
+  l.normal_cutoff = dx_over_a;
+  if (!r) return l;
+  if (r->has("enabled")) l.enabled = r->boolean("enabled");
+  if (r->has("normal_cutoff")) l.normal_cutoff = r->positive("normal_cutoff");
+  if (r->has("tangential_cutoff")) l.tangential_cutoff = r->positive("tangential_cutoff");
+  if (r->has("min_gap")) l.min_gap = r->positive("min_gap");
+  l.viscosity = r->choice("viscosity", {"total", "solvent"}, "total") == "solvent" ? LubricationViscosity::solvent
+                                                                                    : LubricationViscosity::total;
+  if (r->has("sweep_tolerance")) l.sweep_tolerance = r->positive("sweep_tolerance");
   if (l.min_gap >= l.normal_cutoff || l.min_gap >= l.tangential_cutoff)
-    throw SceneError(r.key_path("min_gap"), "must be smaller than both lubrication cut-offs");
-  if (l.sweep_tolerance >= 1.0) throw SceneError(r.key_path("sweep_tolerance"), "must be below 1");
-  r.finish();
+    throw SceneError(r->key_path("min_gap"), "must be smaller than both lubrication cut-offs");
+  if (l.sweep_tolerance >= 1.0) throw SceneError(r->key_path("sweep_tolerance"), "must be below 1");
+  r->finish();
   return l;
 }
 
@@ -111,7 +118,10 @@ SphereSpec parse_spheres(JsonReader& r, const SceneSpec& scene) {
     throw SceneError(r.key_path("velocities"), "applies to motion \"translating\" only");
   }
   if (r.has("body_pairs")) s.body_pairs = r.boolean("body_pairs");
-  if (auto l = r.optional_object("lubrication")) s.lubrication = parse_lubrication(*l);
+  {
+    auto l = r.optional_object("lubrication");
+    s.lubrication = parse_lubrication(l ? &*l : nullptr, scene.dx / a);
+  }
   if (auto p = r.optional_object("repulsion")) s.repulsion = parse_repulsion(*p);
   r.finish();
 

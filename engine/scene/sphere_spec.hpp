@@ -37,7 +37,7 @@ inline constexpr SphereMotionName kSphereMotionNames[] = {
 
 struct LubricationSpec {
   bool enabled = true;
-  double normal_cutoff = 0.4;      // s_c^n / a
+  double normal_cutoff = 0.4;      // s_c^n / a (a scene without one gets dx/a: sphere_parse.cpp)
   double tangential_cutoff = 0.1;  // s_c^t / a
   double min_gap = 1e-5;           // s_min / a
   LubricationViscosity viscosity = LubricationViscosity::total;

@@ -64,6 +64,18 @@ TEST(SceneValidation, DeborahReplacesTheRelaxationTime) {
   EXPECT_NEAR(parse_scene_text(j.dump()).fluid.polymer->relaxation_time, 0.5 / 0.051, 1e-9);
 }
 
+// s_c^n defaults to one lattice spacing (results/lubrication/); a given value is kept.
+TEST(SceneValidation, LubricationNormalCutoffDefaultsToOneLatticeSpacing) {
+  auto j = valid_scene();
+  j["spheres"] = {{"radius", 0.25}, {"count", 1}, {"placement", "center"}};
+  const SceneSpec s = parse_scene_text(j.dump());
+  EXPECT_DOUBLE_EQ(s.spheres->lubrication.normal_cutoff, s.dx / s.spheres->radius);
+  j["spheres"]["lubrication"] = {{"normal_cutoff", 0.4}};
+  EXPECT_EQ(parse_scene_text(j.dump()).spheres->lubrication.normal_cutoff, 0.4);
+  j["spheres"]["lubrication"] = {{"enabled", true}};
+  EXPECT_DOUBLE_EQ(parse_scene_text(j.dump()).spheres->lubrication.normal_cutoff, s.dx / s.spheres->radius);
+}
+
 TEST(SceneValidation, NewtonianSceneHasNoPolymer) {
   auto j = valid_scene();
   j["fluid"].erase("polymer");
