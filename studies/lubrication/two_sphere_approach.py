@@ -119,10 +119,11 @@ def main():
         for s in REPORT_GAPS:
             e = exact_resistance(s)
             f_sph = at(s, sph)
-            table.append({"gap": s, "exact": e, "sph": f_sph,
-                          "with_default": f_sph + lubrication(s, 0.4), "with_best": f_sph + lubrication(s, best)})
+            table.append({"gap": s, "exact": e, "sph": f_sph, "with_former_default": f_sph + lubrication(s, 0.4),
+                          "with_dx": f_sph + lubrication(s, dx), "with_best": f_sph + lubrication(s, best)})
         rows.append({"dx": dx, "a_over_dx": 1.0 / dx, "best_cutoff": best, "best_worst_error": min(errors),
-                     "default_worst_error": worst(0.4), "wall_seconds": wall, "table": table})
+                     "dx_worst_error": worst(dx), "former_default_worst_error": worst(0.4), "wall_seconds": wall,
+                     "table": table})
         print(json.dumps(rows[-1]), flush=True)
     with open(os.path.join(args.out, "lubrication.json"), "w") as f:
         json.dump(rows, f, indent=1)
@@ -136,16 +137,18 @@ def write_table(rows, path):
              "Maude (1961); SPH: the engine's force on the prescribed spheres (fluid and body pairs, no lubrication);",
              "+ lub(s_c): adding MODEL.md section 5's normal lubrication force cut off at s_c. The box is periodic",
              "(about 8a), so the far field carries the images' hindrance (visible at s = a). best s_c: the cut-off",
-             "whose largest relative error over 0.01a <= s <= 0.5a is smallest.", ""]
+             "whose largest relative error over 0.01a <= s <= 0.5a is smallest; s_c = dx is the default (a = 1), 0.4a",
+             "the former one.", ""]
     for r in rows:
-        lines += ["## a/dx = %.3g (best s_c = %.3ga: largest error %.1f %%; default 0.4a: %.1f %%; %.0f s wall)" %
-                  (r["a_over_dx"], r["best_cutoff"], 100 * r["best_worst_error"], 100 * r["default_worst_error"],
-                   r["wall_seconds"]), "",
-                  "| s/a | exact | SPH | SPH / exact | + lub(0.4a) / exact | + lub(best) / exact |", "|---|---|---|---|---|---|"]
+        lines += ["## a/dx = %.3g (largest error: s_c = dx %.1f %%, best s_c = %.3ga %.1f %%, 0.4a %.1f %%; %.0f s wall)" %
+                  (r["a_over_dx"], 100 * r["dx_worst_error"], r["best_cutoff"], 100 * r["best_worst_error"],
+                   100 * r["former_default_worst_error"], r["wall_seconds"]), "",
+                  "| s/a | exact | SPH | SPH / exact | + lub(dx) / exact | + lub(best) / exact | + lub(0.4a) / exact |",
+                  "|---|---|---|---|---|---|---|"]
         for t in r["table"]:
-            lines.append("| %g | %.3f | %.3f | %.3f | %.3f | %.3f |" % (
-                t["gap"], t["exact"], t["sph"], t["sph"] / t["exact"], t["with_default"] / t["exact"],
-                t["with_best"] / t["exact"]))
+            lines.append("| %g | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |" % (
+                t["gap"], t["exact"], t["sph"], t["sph"] / t["exact"], t["with_dx"] / t["exact"],
+                t["with_best"] / t["exact"], t["with_former_default"] / t["exact"]))
         lines.append("")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
