@@ -41,7 +41,7 @@ add_library(vesph_engine
 target_include_directories(vesph_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vesph_engine
   PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json
-  PRIVATE ${HDF5_C_LIBRARIES})
+  PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB)
 target_include_directories(vesph_engine PRIVATE ${HDF5_C_INCLUDE_DIRS})
 # The two pair passes (and the flow-field observer) run their pair arithmetic on vectors
 # of eight doubles (std::experimental::simd, engine/core/lanes.hpp); only these files get

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libtbb-dev libhdf5-dev nlohmann-json3-dev libceres-dev
+  libeigen3-dev libtbb-dev libhdf5-dev zlib1g-dev nlohmann-json3-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   python3 python3-h5py python3-matplotlib python3-numpy
 )

@@ -1,7 +1,11 @@
 #include "engine/io/checkpoint.hpp"
 
+#include <zlib.h>
+
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <cstring>
 #include <iterator>
 
 #include "engine/io/atomic_file.hpp"
@@ -10,8 +14,20 @@
 
 namespace vesph {
 namespace {
-constexpr std::uint64_t kMagic = 0x3330'4b43'4850'5356ULL;  // "VSPHCK03"
+constexpr std::uint64_t kMagic = 0x3430'4b43'4850'5356ULL;  // "VSPHCK04": format 04 ends in a CRC-32
+constexpr std::uint64_t kMagicFamily = 0x0000'4b43'4850'5356ULL, kFamilyMask = 0x0000'ffff'ffff'ffffULL;  // "VSPHCK"
+
+std::uint32_t crc_of(const char* data, std::size_t n) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  // zlib takes uInt lengths: feed it in pieces below 4 GiB.
+  for (std::size_t done = 0; done < n;) {
+    const std::size_t piece = std::min<std::size_t>(n - done, 1u << 30);
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(data + done), static_cast<uInt>(piece));
+    done += piece;
+  }
+  return static_cast<std::uint32_t>(crc);
 }
+}  // namespace
 
 void save_checkpoint(const std::string& path, const System& s, const CheckpointProgress& progress,
                      const TimeSeries& series, const Microstructure& micro) {
@@ -62,6 +78,7 @@ void save_checkpoint(const std::string& path, const System& s, const CheckpointP
   out.vector(std::vector<std::uint64_t>{series.rows()});
   for (const auto& column : series.columns()) out.vector(column);
   micro.save(out);
+  out.value(crc_of(out.bytes().data(), out.bytes().size()));
   write_atomically(path, [&](const std::string& temporary) {
     std::ofstream f(temporary, std::ios::binary);
     f.write(out.bytes().data(), static_cast<std::streamsize>(out.bytes().size()));
@@ -74,8 +91,23 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
   if (!std::filesystem::exists(path)) return false;
   std::ifstream f(path, std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::uint64_t magic = 0;
+  if (bytes.size() >= sizeof magic) std::memcpy(&magic, bytes.data(), sizeof magic);
+  if (magic != kMagic)
+    throw DamagedCheckpoint(path + ((magic & kFamilyMask) == kMagicFamily
+                                        ? " was written by another vesph version (another checkpoint format)"
+                                        : " is not a vesph checkpoint (or its header is damaged)") +
+                            "; remove it to restart the run from the beginning");
+  std::uint32_t stored = 0;
+  if (bytes.size() < sizeof magic + sizeof stored)
+    throw DamagedCheckpoint(path + " is truncated; remove it to restart the run from the beginning");
+  std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
+  if (crc_of(bytes.data(), bytes.size() - sizeof stored) != stored)
+    throw DamagedCheckpoint(path + " is damaged (its CRC-32 does not match: truncated or altered); remove it to "
+                                   "restart the run from the beginning");
+  bytes.resize(bytes.size() - sizeof stored);
   BinaryReader in(std::move(bytes));
-  if (in.value<std::uint64_t>() != kMagic) throw std::runtime_error(path + " is not a checkpoint of this vesph version");
+  (void)in.value<std::uint64_t>();
   if (in.string() != resolved_scene_json(s.spec))
     throw std::runtime_error(path + " belongs to another scene; remove it to start afresh");
   progress.next_sample = in.value<std::int64_t>();

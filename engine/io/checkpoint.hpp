@@ -5,6 +5,7 @@
 // resumed run rebuilds the same list from the same positions and continues bit
 // for bit as the uninterrupted one.
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 #include "engine/observe/microstructure.hpp"
@@ -22,8 +23,16 @@ struct CheckpointProgress {
 void save_checkpoint(const std::string& path, const System& system, const CheckpointProgress& progress,
                      const TimeSeries& series, const Microstructure& micro);
 
-// False when there is no checkpoint at `path`; throws std::runtime_error when
-// there is one that belongs to another scene or is damaged.
+// A checkpoint that cannot be trusted: truncated, failing its CRC-32, or of another
+// format version. What names it says what to do; a study sets such a file aside.
+class DamagedCheckpoint : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// False when there is no checkpoint at `path`; throws DamagedCheckpoint when the file
+// is damaged or of another format, std::runtime_error when it belongs to another scene.
+// The file ends in the CRC-32 (zlib) of everything before it.
 bool load_checkpoint(const std::string& path, System& system, CheckpointProgress& progress, TimeSeries& series,
                      Microstructure& micro);
 

@@ -12,9 +12,11 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "engine/io/atomic_file.hpp"
+#include "engine/io/checkpoint.hpp"
 #include "engine/io/run_file.hpp"
 #include "engine/io/snapshot.hpp"
 #include "engine/run/simulation.hpp"
@@ -92,6 +94,15 @@ class ProgressBar {
   std::thread thread_;
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
+
+// Renames a damaged checkpoint out of the way (kept for inspection, never read again):
+// checkpoint.bin.damaged, .damaged-2, … Returns the new name.
+std::string set_aside_damaged(const fs::path& checkpoint) {
+  fs::path target = checkpoint.string() + ".damaged";
+  for (int n = 2; fs::exists(target); ++n) target = checkpoint.string() + ".damaged-" + std::to_string(n);
+  fs::rename(checkpoint, target);
+  return target.string();
+}
 
 void record_failure(const fs::path& dir, const std::string& kind, const std::string& message) {
   write_text_atomically((dir / "error.json").string(),
@@ -197,7 +208,7 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
       // may only help with this run's tasks, never start another run on its stack.
       tbb::this_task_arena::isolate([&] {
         try {
-          Simulation sim(run.spec);
+          std::optional<Simulation> sim(std::in_place, run.spec);
           RunControl control;
           control.checkpoint_file = (dir / "checkpoint.bin").string();
           control.progress = [&](double f, double strain) {
@@ -207,9 +218,22 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
           control.snapshot = [&](const System& s, const Microstructure& m, std::size_t index) {
             write_snapshot(dir.string(), s, m, index);
           };
-          const RunResult result = sim.run(control);
-          write_run_file((dir / "run.h5").string(), sim.system(), result);
-          nlohmann::json summary = nlohmann::json::parse(summary_json(sim.system(), result));
+          // A damaged checkpoint is set aside, never trusted, and the run starts again.
+          std::string set_aside;
+          const RunResult result = [&] {
+            try {
+              return sim->run(control);
+            } catch (const DamagedCheckpoint& e) {
+              set_aside = set_aside_damaged(dir / "checkpoint.bin");
+              std::fprintf(stderr, "\nvesph: %s\n  set aside as %s; run %s restarts from the beginning\n", e.what(),
+                           set_aside.c_str(), run.id.c_str());
+              sim.emplace(run.spec);
+              return sim->run(control);
+            }
+          }();
+          write_run_file((dir / "run.h5").string(), sim->system(), result);
+          nlohmann::json summary = nlohmann::json::parse(summary_json(sim->system(), result));
+          if (!set_aside.empty()) summary["restarted_after_damaged_checkpoint"] = set_aside;
           if (companion) normalise_by_matrix(summary, companion->summary, "matrix/" + companion_of[k]);
           write_text_atomically((dir / "summary.json").string(), summary.dump(2) + "\n");  // last: marks it finished
           fs::remove(dir / "checkpoint.bin");

@@ -44,6 +44,28 @@ TEST(StudyFailure, AnUnstableRunIsRecordedAndTheOthersComplete) {
   fs::remove_all(dir);
 }
 
+// A damaged checkpoint in a study's run directory is set aside (renamed, kept), the run
+// restarts from the beginning and says so in its summary.
+TEST(StudyFailure, ADamagedCheckpointIsSetAsideAndTheRunRestarts) {
+  nlohmann::json d = nlohmann::json::parse(R"({"study": "damaged_checkpoint_test",
+    "scene": {"box": [0.8, 0.8, 1.0], "dx": 0.1, "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10},
+              "shear_rate": 1.0, "initial_velocity": "couette", "run": {"strain": 0.2, "sample_every_strain": 0.01}}})");
+  const StudyPlan plan = plan_study(parse_study(d, "."));
+  const fs::path dir = fs::temp_directory_path() / ("vesph_damaged_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path run = dir / "runs" / plan.runs[0].id;
+  fs::create_directories(run);
+  std::ofstream(run / "scene.json") << plan.runs[0].scene.dump(2) << "\n";
+  std::ofstream(run / "checkpoint.bin") << "VSPHCK04 and then nothing a checkpoint holds";
+  const RunnerReport report = run_study(plan, dir.string(), {true, false});
+  EXPECT_EQ(report.completed, 1u);
+  EXPECT_TRUE(fs::exists(run / "checkpoint.bin.damaged"));
+  std::ifstream in(run / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_EQ(summary["restarted_after_damaged_checkpoint"], (run / "checkpoint.bin.damaged").string());
+  fs::remove_all(dir);
+}
+
 TEST(AtomicOutput, AFailedWriteLeavesNoFileAndNoTemporary) {
   const fs::path dir = fs::temp_directory_path() / ("vesph_atomic_" + std::to_string(::getpid()));
   fs::remove_all(dir);
