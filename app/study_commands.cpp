@@ -1,3 +1,4 @@
+#include "engine/io/directory_lock.hpp"
 #include "app/study_commands.hpp"
 
 #include <algorithm>
@@ -129,7 +130,7 @@ int run_study_file(const nlohmann::json& document, const std::string& file, cons
     std::printf("study '%s': %zu runs (%zu points x %zu members), %.3g particle-steps, output %s\n",
                 plan.study.name.c_str(), plan.runs.size(), plan.points.size(), plan.study.members, plan.cost(),
                 out_dir.c_str());
-  fs::create_directories(out_dir);
+  const DirectoryLock lock(out_dir);  // one writer per study directory
   const auto report = studies::run_study(plan, out_dir, {quiet, retry_failed});
   const nlohmann::json study = studies::aggregate_study(plan, out_dir);
   if (!quiet) {

@@ -20,6 +20,7 @@
 #include "engine/step/instability.hpp"
 #include "engine/system/system.hpp"
 #include "engine/io/atomic_file.hpp"
+#include "engine/io/directory_lock.hpp"
 #include "studies/matrix/matrix_companion.hpp"
 
 namespace {
@@ -67,7 +68,7 @@ void print_value(const vesph::RunResult& r, const char* name, const char* label,
 int run_scene(const std::string& scene_file, const std::string& out_dir, bool quiet) {
   const vesph::SceneSpec spec = vesph::parse_scene_file(scene_file);
   if (!quiet) print_scene(spec);
-  std::filesystem::create_directories(out_dir);
+  const vesph::DirectoryLock lock(out_dir);  // one writer per run directory
   // The pure-matrix companion first (cached under DIR/matrix/<key>/): a failure stops here,
   // before the suspension's run, and names it.
   std::optional<nlohmann::json> matrix;

@@ -36,6 +36,7 @@ add_library(vesph_engine
   io/hdf5_reader.cpp
   io/run_file.cpp
   io/checkpoint.cpp
+  io/directory_lock.cpp
   io/snapshot.cpp
 )
 target_include_directories(vesph_engine PUBLIC ${PROJECT_SOURCE_DIR})
