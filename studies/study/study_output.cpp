@@ -18,7 +18,11 @@ namespace fs = std::filesystem;
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
-  return nlohmann::json::parse(in);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(p.string() + " is not readable JSON (" + e.what() + ")");
+  }
 }
 
 // Summary quantities that are time means ({mean, stderr, samples}).

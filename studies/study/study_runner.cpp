@@ -17,6 +17,7 @@
 
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/checkpoint.hpp"
+#include "engine/io/hdf5_reader.hpp"
 #include "engine/io/run_file.hpp"
 #include "engine/io/snapshot.hpp"
 #include "engine/run/simulation.hpp"
@@ -95,12 +96,12 @@ class ProgressBar {
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-// Renames a damaged checkpoint out of the way (kept for inspection, never read again):
-// checkpoint.bin.damaged, .damaged-2, … Returns the new name.
-std::string set_aside_damaged(const fs::path& checkpoint) {
-  fs::path target = checkpoint.string() + ".damaged";
-  for (int n = 2; fs::exists(target); ++n) target = checkpoint.string() + ".damaged-" + std::to_string(n);
-  fs::rename(checkpoint, target);
+// Renames a damaged file out of the way (kept for inspection, never read again):
+// NAME.damaged, NAME.damaged-2, … Returns the new name.
+std::string set_aside_damaged(const fs::path& file) {
+  fs::path target = file.string() + ".damaged";
+  for (int n = 2; fs::exists(target); ++n) target = file.string() + ".damaged-" + std::to_string(n);
+  fs::rename(file, target);
   return target.string();
 }
 
@@ -131,6 +132,33 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
       throw std::runtime_error(scene.string() + " holds a different scene than this study plans for run " + run.id +
                                ": the output directory belongs to another (or an edited) study; use another --out "
                                "or remove it");
+  }
+  // A finished run whose summary.json or run.h5 does not read back is redone, and that is
+  // said: both files are set aside (renamed, kept) so the run counts as unfinished.
+  for (const PlannedRun& run : plan.runs) {
+    const fs::path dir = root / "runs" / run.id;
+    if (!fs::exists(dir / "summary.json")) continue;
+    std::string problem;
+    {
+      std::ifstream in(dir / "summary.json");
+      const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+      if (summary.is_discarded() || !summary.is_object()) problem = (dir / "summary.json").string() + " does not parse";
+    }
+    if (problem.empty()) {
+      try {
+        (void)read_hdf5_doubles((dir / "run.h5").string(), "/time_series/time");
+      } catch (const std::exception& e) {
+        problem = e.what();
+      }
+    }
+    if (problem.empty()) continue;
+    std::vector<std::string> kept;
+    for (const char* name : {"summary.json", "run.h5"})
+      if (fs::exists(dir / name)) kept.push_back(set_aside_damaged(dir / name));
+    std::string names;
+    for (const auto& k : kept) names += (names.empty() ? "" : ", ") + k;
+    std::fprintf(stderr, "vesph: run %s finished but does not read back (%s); set aside: %s; the run is redone\n",
+                 run.id.c_str(), problem.c_str(), names.c_str());
   }
   auto finished_or_given_up = [&](const fs::path& dir) {
     return fs::exists(dir / "summary.json") || (!options.retry_failed && fs::exists(dir / "error.json"));

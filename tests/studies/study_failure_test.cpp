@@ -66,6 +66,29 @@ TEST(StudyFailure, ADamagedCheckpointIsSetAsideAndTheRunRestarts) {
   fs::remove_all(dir);
 }
 
+// A finished run whose summary.json or run.h5 does not read back is redone, its files
+// set aside, instead of counting as done (or aborting the study naming no file).
+TEST(StudyFailure, AFinishedRunThatDoesNotReadBackIsRedone) {
+  nlohmann::json d = nlohmann::json::parse(R"({"study": "unreadable_test",
+    "scene": {"box": [0.8, 0.8, 1.0], "dx": 0.1, "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10},
+              "shear_rate": 1.0, "initial_velocity": "couette", "run": {"strain": 0.1, "sample_every_strain": 0.01}}})");
+  const StudyPlan plan = plan_study(parse_study(d, "."));
+  const fs::path dir = fs::temp_directory_path() / ("vesph_unreadable_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path run = dir / "runs" / plan.runs[0].id;
+  ASSERT_EQ(run_study(plan, dir.string(), {true, false}).completed, 1u);
+  auto truncate = [](const fs::path& f) { fs::resize_file(f, fs::file_size(f) / 2); };
+  truncate(run / "summary.json");
+  EXPECT_EQ(run_study(plan, dir.string(), {true, false}).completed, 1u);
+  EXPECT_TRUE(fs::exists(run / "summary.json.damaged"));
+  truncate(run / "run.h5");
+  EXPECT_EQ(run_study(plan, dir.string(), {true, false}).completed, 1u);
+  EXPECT_TRUE(fs::exists(run / "run.h5.damaged-2") || fs::exists(run / "run.h5.damaged"));
+  EXPECT_EQ(run_study(plan, dir.string(), {true, false}).skipped, 1u);  // now intact
+  EXPECT_NO_THROW(aggregate_study(plan, dir.string()));
+  fs::remove_all(dir);
+}
+
 TEST(AtomicOutput, AFailedWriteLeavesNoFileAndNoTemporary) {
   const fs::path dir = fs::temp_directory_path() / ("vesph_atomic_" + std::to_string(::getpid()));
   fs::remove_all(dir);
