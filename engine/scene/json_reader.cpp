@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace vesph {
@@ -136,16 +137,47 @@ void JsonReader::finish() const {
     if (!consumed_.count(it.key())) throw SceneError(key_path(it.key()), "unknown key");
 }
 
+nlohmann::json parse_json_strictly(const std::string& text, const std::string& source) {
+  // Per open object: its keys so far and the one being read, for duplicates and the path.
+  struct Frame {
+    std::set<std::string> keys;
+    std::string key;
+  };
+  std::vector<Frame> frames;
+  auto path = [&](const std::string& last) {
+    std::string p;
+    for (const Frame& f : frames)
+      if (&f != &frames.back() && !f.key.empty()) p += f.key + ".";
+    return p + last;
+  };
+  const nlohmann::json::parser_callback_t check = [&](int depth, nlohmann::json::parse_event_t event,
+                                                      nlohmann::json& parsed) {
+    using event_t = nlohmann::json::parse_event_t;
+    if ((event == event_t::object_start || event == event_t::array_start) && depth >= kMaxJsonDepth)
+      throw SceneError("", source + " nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    if (event == event_t::object_start) frames.emplace_back();
+    if (event == event_t::object_end && !frames.empty()) frames.pop_back();
+    if (event == event_t::key && !frames.empty()) {
+      const std::string key = parsed.get<std::string>();
+      if (!frames.back().keys.insert(key).second)
+        throw SceneError(path(key), "appears twice in " + source + " (a JSON object's keys must be unique)");
+      frames.back().key = key;
+    }
+    return true;
+  };
+  try {
+    return nlohmann::json::parse(text, check);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw SceneError("", source + " is not valid JSON: " + e.what());
+  }
+}
+
 nlohmann::json read_json_file(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw SceneError("", "cannot open file '" + file + "'");
   std::stringstream text;
   text << in.rdbuf();
-  try {
-    return nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw SceneError("", "'" + file + "' is not valid JSON: " + e.what());
-  }
+  return parse_json_strictly(text.str(), "'" + file + "'");
 }
 
 }  // namespace vesph

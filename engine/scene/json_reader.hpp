@@ -48,6 +48,14 @@ class JsonReader {
   std::set<std::string> consumed_;
 };
 
+// Scene, study and results files nest no deeper than this: far beyond any real file, and
+// well inside what the recursive parts of the JSON library (dump, for error messages) survive.
+inline constexpr int kMaxJsonDepth = 64;
+
+// Parses a user's JSON text strictly: a duplicate key (the library would keep the last one)
+// and nesting deeper than kMaxJsonDepth are SceneErrors naming the key or `source`.
+nlohmann::json parse_json_strictly(const std::string& text, const std::string& source);
+
 nlohmann::json read_json_file(const std::string& file);
 
 }  // namespace vesph

@@ -202,13 +202,7 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
 SceneSpec parse_scene_file(const std::string& file) { return parse_scene_json(read_json_file(file)); }
 
 SceneSpec parse_scene_text(const std::string& json_text) {
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw SceneError("", std::string("not valid JSON: ") + e.what());
-  }
-  return parse_scene_json(root);
+  return parse_scene_json(parse_json_strictly(json_text, "the scene"));
 }
 
 }  // namespace vesph

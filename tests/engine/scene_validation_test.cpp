@@ -64,6 +64,32 @@ TEST(SceneValidation, DeborahReplacesTheRelaxationTime) {
   EXPECT_NEAR(parse_scene_text(j.dump()).fluid.polymer->relaxation_time, 0.5 / 0.051, 1e-9);
 }
 
+// A duplicate key is an error naming it (the JSON library would keep the last one), and
+// absurd nesting is refused before anything recursive sees it (it crashed building the
+// error message before).
+TEST(SceneValidation, DuplicateKeysAndDeepNestingAreRefusedNamingWhat) {
+  const std::string base = valid_scene().dump();
+  auto message = [](const std::string& text) -> std::string {
+    try {
+      (void)parse_scene_text(text);
+    } catch (const SceneError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  std::string twice = base;
+  twice.insert(1, R"("dx": 0.2, )");
+  EXPECT_NE(message(twice).find("'dx'"), std::string::npos) << message(twice);
+  std::string nested = base;
+  nested.insert(nested.find("\"solvent_viscosity\""), R"("density": 2.0, )");
+  EXPECT_NE(message(nested).find("fluid.density"), std::string::npos) << message(nested);
+  std::string deep = base;
+  const std::size_t at = deep.find("[0.8");
+  deep.insert(at, std::string(100000, '['));
+  deep.insert(deep.find(']', at + 100000), std::string(100000, ']'));
+  EXPECT_NE(message(deep).find("nests deeper than 64"), std::string::npos) << message(deep).substr(0, 200);
+}
+
 // s_c^n defaults to one lattice spacing (results/lubrication/); a given value is kept.
 TEST(SceneValidation, LubricationNormalCutoffDefaultsToOneLatticeSpacing) {
   auto j = valid_scene();
