@@ -21,6 +21,7 @@
 #include "engine/system/system.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/directory_lock.hpp"
+#include "engine/observe/block_average.hpp"
 #include "studies/matrix/matrix_companion.hpp"
 
 namespace {
@@ -57,10 +58,19 @@ void print_scene(const vesph::SceneSpec& spec) {
   for (const auto& w : vesph::scene_warnings(spec)) std::printf("  warning: %s\n", w.c_str());
 }
 
+// A standard error for printing; too few samples for a block-averaging error say "n/a"
+// rather than "0".
+std::string error_text(double error, std::size_t samples) {
+  if (samples < vesph::kMinErrorBlocks) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", error);
+  return text;
+}
+
 void print_value(const vesph::RunResult& r, const char* name, const char* label, double exact, bool has_exact) {
   const auto it = r.steady.find(name);
   if (it == r.steady.end()) return;
-  std::printf("  %-34s %12.6g +/- %-10.3g", label, it->second.mean, it->second.stderr_);
+  std::printf("  %-34s %12.6g +/- %-10s", label, it->second.mean, error_text(it->second.stderr_, it->second.samples).c_str());
   if (has_exact) std::printf("  exact %-12.6g (%+.2f %%)", exact, 100.0 * (it->second.mean / exact - 1.0));
   std::printf("\n");
 }
@@ -107,15 +117,16 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
   const bool pure_fluid = !spec.spheres;
   print_value(result, "viscosity", "viscosity eta", eta_t, spec.shear_rate > 0 && pure_fluid);
   if (matrix) {
-    auto mean_error = [](const nlohmann::json& v) {
-      return std::pair{v["mean"].get<double>(), v["stderr"].get<double>()};
+    auto line = [](const char* label, const nlohmann::json& v) {
+      std::printf("  %-34s %12.6g +/- %-10s", label, v["mean"].get<double>(),
+                  error_text(v["stderr"].get<double>(), v.value("samples", std::size_t{0})).c_str());
     };
-    const auto [r, r_err] = mean_error(summary["relative_viscosity"]);
-    const auto [raw, raw_err] = mean_error(summary["relative_viscosity_raw"]);
-    const auto [m, m_err] = mean_error((*matrix)["viscosity"]);
-    std::printf("  %-34s %12.6g +/- %-10.3g\n", "relative viscosity eta_r", r, r_err);
-    std::printf("  %-34s %12.6g +/- %-10.3g\n", "  eta / eta_t (raw)", raw, raw_err);
-    std::printf("  %-34s %12.6g +/- %-10.3g  (eta_t %g)\n", "  matrix companion's eta", m, m_err, eta_t);
+    line("relative viscosity eta_r", summary["relative_viscosity"]);
+    std::printf("\n");
+    line("  eta / eta_t (raw)", summary["relative_viscosity_raw"]);
+    std::printf("\n");
+    line("  matrix companion's eta", (*matrix)["viscosity"]);
+    std::printf("  (eta_t %g)\n", eta_t);
   } else {
     print_value(result, "relative_viscosity", "relative viscosity eta_r", 1.0, spec.shear_rate > 0 && pure_fluid);
   }
@@ -173,7 +184,14 @@ int main(int argc, char** argv) {
 
   const auto run_fit = vesph::cli::add_fit_commands(app);
 
-  CLI11_PARSE(app, argc, argv);
+  // CLI11's own codes (105, 106, 109, …) are not the documented ones: --help is success,
+  // any other command-line error is invalid input (2).
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == static_cast<int>(CLI::ExitCodes::Success) ? 0 : 2;
+  }
   std::unique_ptr<tbb::global_control> cap;
   if (threads > 0) cap = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
 

@@ -47,6 +47,8 @@ add_test(NAME cli.calibrate_to_scene_validates
          COMMAND sh -c "$<TARGET_FILE:vesph> calibrate ${PROJECT_SOURCE_DIR}/fitting/examples/boger_giesekus_synthetic.csv --polymer-fraction 0.32 --to-scene scene_from_fit.json --shear-rate 10 --radius 1e-4 --out fit.json && $<TARGET_FILE:vesph> validate scene_from_fit.json")
 add_test(NAME cli.fit_verbs_on_examples
          COMMAND sh -c "$<TARGET_FILE:vesph> fit viscosity-law ${PROJECT_SOURCE_DIR}/fitting/examples/viscosity_phi_synthetic.csv --out law.json && $<TARGET_FILE:vesph> fit dissipation-scaling ${PROJECT_SOURCE_DIR}/fitting/examples/dissipation_synthetic.csv --out scaling.json")
+add_test(NAME cli.bad_command_line_exits_2
+         COMMAND sh -c "$<TARGET_FILE:vesph> run; test $? -eq 2 && $<TARGET_FILE:vesph> run x.json --threads zero; test $? -eq 2 && $<TARGET_FILE:vesph> --help > /dev/null")
 add_test(NAME cli.bad_data_exits_2
          COMMAND sh -c "printf 'rate,N1\\n1,2\\n' > bad.csv; $<TARGET_FILE:vesph> calibrate bad.csv --polymer-fraction 0.3 --total-viscosity 2; test $? -eq 2")
 

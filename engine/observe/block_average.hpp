@@ -14,6 +14,7 @@ struct MeanError {
 // (Flyvbjerg & Petersen 1989): the samples are paired repeatedly and the error
 // of the block means is taken at the level where it is largest among levels
 // that still have at least `min_blocks` blocks (the plateau, conservatively).
-MeanError block_average(const std::vector<double>& samples, std::size_t min_blocks = 8);
+inline constexpr std::size_t kMinErrorBlocks = 8;  // fewer samples than this: no error estimate (stderr 0)
+MeanError block_average(const std::vector<double>& samples, std::size_t min_blocks = kMinErrorBlocks);
 
 }  // namespace vesph
