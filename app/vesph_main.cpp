@@ -56,6 +56,10 @@ void print_scene(const vesph::SceneSpec& spec) {
   std::printf("  time step %.4g (%s; acoustic %.4g, viscous %.4g), about %.0f steps, cost %.3g particle-steps\n",
               t.chosen, t.limited_by.c_str(), t.acoustic, t.viscous, steps, steps * p.fluid_count);
   for (const auto& w : vesph::scene_warnings(spec)) std::printf("  warning: %s\n", w.c_str());
+  if (const double limit = std::min(t.acoustic, t.viscous); spec.numerics.time_step && t.chosen > limit)
+    std::printf("  warning: numerics.time_step = %.3g is %.3g times the automatic limit %.3g; the run is likely to "
+                "go unstable or be inaccurate\n",
+                t.chosen, t.chosen / limit, limit);
 }
 
 // A standard error for printing; too few samples for a block-averaging error say "n/a"

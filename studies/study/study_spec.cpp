@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "studies/study/study_spec.hpp"
 
 #include <filesystem>
@@ -20,7 +21,11 @@ std::vector<Sweep> read_sweeps(const nlohmann::json& object, const std::string& 
         it.key().find("..") != std::string::npos)
       throw SceneError(where, "not a dotted scene path");
     Sweep s{it.key(), {}};
-    for (const auto& v : it.value()) s.values.push_back(v);
+    for (const auto& v : it.value()) {
+      if (std::find(s.values.begin(), s.values.end(), v) != s.values.end())
+        throw SceneError(where, "lists " + v.dump() + " twice (it would run twice)");
+      s.values.push_back(v);
+    }
     out.push_back(std::move(s));
   }
   return out;

@@ -53,8 +53,13 @@ TEST(SceneValidation, WarnsWhenThePolymerStressRivalsTheMatrixStiffness) {
   j["fluid"]["sound_speed"] = 16.92;
   EXPECT_TRUE(scene_warnings(parse_scene_text(j.dump())).empty());
   j["fluid"].erase("polymer");
-  j["fluid"]["sound_speed"] = 1.0;
+  j["fluid"]["sound_speed"] = 6.0;  // Ma = V_w/c_s = 0.28
   EXPECT_TRUE(scene_warnings(parse_scene_text(j.dump())).empty());  // Newtonian: no polymer stress
+  // Far too compressible (Ma = 1.7) is named, even for a Newtonian matrix.
+  j["fluid"]["sound_speed"] = 1.0;
+  const auto mach = scene_warnings(parse_scene_text(j.dump()));
+  ASSERT_EQ(mach.size(), 1u);
+  EXPECT_NE(mach[0].find("Ma = V_w/c_s = 1.69"), std::string::npos) << mach[0];
 }
 
 TEST(SceneValidation, DeborahReplacesTheRelaxationTime) {

@@ -76,6 +76,7 @@ TEST(StudyPlan, DeterministicPlacementRunsOnceBesideARandomEnsemble) {
 TEST(StudyPlan, ValidationNamesTheKey) {
   expect_error(R"(, "sweep": {"fluid.polymer.deborah": []})", "sweep.fluid.polymer.deborah");
   expect_error(R"(, "sweep": {"fluid.polymer.deborah": 0.5})", "sweep.fluid.polymer.deborah");
+  expect_error(R"(, "sweep": {"fluid.polymer.deborah": [0.5, 1, 0.5]})", "sweep.fluid.polymer.deborah");  // twice
   expect_error(R"(, "sweep": {"fluid.viscosity": [1, 2]})", "fluid.viscosity");               // unknown scene key
   expect_error(R"(, "sweep": {"fluid.polymer.deborah": [0.1, -1]})", "fluid.polymer.deborah");  // De < 0
   expect_error(R"(, "sweep": {"dx": ["fine"]})", "dx");                                         // wrong type
