@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/run/simulation.hpp"
 #include "engine/scene/scene_error.hpp"
 #include "engine/scene/scene_json.hpp"
 #include "engine/scene/scene_spec.hpp"
@@ -93,6 +94,19 @@ TEST(SceneValidation, DuplicateKeysAndDeepNestingAreRefusedNamingWhat) {
   deep.insert(at, std::string(100000, '['));
   deep.insert(deep.find(']', at + 100000), std::string(100000, ']'));
   EXPECT_NE(message(deep).find("nests deeper than 64"), std::string::npos) << message(deep).substr(0, 200);
+}
+
+// A sample interval far below the time step forced Δt down to it and the run never
+// ended; it is refused naming the key.
+TEST(SceneValidation, SamplingFasterThanTheTimeStepIsRefused) {
+  auto j = valid_scene();
+  j["run"]["sample_every_strain"] = 1e-12;
+  try {
+    Simulation sim(parse_scene_text(j.dump()));
+    ADD_FAILURE() << "accepted a sample interval of 1e-12";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.sample_every_strain"), std::string::npos) << e.what();
+  }
 }
 
 // s_c^n defaults to one lattice spacing (results/lubrication/); a given value is kept.
