@@ -31,6 +31,7 @@ struct RigidSpheres {
   std::size_t contact_substeps_most = 1;  // over the run
 
   std::vector<Vec3> body_offset;  // per boundary particle of one sphere, body frame
+  double outer_shell = 0.0;       // the largest |body_offset|: how far a sphere's particles reach from its centre
   std::vector<Vec3> offset;       // per boundary particle, x_b − X in the lab frame
   std::vector<Vec3> image;        // per boundary particle, periodic shift applied at the last rebuild
 

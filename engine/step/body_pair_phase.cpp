@@ -55,9 +55,7 @@ Sum sum_over_body_pairs(const System& system, Pair&& pair) {
   const Particles& p = system.particles;
   const Box& box = system.box();
   const double cutoff = system.spec.cutoff, cutoff2 = cutoff * cutoff;
-  double outer = 0.0;  // the outermost boundary particle's distance from its centre
-  for (const Vec3& o : s.body_offset) outer = std::max(outer, o.norm());
-  const double reach = outer + cutoff;  // of a sphere's particles around the other body's centre
+  const double reach = s.outer_shell + cutoff;  // of a sphere's particles around the other body's centre
 
   struct Task {
     std::uint32_t sphere = 0;

@@ -1,5 +1,7 @@
 #include "engine/system/build_spheres.hpp"
 
+#include <algorithm>
+
 #include "engine/solids/rigid_motion.hpp"
 #include "engine/solids/sphere_shells.hpp"
 
@@ -13,6 +15,7 @@ RigidSpheres build_spheres(const SceneSpec& spec, Particles& p) {
   s.inertia = 0.4 * s.mass * in.radius * in.radius;
   s.body_offset = sphere_shell_offsets(in.radius, spec.dx, spec.cutoff);
   s.per_sphere = s.body_offset.size();
+  for (const Vec3& o : s.body_offset) s.outer_shell = std::max(s.outer_shell, o.norm());
   const std::size_t n = in.positions.size();
   s.centre = in.positions;
   s.velocity.assign(n, Vec3::Zero());

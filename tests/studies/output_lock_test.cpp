@@ -11,27 +11,14 @@
 #include <optional>
 
 #include "engine/io/directory_lock.hpp"
+#include "tests/support/run_vesph.hpp"
 
 namespace vesph {
 namespace {
 
 namespace fs = std::filesystem;
 
-int run_vesph(const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t child = fork();
-  if (child == 0) {
-    const int fd = ::open(log.c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
-    ::dup2(fd, 2);
-    std::vector<char*> argv{const_cast<char*>(VESPH_BINARY)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(VESPH_BINARY, argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(child, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::run_vesph;
 
 TEST(OutputLock, ASecondWriterIntoTheSameDirectoryRefusesAndTheFirstIsUnharmed) {
   const fs::path root = fs::temp_directory_path() / ("vesph_lock_" + std::to_string(::getpid()));
@@ -43,13 +30,13 @@ TEST(OutputLock, ASecondWriterIntoTheSameDirectoryRefusesAndTheFirstIsUnharmed) 
   {
     std::optional<DirectoryLock> holder(std::in_place, out.string());
     EXPECT_THROW(DirectoryLock second(out.string()), std::runtime_error);
-    EXPECT_EQ(run_vesph({"run", scene.string(), "--out", out.string(), "--quiet"}, log), 1);
+    EXPECT_EQ(run_vesph({"run", scene.string(), "--out", out.string(), "--quiet"}, log.string()), 1);
     std::ifstream in(log);
     const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(message.find("another vesph process is writing to " + out.string()), std::string::npos) << message;
     EXPECT_FALSE(fs::exists(out / "summary.json"));
   }
-  EXPECT_EQ(run_vesph({"run", scene.string(), "--out", out.string(), "--quiet"}, log), 0);
+  EXPECT_EQ(run_vesph({"run", scene.string(), "--out", out.string(), "--quiet"}, log.string()), 0);
   EXPECT_TRUE(fs::exists(out / "summary.json"));
   fs::remove_all(root);
 }

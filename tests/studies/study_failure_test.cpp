@@ -15,6 +15,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A one-run study of a small sheared Newtonian box, run for `strain`.
+StudyPlan tiny_study(const std::string& name, double strain) {
+  nlohmann::json d = nlohmann::json::parse(R"({
+    "scene": {"box": [0.8, 0.8, 1.0], "dx": 0.1, "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10},
+              "shear_rate": 1.0, "initial_velocity": "couette", "run": {"sample_every_strain": 0.01}}})");
+  d["study"] = name;
+  d["scene"]["run"]["strain"] = strain;
+  return plan_study(parse_study(d, "."));
+}
+
 TEST(StudyFailure, AnUnstableRunIsRecordedAndTheOthersComplete) {
   nlohmann::json d = nlohmann::json::parse(R"({"study": "failure_test",
     "scene": {"box": [0.8, 0.8, 1.0], "dx": 0.1, "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10},
@@ -47,10 +57,7 @@ TEST(StudyFailure, AnUnstableRunIsRecordedAndTheOthersComplete) {
 // A damaged checkpoint in a study's run directory is set aside (renamed, kept), the run
 // restarts from the beginning and says so in its summary.
 TEST(StudyFailure, ADamagedCheckpointIsSetAsideAndTheRunRestarts) {
-  nlohmann::json d = nlohmann::json::parse(R"({"study": "damaged_checkpoint_test",
-    "scene": {"box": [0.8, 0.8, 1.0], "dx": 0.1, "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10},
-              "shear_rate": 1.0, "initial_velocity": "couette", "run": {"strain": 0.2, "sample_every_strain": 0.01}}})");
-  const StudyPlan plan = plan_study(parse_study(d, "."));
+  const StudyPlan plan = tiny_study("damaged_checkpoint_test", 0.2);
   const fs::path dir = fs::temp_directory_path() / ("vesph_damaged_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const fs::path run = dir / "runs" / plan.runs[0].id;
@@ -69,10 +76,7 @@ TEST(StudyFailure, ADamagedCheckpointIsSetAsideAndTheRunRestarts) {
 // A finished run whose summary.json or run.h5 does not read back is redone, its files
 // set aside, instead of counting as done (or aborting the study naming no file).
 TEST(StudyFailure, AFinishedRunThatDoesNotReadBackIsRedone) {
-  nlohmann::json d = nlohmann::json::parse(R"({"study": "unreadable_test",
-    "scene": {"box": [0.8, 0.8, 1.0], "dx": 0.1, "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10},
-              "shear_rate": 1.0, "initial_velocity": "couette", "run": {"strain": 0.1, "sample_every_strain": 0.01}}})");
-  const StudyPlan plan = plan_study(parse_study(d, "."));
+  const StudyPlan plan = tiny_study("unreadable_test", 0.1);
   const fs::path dir = fs::temp_directory_path() / ("vesph_unreadable_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const fs::path run = dir / "runs" / plan.runs[0].id;

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "tests/support/hdf5_read.hpp"
+#include "tests/support/run_vesph.hpp"
 
 namespace vesph {
 namespace {
@@ -31,20 +32,7 @@ const char* kStudy = R"({"study": "resume_test",
     "run": {"strain": 1.5, "sample_every_strain": 0.05, "checkpoint_every_strain": 0.25, "snapshot_every_strain": 0.5}},
   "sweep": {"fluid.polymer.deborah": [0.5, 1.0]}, "ensemble": {"members": 2, "seed": 4}})";
 
-int run_vesph(const std::vector<std::string>& args) {
-  const pid_t child = fork();
-  if (child == 0) {
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(VESPH_BINARY));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(VESPH_BINARY, argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(child, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::run_vesph;
 
 std::vector<double> series(const fs::path& run_h5, const std::string& name) {
   const hid_t f = H5Fopen(run_h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
