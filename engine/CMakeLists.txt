@@ -27,6 +27,7 @@ add_library(vesph_engine
   step/body_pair_phase.cpp
   observe/state_averages.cpp
   observe/block_average.cpp
+  observe/energy_budget.cpp
   observe/flow_fields.cpp
   observe/plane_map.cpp
   observe/microstructure.cpp
@@ -51,5 +52,5 @@ target_include_directories(vesph_engine PRIVATE ${HDF5_C_INCLUDE_DIRS})
 # CMakeLists.txt so that it does not change with it).
 # GCC 12 warns "'__Y' may be used uninitialized" inside its own _mm512_sqrt_pd (the
 # intrinsic's deliberately undefined pass-through operand), hence the -Wno.
-set_source_files_properties(step/density_phase.cpp step/force_phase.cpp observe/flow_fields.cpp PROPERTIES
+set_source_files_properties(step/density_phase.cpp step/force_phase.cpp observe/flow_fields.cpp observe/energy_budget.cpp PROPERTIES
   COMPILE_OPTIONS "-Wno-maybe-uninitialized;$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>")

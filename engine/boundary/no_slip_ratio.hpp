@@ -7,11 +7,13 @@
 
 namespace vesph {
 
-// A boundary particle's no-slip velocity v_j* for the lanes, and the ratio it was
-// extrapolated with (∂v_j*/∂v_i = −ratio·I).
+// A boundary particle's no-slip velocity v_j* for the lanes, the ratio it was
+// extrapolated with (∂v_j*/∂v_i = −ratio·I), and the velocity S(x_j) the particle itself
+// moves with (what the pair's reaction does work against).
 struct NoSlipVelocity {
   Lanes3 velocity;
   Lanes ratio;
+  Vec3 rigid;
 };
 
 // ratio for the fluid particles' distances d_i outside the surface and one boundary depth d_j.

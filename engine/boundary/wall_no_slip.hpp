@@ -17,7 +17,7 @@ namespace vesph {
   return {{wall_velocity.x() - ratio * (fluid_velocity.x - wall_velocity.x()),
            wall_velocity.y() - ratio * (fluid_velocity.y - wall_velocity.y()),
            wall_velocity.z() - ratio * (fluid_velocity.z - wall_velocity.z())},
-          ratio};
+          ratio, wall_velocity};
 }
 
 }  // namespace vesph

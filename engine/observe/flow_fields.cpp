@@ -7,6 +7,7 @@
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
 #include "engine/step/pair_loop.hpp"
+#include "engine/step/viscous_pair_power.hpp"
 
 namespace vesph {
 namespace {
@@ -20,9 +21,9 @@ struct Totals {
     return *this;
   }
 };
-// Over the partners of each member of a cluster (one per lane): Σ_j −(W'/d_j)(e·v_ij)²/r
-// (θ^visc before its factor (D+2)η_s) and κ = −Σ_j (W'/d_j) v_ij eᵀ, a boundary
-// partner carrying its no-slip velocity and i's own density.
+// Over the partners of each member of a cluster (one per lane): θ^visc before its factor
+// (D+2)η_s (engine/step/viscous_pair_power.hpp) and κ = −Σ_j (W'/d_j) v_ij eᵀ, a
+// boundary partner carrying its no-slip velocity and i's own density.
 struct ClusterFlowSums {
   Lanes theta = 0.0;
   std::array<Lanes, 9> kappa{};  // row-major
@@ -41,17 +42,9 @@ template <bool Spheres>
   const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
   ClusterFlowSums s;
   for (Lanes& k : s.kappa) k = 0.0;
-  auto add = [&](const Lanes3& vj, const Lanes& inv_dj, const Lanes& rx, const Lanes& ry, const Lanes& rz,
-                 const Lanes& r2) {
-    const Lanes rij = stdx::sqrt(r2);
-    const Lanes inv_r = pair_inverse_distance(rij);
-    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
-    const Lanes w = kernel.derivative(rij) * inv_dj;
-    const Lanes vx = vi.x - vj.x, vy = vi.y - vj.y, vz = vi.z - vj.z;
-    const Lanes ev = ex * vx + ey * vy + ez * vz;
-    // (3.1) with the 1/r_ij that makes Σ_i θ_i/d_i the power the viscous term
-    // of (2.1) dissipates (the printed (3.1) drops it).
-    s.theta -= w * ev * ev * inv_r;
+  // κ's term −(W'/d) v_ij eᵀ of one partner, d = d_j (fluid) or d_i (boundary).
+  auto add_gradient = [&](const Lanes& w, const Lanes& vx, const Lanes& vy, const Lanes& vz, const Lanes& ex,
+                          const Lanes& ey, const Lanes& ez) {
     const Lanes wx = w * vx, wy = w * vy, wz = w * vz;
     s.kappa[0] -= wx * ex; s.kappa[1] -= wx * ey; s.kappa[2] -= wx * ez;
     s.kappa[3] -= wy * ex; s.kappa[4] -= wy * ey; s.kappa[5] -= wy * ez;
@@ -59,11 +52,26 @@ template <bool Spheres>
   };
   for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.boundary_begin(c),
                          [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
-    add({Lanes(v[3 * j]), Lanes(v[3 * j + 1]), Lanes(v[3 * j + 2])}, Lanes(inv_d[j]), rx, ry, rz, r2);
+    const Lanes rij = stdx::sqrt(r2);
+    const Lanes inv_r = pair_inverse_distance(rij);
+    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
+    const Lanes w = kernel.derivative(rij) * inv_d[j];
+    const Lanes vx = vi.x - v[3 * j], vy = vi.y - v[3 * j + 1], vz = vi.z - v[3 * j + 2];
+    s.theta += fluid_pair_viscous_power(w, ex * vx + ey * vy + ez * vz, inv_r);
+    add_gradient(w, vx, vy, vz, ex, ey, ez);
   });
   for_each_cluster_entry(list, x, c, list.boundary_begin(c), list.cluster_end(c),
                          [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
-    add(boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz).velocity, inv_di, rx, ry, rz, r2);
+    const Lanes rij = stdx::sqrt(r2);
+    const Lanes inv_r = pair_inverse_distance(rij);
+    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
+    const Lanes w = kernel.derivative(rij) * inv_di;
+    const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz);
+    const Lanes vx = vi.x - no_slip.velocity.x, vy = vi.y - no_slip.velocity.y, vz = vi.z - no_slip.velocity.z;
+    const Lanes e_rigid = ex * (vi.x - no_slip.rigid.x()) + ey * (vi.y - no_slip.rigid.y()) +
+                          ez * (vi.z - no_slip.rigid.z());
+    s.theta += boundary_pair_viscous_power(w, ex * vx + ey * vy + ez * vz, e_rigid, inv_r);
+    add_gradient(w, vx, vy, vz, ex, ey, ez);
   });
   return s;
 }
@@ -107,7 +115,7 @@ FlowFields flow_fields(const System& system) {
   const double volume = system.box().volume();
   // The pairs between different bodies' boundary particles dissipate too (they stand in
   // for the fluid a narrow gap has lost).
-  f.mean_viscous_dissipation = (t.viscous + body_pair_viscous_dissipation(system)) / volume;
+  f.mean_viscous_dissipation = (t.viscous + body_pair_power(system).viscous_dissipation) / volume;
   f.mean_elastic_dissipation = t.elastic / volume;
   return f;
 }

@@ -33,6 +33,8 @@ Microstructure::Microstructure(const System& s) {
     r.height_pdf = Histogram(0.0, spec.box.length.z(), 48);
     spheres_ = std::move(r);
   }
+  budget_columns_ = energy_budget_columns(s);
+  for (const auto& column : budget_columns_) columns_.push_back(column.first);
 }
 
 std::vector<double> Microstructure::sample(const System& s, bool in_window) {
@@ -41,10 +43,11 @@ std::vector<double> Microstructure::sample(const System& s, bool in_window) {
   const double gamma = spec.shear_rate;
   const double eta_t = spec.fluid.total_viscosity();
   fields_ = compute_flow_fields(s);
+  budget_ = compute_energy_budget(s, fields_);
   if (gamma > 0.0) {
     const double scale = eta_t * gamma * gamma;
-    row.push_back((fields_.mean_viscous_dissipation + fields_.mean_elastic_dissipation) / scale);  // (3.3)
-    if (s.polymer) row.push_back(fields_.mean_elastic_dissipation / scale);                        // (3.4)
+    row.push_back(budget_.total_dissipation() / scale);                    // (3.3), with lubrication's share
+    if (s.polymer) row.push_back(budget_.elastic_dissipation / scale);     // (3.4)
   }
   if (in_window) {
     const Particles& p = s.particles;
@@ -95,6 +98,7 @@ std::vector<double> Microstructure::sample(const System& s, bool in_window) {
     r.smallest_gap_seen = sp.smallest_gap_seen;
     r.smallest_wall_gap_seen = sp.smallest_wall_gap_seen;
   }
+  for (const auto& [name, member] : budget_columns_) row.push_back(budget_.*member);
   return row;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Everything a run samples beyond the wall force and the volume averages:
-// dissipation viscosities (3.3)–(3.4), sphere trajectories and spins, gap
+// dissipation viscosities (3.3)–(3.4) and the energy budget they come from, sphere trajectories and spins, gap
 // statistics, p.d.f.s of Tr c, ω_y/γ̇ and sphere heights, and x–z maps of Tr c,
 // θ^elast, Q. Only the parts the scene has are recorded.
 #include <optional>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/observe/block_average.hpp"
+#include "engine/observe/energy_budget.hpp"
 #include "engine/observe/flow_fields.hpp"
 #include "engine/observe/histogram.hpp"
 #include "engine/observe/plane_map.hpp"
@@ -45,6 +46,7 @@ class Microstructure {
   [[nodiscard]] const Histogram& trace_c_pdf() const { return trace_c_pdf_; }  // of log10 Tr c
   [[nodiscard]] const PlaneMap& maps() const { return maps_; }
   [[nodiscard]] const FlowFields& last_fields() const { return fields_; }
+  [[nodiscard]] const EnergyBudget& last_budget() const { return budget_; }
 
   // Accumulated state for a checkpoint (the layout follows from the scene).
   void save(class BinaryWriter& out) const;
@@ -56,6 +58,8 @@ class Microstructure {
   Histogram trace_c_pdf_;
   PlaneMap maps_;
   FlowFields fields_;
+  EnergyBudget budget_;
+  std::vector<std::pair<std::string, double EnergyBudget::*>> budget_columns_;
   bool far_spheres_exist_ = false;
 };
 

@@ -33,7 +33,7 @@ namespace vesph {
   const Vec3 sj = centre_velocity + spin.cross(boundary_from_centre);
   return {{sj.x() - ratio * (fluid_velocity.x - six), sj.y() - ratio * (fluid_velocity.y - siy),
            sj.z() - ratio * (fluid_velocity.z - siz)},
-          ratio};
+          ratio, sj};
 }
 
 }  // namespace vesph

@@ -134,14 +134,6 @@ struct Reactions {
   }
 };
 
-struct Power {
-  double value = 0.0;
-  Power& operator+=(const Power& o) {
-    value += o.value;
-    return *this;
-  }
-};
-
 }  // namespace
 
 WallForces add_body_pair_forces(System& system) {
@@ -171,12 +163,30 @@ WallForces add_body_pair_forces(System& system) {
   return total.walls;
 }
 
-double body_pair_viscous_dissipation(const System& system) {
-  if (!system.body_pairs) return 0.0;
+BodyPairPower body_pair_power(const System& system) {
+  if (!system.body_pairs) return {};
   const BodyPairLaw& law = *system.body_pairs;
-  return sum_over_body_pairs<Power>(system, [&](Power& out, const BodySite&, const BodySite&, const Vec3& r,
-                                                const Vec3& v) { out.value += law.viscous_dissipation(r, v); })
-      .value;
+  const RigidSpheres& s = *system.spheres;
+  const bool spheres_prescribed = !s.moves_freely;
+  // A site's rigid velocity, and whether something outside the system prescribes it.
+  auto velocity_of = [&](const BodySite& site) -> Vec3 {
+    if (site.body >= 0) return s.surface_velocity(static_cast<std::size_t>(site.body), site.offset);
+    return site.body == kTopWall ? system.walls.top_velocity() : system.walls.bottom_velocity();
+  };
+  auto prescribed = [&](const BodySite& site) { return site.body < 0 || spheres_prescribed; };
+  return sum_over_body_pairs<BodyPairPower>(
+      system, [&](BodyPairPower& out, const BodySite& b, const BodySite& other, const Vec3& r, const Vec3& v) {
+        const Vec3 f = law.force(r, v);  // on b; −f on other
+        const double dissipation = law.viscous_dissipation(r, v);
+        out.viscous_dissipation += dissipation;
+        out.pressure_power += f.dot(v) + dissipation;
+        const Vec3 ub = velocity_of(b), uo = velocity_of(other);
+        // A prescribed body puts in the power of the force it exerts on the other one.
+        if (prescribed(other)) out.boundary_power += f.dot(uo);
+        else out.free_body_power -= f.dot(uo);
+        if (prescribed(b)) out.boundary_power -= f.dot(ub);
+        else out.free_body_power += f.dot(ub);
+      });
 }
 
 }  // namespace vesph

@@ -18,6 +18,14 @@ double lubrication_viscosity(const SceneSpec& spec) {
                                                                               : spec.fluid.total_viscosity();
 }
 
+}  // namespace
+
+Lubrication scene_lubrication(const System& system) {
+  return {system.spec.spheres->lubrication, system.spheres->radius, lubrication_viscosity(system.spec)};
+}
+
+namespace {
+
 Repulsion make_repulsion(const System& system) {
   const SphereSpec& spec = *system.spec.spheres;
   return {spec.repulsion, system.spheres->radius, spec.lubrication.min_gap * system.spheres->radius};
@@ -34,7 +42,7 @@ ContactDriftInput contact_input(const System& system, const Repulsion& repulsion
 WallForces compute_sphere_contacts(System& system) {
   const SphereSpec& spec = *system.spec.spheres;
   RigidSpheres& s = *system.spheres;
-  const Lubrication lubrication(spec.lubrication, s.radius, lubrication_viscosity(system.spec));
+  const Lubrication lubrication = scene_lubrication(system);
   const Repulsion repulsion = make_repulsion(system);
   const double reach = std::max(spec.lubrication.enabled ? lubrication.reach() : 0.0,
                                 spec.repulsion.enabled ? repulsion.reach() : 0.0);
@@ -58,7 +66,7 @@ void kick_spheres_with_lubrication(System& system, double h) {
   kick_spheres(s, h);
   const SphereSpec& spec = *system.spec.spheres;
   if (!spec.lubrication.enabled) return;
-  const Lubrication lubrication(spec.lubrication, s.radius, lubrication_viscosity(system.spec));
+  const Lubrication lubrication = scene_lubrication(system);
   (void)lubrication.integrate(s.close_pairs, s.mass, s.velocity, h);
 }
 

@@ -108,7 +108,7 @@ TEST(BodyPairs, SumExactlyThePairsOfDifferentBodiesAndConserveMomentum) {
   EXPECT_LT((R.cross(sp.force[0]) + sp.torque[0] + sp.torque[1]).norm(), 1e-11 * scale);
   // The viscous power the observer adds to the dissipation.
   EXPECT_GT(dissipation, 0.0);
-  EXPECT_NEAR(body_pair_viscous_dissipation(s), dissipation, 1e-12 * dissipation);
+  EXPECT_NEAR(body_pair_power(s).viscous_dissipation, dissipation, 1e-12 * dissipation);
 }
 
 // The sign of the reaction: a sphere at rest next to the bottom wall, which moves in −x,

@@ -1,0 +1,296 @@
+#include "engine/observe/energy_budget.hpp"
+
+#include <Eigen/LU>
+#include <array>
+#include <cmath>
+
+#include "engine/fluid/oldroyd_b.hpp"
+#include "engine/step/body_pair_phase.hpp"
+#include "engine/step/boundary_partner.hpp"
+#include "engine/step/cluster_loop.hpp"
+#include "engine/step/pair_loop.hpp"
+#include "engine/step/sphere_phase.hpp"
+
+namespace vesph {
+namespace {
+
+constexpr double kDimensions = 3.0;  // D in (2.1)
+
+// The box-wide sums of the pass, before the division by the volume.
+struct Totals {
+  double kinetic_rate = 0.0, compression = 0.0, compression_rate = 0.0, elastic = 0.0, elastic_rate = 0.0;
+  double boundary_power = 0.0, free_sphere_power = 0.0, mirrored_pressure = 0.0, mirrored_stress = 0.0;
+  double kinetic = 0.0;
+  Totals& operator+=(const Totals& o) {
+    kinetic_rate += o.kinetic_rate;
+    compression += o.compression;
+    compression_rate += o.compression_rate;
+    elastic += o.elastic;
+    elastic_rate += o.elastic_rate;
+    boundary_power += o.boundary_power;
+    free_sphere_power += o.free_sphere_power;
+    mirrored_pressure += o.mirrored_pressure;
+    mirrored_stress += o.mirrored_stress;
+    kinetic += o.kinetic;
+    return *this;
+  }
+};
+
+// Per member of a cluster (one per lane), over its partners, at the current state:
+// the pair force F_i the momentum equation gives it (the force pass's expression,
+// engine/step/force_phase.cpp), the density rate split into fluid and boundary partners
+// (ḋ_i = Σ_j W' e·v_ij, a boundary particle moving with S(x_j)), the velocity gradient
+// κ_i as the force pass forms it, and the polymer stress power Σ_j W' v_ij·τ_i·e of the
+// fluid pairs and 2 Σ_b W' (v_i − S_b)·τ_i·e of the boundary pairs (each before 1/d_i²).
+// boundary_power: Σ f·S_b over the pairs with a wall or prescribed sphere, free_sphere:
+// −Σ f·S_b over those with a free sphere (the reaction's power on it).
+struct ClusterBudgetSums {
+  Lanes fx = 0.0, fy = 0.0, fz = 0.0;
+  Lanes density_rate_fluid = 0.0, density_rate_boundary = 0.0;
+  std::array<Lanes, 9> kappa{};
+  Lanes polymer_fluid = 0.0, polymer_boundary = 0.0;
+  Lanes boundary_power = 0.0, free_sphere = 0.0;
+};
+
+struct BudgetInput {
+  QuinticKernel kernel;
+  double viscous;                               // 2(D+2)η_s
+  const double* inv_d;
+  const double* v;                              // 3 per particle
+  const std::array<double, 6>* pi_over_d2;      // Π/d² at the current c (xx, yy, zz, xy, xz, yz)
+  const std::array<double, 6>* tau;             // τ = G(c − I), empty for a Newtonian matrix
+  bool spheres_prescribed;
+};
+
+template <bool Polymer, bool Spheres>
+[[gnu::flatten, gnu::noinline]] ClusterBudgetSums cluster_budget_sums(const NeighbourList& list, const Vec3* x,
+                                                                     std::size_t c, const BudgetInput& in,
+                                                                     const BoundaryPartner& boundary) {
+  const std::uint32_t* m = list.cluster_members(c);
+  const double* v = in.v;
+  const Lanes3 vi{lanes_of(m, [&](std::uint32_t i) { return v[3 * i]; }),
+                  lanes_of(m, [&](std::uint32_t i) { return v[3 * i + 1]; }),
+                  lanes_of(m, [&](std::uint32_t i) { return v[3 * i + 2]; })};
+  const Lanes inv_di = lanes_of(m, [&](std::uint32_t i) { return in.inv_d[i]; });
+  const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
+  std::array<Lanes, 6> pi_i, tau_i;
+  for (int k = 0; k < 6; ++k) {
+    pi_i[k] = lanes_of(m, [&](std::uint32_t i) { return in.pi_over_d2[i][k]; });
+    tau_i[k] = Polymer ? lanes_of(m, [&](std::uint32_t i) { return in.tau[i][k]; }) : Lanes(0.0);
+  }
+  ClusterBudgetSums s;
+  for (Lanes& k : s.kappa) k = 0.0;
+  // S·e for a symmetric S stored as (xx, yy, zz, xy, xz, yz), per lane.
+  auto times = [](const std::array<Lanes, 6>& t, const Lanes& ex, const Lanes& ey, const Lanes& ez) -> Lanes3 {
+    return {t[0] * ex + t[3] * ey + t[4] * ez, t[3] * ex + t[1] * ey + t[5] * ez, t[4] * ex + t[5] * ey + t[2] * ez};
+  };
+  auto add_gradient = [&](const Lanes& w, const Lanes& vx, const Lanes& vy, const Lanes& vz, const Lanes& ex,
+                          const Lanes& ey, const Lanes& ez) {
+    const Lanes wx = w * vx, wy = w * vy, wz = w * vz;
+    s.kappa[0] -= wx * ex; s.kappa[1] -= wx * ey; s.kappa[2] -= wx * ez;
+    s.kappa[3] -= wy * ex; s.kappa[4] -= wy * ey; s.kappa[5] -= wy * ez;
+    s.kappa[6] -= wz * ex; s.kappa[7] -= wz * ey; s.kappa[8] -= wz * ez;
+  };
+  for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.boundary_begin(c),
+                         [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
+    const Lanes rij = stdx::sqrt(r2);
+    const Lanes inv_r = pair_inverse_distance(rij);
+    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
+    const Lanes dw = in.kernel.derivative(rij);
+    const double inv_dj = in.inv_d[j];
+    const Lanes vx = vi.x - v[3 * j], vy = vi.y - v[3 * j + 1], vz = vi.z - v[3 * j + 2];
+    const Lanes ev = ex * vx + ey * vy + ez * vz;
+    std::array<Lanes, 6> both;  // Π_i/d_i² + Π_j/d_j²
+    for (int k = 0; k < 6; ++k) both[k] = pi_i[k] + in.pi_over_d2[j][k];
+    const Lanes3 pe = times(both, ex, ey, ez);
+    const Lanes viscous_part = ev * inv_r * dw * in.viscous * inv_di * inv_dj;
+    s.fx += viscous_part * ex - dw * pe.x;
+    s.fy += viscous_part * ey - dw * pe.y;
+    s.fz += viscous_part * ez - dw * pe.z;
+    s.density_rate_fluid += dw * ev;
+    if constexpr (Polymer) {
+      add_gradient(dw * inv_dj, vx, vy, vz, ex, ey, ez);
+      const Lanes3 te = times(tau_i, ex, ey, ez);
+      s.polymer_fluid += dw * (vx * te.x + vy * te.y + vz * te.z);
+    }
+  });
+  for_each_cluster_entry(list, x, c, list.boundary_begin(c), list.cluster_end(c),
+                         [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
+    const Lanes rij = stdx::sqrt(r2);
+    const Lanes inv_r = pair_inverse_distance(rij);
+    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
+    const Lanes dw = in.kernel.derivative(rij);
+    const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz);
+    const Lanes vx = vi.x - no_slip.velocity.x, vy = vi.y - no_slip.velocity.y, vz = vi.z - no_slip.velocity.z;
+    const Vec3& sb = no_slip.rigid;
+    const Lanes ux = vi.x - sb.x(), uy = vi.y - sb.y(), uz = vi.z - sb.z();  // v_i − S_b
+    const Lanes3 pe = times(pi_i, ex, ey, ez);
+    const Lanes viscous_part = (ex * vx + ey * vy + ez * vz) * inv_r * dw * in.viscous * inv_di * inv_di;
+    const Lanes fx = viscous_part * ex - 2.0 * dw * pe.x;
+    const Lanes fy = viscous_part * ey - 2.0 * dw * pe.y;
+    const Lanes fz = viscous_part * ez - 2.0 * dw * pe.z;
+    s.fx += fx;
+    s.fy += fy;
+    s.fz += fz;
+    s.density_rate_boundary += dw * (ex * ux + ey * uy + ez * uz);
+    if constexpr (Polymer) {
+      add_gradient(dw * inv_di, vx, vy, vz, ex, ey, ez);
+      const Lanes3 te = times(tau_i, ex, ey, ez);
+      s.polymer_boundary += 2.0 * dw * (ux * te.x + uy * te.y + uz * te.z);
+    }
+    const Lanes on_boundary = fx * sb.x() + fy * sb.y() + fz * sb.z();
+    if (Spheres && boundary.is_sphere(j) && !in.spheres_prescribed) s.free_sphere -= on_boundary;
+    else s.boundary_power += on_boundary;
+  });
+  return s;
+}
+
+template <bool Polymer, bool Spheres>
+Totals fluid_totals(const System& system) {
+  const Particles& p = system.particles;
+  const std::size_t n = p.fluid_count;
+  const EquationOfState& eos = system.equation_of_state;
+  const double m = system.spec.particle_mass();
+  const double n0 = system.spec.fluid.density / m;  // the lattice's number density
+  // Π/d² and τ at the current conformation: the stored Π/d² is the last force
+  // evaluation's, a half kick of c behind a sample.
+  std::vector<std::array<double, 6>> pi_over_d2(n), tau(Polymer ? n : 0);
+  parallel_over(n, [&](std::size_t i) {
+    const double inv_d2 = p.inverse_density[i] * p.inverse_density[i];
+    const double pressure = eos.pressure(p.number_density[i]);
+    if constexpr (Polymer) {
+      const double g = system.polymer->modulus();
+      const Mat3& c = p.conformation[i];
+      const Mat3 t = g * (c - Mat3::Identity());
+      tau[i] = {t(0, 0), t(1, 1), t(2, 2), 0.5 * (t(0, 1) + t(1, 0)), 0.5 * (t(0, 2) + t(2, 0)), 0.5 * (t(1, 2) + t(2, 1))};
+      pi_over_d2[i] = {(pressure - tau[i][0]) * inv_d2, (pressure - tau[i][1]) * inv_d2, (pressure - tau[i][2]) * inv_d2,
+                       -tau[i][3] * inv_d2,            -tau[i][4] * inv_d2,            -tau[i][5] * inv_d2};
+    } else {
+      pi_over_d2[i] = {pressure * inv_d2, pressure * inv_d2, pressure * inv_d2, 0.0, 0.0, 0.0};
+    }
+  });
+  const BudgetInput in{system.kernel,
+                       2.0 * (kDimensions + 2.0) * system.spec.fluid.solvent_viscosity,
+                       p.inverse_density.data(),
+                       p.velocity.data()->data(),
+                       pi_over_d2.data(),
+                       tau.data(),
+                       system.spheres && !system.spheres->moves_freely};
+  const BoundaryPartner boundary(system);
+  const NeighbourList& list = system.neighbours;
+  return parallel_accumulate_over<Totals>(list.cluster_count(), [&](std::size_t c, Totals& out) {
+    const ClusterBudgetSums s = cluster_budget_sums<Polymer, Spheres>(list, p.position.data(), c, in, boundary);
+    const std::uint32_t* members = list.cluster_members(c);
+    const std::size_t size = list.cluster_size(c);
+    out.boundary_power += sum_of_lanes(s.boundary_power, size);
+    out.free_sphere_power += sum_of_lanes(s.free_sphere, size);
+    for (std::size_t lane = 0; lane < size; ++lane) {
+      const std::size_t i = members[lane];
+      const Vec3& vi = p.velocity[i];
+      const double d = p.number_density[i], inv_d = p.inverse_density[i];
+      const double pressure_over_d2 = eos.pressure(d) * inv_d * inv_d;
+      const double density_rate = s.density_rate_fluid[lane] + s.density_rate_boundary[lane];
+      out.kinetic += 0.5 * m * vi.squaredNorm();
+      out.kinetic_rate += vi.dot(Vec3(s.fx[lane], s.fy[lane], s.fz[lane]));
+      // e(d) = c_s²[m ln(d/n0) + ρ_ref(1/d − 1/n0)], so that e'(d) = P(d)/d² and e(n0) = 0.
+      out.compression += eos.sound_speed2 * (m * std::log(d / n0) + eos.reference_density * (inv_d - 1.0 / n0));
+      out.compression_rate += pressure_over_d2 * density_rate;
+      out.mirrored_pressure -= pressure_over_d2 * s.density_rate_boundary[lane];
+      if constexpr (Polymer) {
+        const OldroydB& law = *system.polymer;
+        const double g = law.modulus();
+        const Mat3& conf = p.conformation[i];
+        Mat3 kappa;
+        kappa << s.kappa[0][lane], s.kappa[1][lane], s.kappa[2][lane], s.kappa[3][lane], s.kappa[4][lane],
+            s.kappa[5][lane], s.kappa[6][lane], s.kappa[7][lane], s.kappa[8][lane];
+        const Mat3 inverse = conf.inverse();
+        const double psi = 0.5 * g * (conf.trace() - 3.0 - std::log(conf.determinant()));
+        // ċ = κc + cκᵀ + (I − c)/λ, the conformation equation the kicks integrate.
+        const Mat3 rate = kappa * conf + conf * kappa.transpose() + (Mat3::Identity() - conf) / law.relaxation_time;
+        const Mat3 dpsi = 0.5 * g * (Mat3::Identity() - inverse.transpose());  // ∂ψ/∂c
+        out.elastic += psi * inv_d;
+        out.elastic_rate += (dpsi.cwiseProduct(rate).sum() - psi * density_rate * inv_d) * inv_d;
+        const Mat3 t = g * (conf - Mat3::Identity());
+        out.mirrored_stress += (t.cwiseProduct(kappa).sum() - psi * density_rate * inv_d) * inv_d +
+                               (s.polymer_fluid[lane] + s.polymer_boundary[lane]) * inv_d * inv_d;
+      }
+    }
+  }, kClusterGrain);
+}
+
+}  // namespace
+
+EnergyBudget compute_energy_budget(const System& system, const FlowFields& fields) {
+  const bool polymer = system.polymer.has_value(), spheres = system.spheres.has_value();
+  const Totals t = polymer ? (spheres ? fluid_totals<true, true>(system) : fluid_totals<true, false>(system))
+                           : (spheres ? fluid_totals<false, true>(system) : fluid_totals<false, false>(system));
+  const double volume = system.box().volume();
+  EnergyBudget b;
+  double kinetic = t.kinetic, kinetic_rate = t.kinetic_rate + t.free_sphere_power;
+  double boundary_power = t.boundary_power;
+  if (spheres) {
+    const RigidSpheres& s = *system.spheres;
+    const SphereSpec& spec = *system.spec.spheres;
+    const BodyPairPower pairs = body_pair_power(system);
+    boundary_power += pairs.boundary_power;
+    kinetic_rate += pairs.free_body_power;
+    b.body_pair_pressure_power = pairs.pressure_power / volume;
+    if (s.moves_freely) {
+      for (std::size_t k = 0; k < s.count(); ++k) {
+        kinetic += 0.5 * s.mass * s.velocity[k].squaredNorm() + 0.5 * s.inertia * s.spin[k].squaredNorm();
+        if (spec.repulsion.enabled) {
+          const double power = s.velocity[k].dot(s.contact_force[k]);
+          kinetic_rate += power;
+          b.contact_power += power / volume;
+        }
+      }
+      if (spec.lubrication.enabled) {
+        const Lubrication lubrication = scene_lubrication(system);
+        for (const SpherePair& pair : s.close_pairs) {
+          const Vec3 relative = s.velocity[pair.first] - s.velocity[pair.second];
+          const double power = lubrication.force(pair, relative).dot(relative);  // on the pair, ≤ 0
+          kinetic_rate += power;
+          b.lubrication_dissipation -= power / volume;
+        }
+      }
+    }
+  }
+  b.kinetic = kinetic / volume;
+  b.kinetic_rate = kinetic_rate / volume;
+  b.compression = t.compression / volume;
+  b.compression_rate = t.compression_rate / volume;
+  b.elastic = t.elastic / volume;
+  b.elastic_rate = t.elastic_rate / volume;
+  b.boundary_power = boundary_power / volume;
+  b.viscous_dissipation = fields.mean_viscous_dissipation;
+  b.elastic_dissipation = fields.mean_elastic_dissipation;
+  b.mirrored_pressure_power = t.mirrored_pressure / volume;
+  b.mirrored_stress_power = t.mirrored_stress / volume;
+  return b;
+}
+
+std::vector<std::pair<std::string, double EnergyBudget::*>> energy_budget_columns(const System& system) {
+  using B = EnergyBudget;
+  std::vector<std::pair<std::string, double B::*>> c = {
+      {"energy_kinetic", &B::kinetic},
+      {"energy_compression", &B::compression},
+      {"rate_kinetic", &B::kinetic_rate},
+      {"rate_compression", &B::compression_rate},
+      {"power_boundary", &B::boundary_power},
+      {"dissipation_viscous", &B::viscous_dissipation},
+      {"power_mirrored_pressure", &B::mirrored_pressure_power}};
+  if (system.polymer)
+    c.insert(c.end(), {{"energy_elastic", &B::elastic},
+                       {"rate_elastic", &B::elastic_rate},
+                       {"dissipation_elastic", &B::elastic_dissipation},
+                       {"power_mirrored_stress", &B::mirrored_stress_power}});
+  if (system.spheres) {
+    const SphereSpec& spec = *system.spec.spheres;
+    if (spec.lubrication.enabled) c.emplace_back("dissipation_lubrication", &B::lubrication_dissipation);
+    if (spec.repulsion.enabled) c.emplace_back("power_contact", &B::contact_power);
+    if (system.body_pairs) c.emplace_back("power_body_pair_pressure", &B::body_pair_pressure_power);
+  }
+  return c;
+}
+
+}  // namespace vesph

@@ -1,0 +1,66 @@
+#pragma once
+// The discrete energy balance of the engine's equations at one state (issue: dissipation
+// and wall-force viscosity must agree at steady state). Every term is the engine's own
+// discrete expression, per unit box volume:
+//
+//   d(K + U + E)/dt = P_in − D_visc − D_elast − D_lub + P_contact + P_P0 + R_P + R_τ
+//
+// K: kinetic energy of the fluid particles and the free spheres; U = Σ_i e(d_i), the
+// compression energy of the equation of state (e' = P/d², zero at the lattice density);
+// E = Σ_i ψ(c_i)/d_i, ψ = (G/2)(Tr c − 3 − ln det c), the Oldroyd-B free energy.
+// P_in: power the walls and prescribed spheres put in. D_visc: the viscous term's
+// dissipation (fluid, fluid–boundary and body pairs; engine/step/viscous_pair_power.hpp).
+// D_elast = Σ θ_i^elast/d_i (3.2). D_lub: lubrication. P_contact: the repulsion's power,
+// P_P0: the body pairs' background-pressure power (both conservative, zero on average).
+// R_P, R_τ: what the boundary particles' mirrored pressure and polymer stress do beyond
+// the energies they are derived from. The boundary pairs take i's own P_i and τ_i for
+// the boundary particle (MODEL.md §4), which is not the derivative of any energy of the
+// boundary, so the discrete system is not exactly conservative at the boundaries; R_τ
+// also carries the polymer work that κ's 1/d_j weighting and the compressibility of the
+// matrix leave over. They are reported, not hidden, so that whoever reads the budget sees
+// how far from conservative the discretisation is.
+//
+// The rates d/dt are evaluated from the current state (velocities, positions, c), not
+// from the step's last force evaluation, so the balance closes to round-off at every
+// sample; over a run, the energies' change equals the integrated rates to the
+// integrator's error.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/observe/flow_fields.hpp"
+#include "engine/system/system.hpp"
+
+namespace vesph {
+
+struct EnergyBudget {
+  double kinetic = 0.0, compression = 0.0, elastic = 0.0;                 // K, U, E
+  double kinetic_rate = 0.0, compression_rate = 0.0, elastic_rate = 0.0;  // their d/dt
+  double boundary_power = 0.0;                                             // P_in
+  double viscous_dissipation = 0.0, elastic_dissipation = 0.0, lubrication_dissipation = 0.0;
+  double contact_power = 0.0;                   // P_contact
+  double body_pair_pressure_power = 0.0;        // P_P0
+  double mirrored_pressure_power = 0.0;         // R_P
+  double mirrored_stress_power = 0.0;           // R_τ
+
+  // The dissipation the dissipation viscosity (3.3) divides by γ̇²: viscous, elastic, lubrication.
+  [[nodiscard]] double total_dissipation() const {
+    return viscous_dissipation + elastic_dissipation + lubrication_dissipation;
+  }
+  // Rates minus sources: zero to round-off.
+  [[nodiscard]] double imbalance() const {
+    return kinetic_rate + compression_rate + elastic_rate -
+           (boundary_power - total_dissipation() + contact_power + body_pair_pressure_power +
+            mirrored_pressure_power + mirrored_stress_power);
+  }
+};
+
+// The budget at the current state; fields: compute_flow_fields(system) at the same state
+// (its dissipations are the budget's).
+EnergyBudget compute_energy_budget(const System& system, const FlowFields& fields);
+
+// The budget's time-series columns for this scene, in order (name, member): the elastic
+// terms only with a polymer, the spheres' only with spheres, the body pairs' only with them.
+std::vector<std::pair<std::string, double EnergyBudget::*>> energy_budget_columns(const System& system);
+
+}  // namespace vesph

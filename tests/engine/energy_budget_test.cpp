@@ -1,0 +1,106 @@
+// The discrete energy budget (engine/observe/energy_budget.hpp): at any state its rates
+// equal its sources to round-off and its kinetic rate is the power of the forces the
+// step applies; along a run, the energies change by the integrated rates, to an error
+// that falls with the time step as the integrator's does.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/observe/energy_budget.hpp"
+#include "engine/run/simulation.hpp"
+#include "engine/step/sphere_phase.hpp"
+#include "tests/engine/sphere_scenes.hpp"
+
+namespace vesph {
+namespace {
+
+// Two spheres 0.15a apart in the walled box, Oldroyd-B at De 0.5: every term of the
+// budget is live (walls, fluid and boundary pairs, polymer, lubrication, repulsion,
+// body pairs between the spheres).
+test::SphereCase two_spheres(double strain) {
+  test::SphereCase c;
+  c.deborah = 0.5;
+  c.strain = strain;
+  c.spheres = R"({"radius": 1.0, "placement": "explicit", "positions": [[1.3, 1.8, 2.3], [3.45, 1.8, 2.5]]})";
+  return c;
+}
+
+EnergyBudget budget_of(const System& s) { return compute_energy_budget(s, compute_flow_fields(s)); }
+
+// The size of the terms, for relative tolerances.
+double scale_of(const EnergyBudget& b) {
+  return std::abs(b.boundary_power) + b.total_dissipation() + std::abs(b.mirrored_pressure_power) +
+         std::abs(b.mirrored_stress_power) + std::abs(b.kinetic_rate) + std::abs(b.compression_rate) +
+         std::abs(b.elastic_rate);
+}
+
+TEST(EnergyBudget, RatesEqualSourcesAndTheKineticRateIsThePowerOfTheStepsForces) {
+  Simulation sim(parse_scene_text(two_spheres(1.0).json()));
+  sim.advance(40);  // c away from I, the flow away from the initial Couette profile
+  sim.refresh();    // forces, κ and contacts at the current velocities, as the budget takes them
+  const System& s = sim.system();
+  const EnergyBudget b = budget_of(s);
+  const double scale = scale_of(b);
+  ASSERT_GT(b.lubrication_dissipation, 0.0);
+  ASSERT_GT(b.elastic_dissipation, 0.0);
+  ASSERT_NE(b.body_pair_pressure_power, 0.0);
+  EXPECT_NEAR(b.imbalance(), 0.0, 1e-10 * scale);
+
+  // Σ m v·a over the fluid and F·V + T·Ω over the spheres, with the force pass's own
+  // accelerations and sphere forces (fluid and body pairs), the repulsion and the lubrication.
+  const Particles& p = s.particles;
+  const double m = s.spec.particle_mass();
+  double power = 0.0;
+  for (std::size_t i = 0; i < p.fluid_count; ++i) power += m * p.velocity[i].dot(p.acceleration[i]);
+  const RigidSpheres& sp = *s.spheres;
+  for (std::size_t k = 0; k < sp.count(); ++k)
+    power += sp.velocity[k].dot(sp.force[k] + sp.contact_force[k]) + sp.spin[k].dot(sp.torque[k]);
+  const Lubrication lubrication = scene_lubrication(s);
+  for (const SpherePair& pair : sp.close_pairs) {
+    const Vec3 relative = sp.velocity[pair.first] - sp.velocity[pair.second];
+    power += lubrication.force(pair, relative).dot(relative);
+  }
+  EXPECT_NEAR(b.kinetic_rate * s.box().volume(), power, 1e-10 * scale * s.box().volume());
+}
+
+// ΔE over `steps` steps of a fixed Δt, less the trapezoidal integral of the sources.
+struct Closure {
+  double error = 0.0;  // |Δ(K+U+E) − ∫ sources dt|
+  double input = 0.0;  // ∫ P_in dt
+};
+
+Closure closure_over(double dt, int steps) {
+  test::SphereCase c = two_spheres(1.0);
+  std::string json = c.json();
+  json.replace(json.find(R"("numerics": {)"), 13, R"("numerics": {"time_step": )" + std::to_string(dt) + ", ");
+  Simulation sim(parse_scene_text(json));
+  auto total = [](const EnergyBudget& b) { return b.kinetic + b.compression + b.elastic; };
+  auto rates = [](const EnergyBudget& b) { return b.kinetic_rate + b.compression_rate + b.elastic_rate; };
+  const double h = sim.time_step();  // the sample interval's whole fraction nearest dt
+  sim.advance(1);
+  EnergyBudget before = budget_of(sim.system());
+  const double start = total(before);
+  double integral = 0.0, input = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    sim.advance(1);
+    const EnergyBudget after = budget_of(sim.system());
+    integral += 0.5 * h * (rates(before) + rates(after));
+    input += 0.5 * h * (before.boundary_power + after.boundary_power);
+    before = after;
+  }
+  return {std::abs(total(before) - start - integral), input};
+}
+
+TEST(EnergyBudget, EnergiesChangeByTheIntegratedRatesToTheIntegratorsError) {
+  // The kicks take the boundary drag backward-Euler and the conformation with the κ of
+  // the half-step velocities, both first order in Δt: the error must halve with Δt (it
+  // measured 1.6e-3 and 7.9e-4 of the input at these two; without spheres 2.6e-6).
+  const double dt = 2e-4;
+  const Closure coarse = closure_over(dt, 100), fine = closure_over(0.5 * dt, 200);
+  std::printf("closure error %.3e at dt, %.3e at dt/2, of an input %.3e\n", coarse.error, fine.error, coarse.input);
+  EXPECT_LT(coarse.error, 4e-3 * coarse.input);
+  EXPECT_LT(fine.error, 0.6 * coarse.error);
+}
+
+}  // namespace
+}  // namespace vesph
