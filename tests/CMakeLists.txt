@@ -50,6 +50,10 @@ add_test(NAME cli.fit_verbs_on_examples
          COMMAND sh -c "$<TARGET_FILE:vesph> fit viscosity-law ${PROJECT_SOURCE_DIR}/fitting/examples/viscosity_phi_synthetic.csv --out law.json && $<TARGET_FILE:vesph> fit dissipation-scaling ${PROJECT_SOURCE_DIR}/fitting/examples/dissipation_synthetic.csv --out scaling.json")
 add_test(NAME cli.bad_command_line_exits_2
          COMMAND sh -c "$<TARGET_FILE:vesph> run; test $? -eq 2 && $<TARGET_FILE:vesph> run x.json --threads zero; test $? -eq 2 && $<TARGET_FILE:vesph> --help > /dev/null")
+# Every committed study and scene file passes validation (a rule made stricter must not
+# silently break a reference study).
+add_test(NAME cli.committed_studies_validate
+         COMMAND sh -c "for f in $(find ${PROJECT_SOURCE_DIR}/studies -name '*.json' | sort); do $<TARGET_FILE:vesph> validate $f > /dev/null || exit 1; done")
 add_test(NAME cli.bad_data_exits_2
          COMMAND sh -c "printf 'rate,N1\\n1,2\\n' > bad.csv; $<TARGET_FILE:vesph> calibrate bad.csv --polymer-fraction 0.3 --total-viscosity 2; test $? -eq 2")
 

@@ -9,7 +9,9 @@
 namespace vesph::studies {
 namespace {
 
-std::vector<Sweep> read_sweeps(const nlohmann::json& object, const std::string& key) {
+// A sweep's list may not repeat a value (the product would run a point twice); a zip's
+// lists may, as long as no two zipped tuples are equal (checked by the caller).
+std::vector<Sweep> read_sweeps(const nlohmann::json& object, const std::string& key, bool distinct_values) {
   if (!object.is_object() || object.empty())
     throw SceneError(key, "expected a non-empty object of dotted scene paths to lists of values");
   std::vector<Sweep> out;
@@ -22,7 +24,7 @@ std::vector<Sweep> read_sweeps(const nlohmann::json& object, const std::string& 
       throw SceneError(where, "not a dotted scene path");
     Sweep s{it.key(), {}};
     for (const auto& v : it.value()) {
-      if (std::find(s.values.begin(), s.values.end(), v) != s.values.end())
+      if (distinct_values && std::find(s.values.begin(), s.values.end(), v) != s.values.end())
         throw SceneError(where, "lists " + v.dump() + " twice (it would run twice)");
       s.values.push_back(v);
     }
@@ -56,14 +58,20 @@ StudySpec parse_study(const nlohmann::json& d, const std::string& directory) {
   } else {
     throw SceneError("scene", "expected a scene object or the path of a scene file");
   }
-  if (d.contains("sweep")) s.sweeps = read_sweeps(d["sweep"], "sweep");
+  if (d.contains("sweep")) s.sweeps = read_sweeps(d["sweep"], "sweep", true);
   if (d.contains("zip")) {
-    s.zip = read_sweeps(d["zip"], "zip");
+    s.zip = read_sweeps(d["zip"], "zip", false);
     for (const auto& z : s.zip)
       if (z.values.size() != s.zip.front().values.size())
         throw SceneError("zip." + z.path, "zipped lists must have equal lengths (" +
                                               std::to_string(s.zip.front().values.size()) + " for zip." +
                                               s.zip.front().path + ")");
+    const std::size_t n = s.zip.front().values.size();
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a + 1; b < n; ++b)
+        if (std::all_of(s.zip.begin(), s.zip.end(), [&](const Sweep& z) { return z.values[a] == z.values[b]; }))
+          throw SceneError("zip", "entries " + std::to_string(a) + " and " + std::to_string(b) +
+                                      " are the same in every list (it would run twice)");
   }
   for (const auto& a : s.sweeps)
     for (const auto& b : s.zip)

@@ -73,6 +73,11 @@ TEST(StudyPlan, DeterministicPlacementRunsOnceBesideARandomEnsemble) {
   EXPECT_EQ(plan.runs.back().id, "p001-m00");
 }
 
+TEST(StudyPlan, ZippedListsMayRepeatAValueWhereTheTuplesDiffer) {
+  const auto plan = plan_study(parse(R"(, "zip": {"dx": [0.4, 0.3, 0.4], "shear_rate": [1, 1, 2]})"));
+  EXPECT_EQ(plan.points.size(), 3u);
+}
+
 TEST(StudyPlan, ValidationNamesTheKey) {
   expect_error(R"(, "sweep": {"fluid.polymer.deborah": []})", "sweep.fluid.polymer.deborah");
   expect_error(R"(, "sweep": {"fluid.polymer.deborah": 0.5})", "sweep.fluid.polymer.deborah");
@@ -82,6 +87,7 @@ TEST(StudyPlan, ValidationNamesTheKey) {
   expect_error(R"(, "sweep": {"dx": ["fine"]})", "dx");                                         // wrong type
   expect_error(R"(, "sweep": {"box.x": [1]})", "sweep.box.x");                                  // through a non-object
   expect_error(R"(, "zip": {"dx": [0.4, 0.3], "shear_rate": [1]})", "zip.shear_rate");
+  expect_error(R"(, "zip": {"dx": [0.4, 0.3, 0.4], "shear_rate": [1, 2, 1]})", "zip");  // a tuple twice
   expect_error(R"(, "ensemble": {"members": 0})", "ensemble.members");
   expect_error(R"(, "ensemble": {"members": 2, "extra": 1})", "ensemble.extra");
   expect_error(R"(, "sweeps": {})", "sweeps");
