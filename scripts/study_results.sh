@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Runs studies/<name>.json for each name into out/studies/<name>/ (so an
 # interrupted regeneration resumes), draws its figures, and copies study.json,
-# study.h5, figures/ and wall_time.txt to DEST/<name>/. Called by
-# reference_studies.sh and convergence_studies.sh; expects a built tree.
+# study.h5, figures/ and wall_time.txt to DEST/<basename of name>/ (a name may
+# hold a folder: paper/fig01_…). Called by reference_studies.sh,
+# convergence_studies.sh and paper.sh; expects a built tree.
 # Usage: scripts/study_results.sh DEST name [name …]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +15,7 @@ for name in "$@"; do
   rc=0
   ./build/vesph run studies/$name.json --out "$out" --quiet || rc=$?  # 3: some runs failed, recorded in study.json
   ./build/vesph plot "$out"
-  dest=$dest_root/$name
+  dest=$dest_root/$(basename "$name")
   mkdir -p "$dest"
   cp "$out/study.json" "$out/study.h5" "$dest/"
   rm -rf "$dest/figures" && cp -r "$out/figures" "$dest/figures"
