@@ -30,10 +30,21 @@ LubricationSpec parse_lubrication(JsonReader* r, double dx_over_a) {
   return l;
 }
 
-RepulsionSpec parse_repulsion(JsonReader& r) {
+// F_rep is given directly (`magnitude`) or through the paper's dimensionless shear rate
+// γ̇* = 6η_t a γ̇ / F_rep (`shear_rate_star`, MODEL.md §5), which keeps the contact physics
+// of the paper (γ̇* ≈ 1.27) whatever the scene's γ̇, η_t and a.
+RepulsionSpec parse_repulsion(JsonReader& r, const SceneSpec& scene, double radius) {
   RepulsionSpec p;
   if (r.has("enabled")) p.enabled = r.boolean("enabled");
+  if (r.has("magnitude") && r.has("shear_rate_star"))
+    throw SceneError(r.key_path("shear_rate_star"), "give either magnitude or shear_rate_star, not both");
   if (r.has("magnitude")) p.magnitude = r.non_negative("magnitude");
+  if (r.has("shear_rate_star")) {
+    const double star = r.positive("shear_rate_star");
+    if (!(scene.shear_rate > 0.0))
+      throw SceneError(r.key_path("shear_rate_star"), "needs a sheared scene (shear_rate > 0) to set F_rep from");
+    p.magnitude = repulsion_magnitude_for(star, scene.fluid.total_viscosity(), radius, scene.shear_rate);
+  }
   if (r.has("range")) p.range = r.positive("range");
   r.finish();
   return p;
@@ -122,7 +133,7 @@ SphereSpec parse_spheres(JsonReader& r, const SceneSpec& scene) {
     auto l = r.optional_object("lubrication");
     s.lubrication = parse_lubrication(l ? &*l : nullptr, scene.dx / a);
   }
-  if (auto p = r.optional_object("repulsion")) s.repulsion = parse_repulsion(*p);
+  if (auto p = r.optional_object("repulsion")) s.repulsion = parse_repulsion(*p, scene, a);
   r.finish();
 
   s.positions = place_spheres(s, scene.box, walls);

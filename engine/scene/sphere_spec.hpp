@@ -50,6 +50,12 @@ struct RepulsionSpec {
   double range = 1e-3;       // τ⁻¹ / a; the force is shifted to vanish at s = 5/τ
 };
 
+// F_rep for the paper's dimensionless shear rate γ̇* = 6η_t a γ̇ / F_rep (MODEL.md §5).
+[[nodiscard]] inline double repulsion_magnitude_for(double shear_rate_star, double total_viscosity, double radius,
+                                                    double shear_rate) {
+  return 6.0 * total_viscosity * radius * shear_rate / shear_rate_star;
+}
+
 struct SphereSpec {
   double radius = 1.0;  // a
   std::size_t count = 0;

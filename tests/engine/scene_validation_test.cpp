@@ -187,3 +187,51 @@ TEST(SceneValidation, MissingFileAndBrokenJsonAreClearErrors) {
 
 }  // namespace
 }  // namespace vesph
+
+namespace vesph {
+namespace {
+
+// The paper's contact physics through γ̇* = 6η_t a γ̇/F_rep: at the paper's γ̇ = 0.0529,
+// η_t = 8.46, a = 1, γ̇* = 1.27 is its F_rep = 2.115, and another γ̇, η_t or a keeps
+// F_rep/(η_t a γ̇), the repulsion against the viscous force, fixed.
+double repulsion_of(double shear_rate, double solvent_viscosity, double radius, const std::string& repulsion) {
+  auto j = nlohmann::json::parse(R"({"box": [6.0, 4.0, 6.0], "dx": 0.5,
+    "fluid": {"density": 1.0, "solvent_viscosity": 5.75, "sound_speed": 40.0, "polymer": {"viscosity": 2.71, "deborah": 1.0}},
+    "initial_velocity": "couette", "spheres": {"placement": "center"},
+    "run": {"strain": 1, "average_from_strain": 0.5, "sample_every_strain": 0.1}})");
+  j["shear_rate"] = shear_rate;
+  if (shear_rate == 0.0) {  // at rest: no De to resolve λ from, times instead of strains
+    j["fluid"]["polymer"] = {{"viscosity", 2.71}, {"relaxation_time", 1.0}};
+    j["run"] = {{"time", 1.0}, {"average_from_time", 0.5}, {"sample_every_time", 0.1}};
+  }
+  j["fluid"]["solvent_viscosity"] = solvent_viscosity;
+  j["spheres"]["radius"] = radius;
+  j["spheres"]["repulsion"] = nlohmann::json::parse(repulsion);
+  return parse_scene_text(j.dump()).spheres->repulsion.magnitude;
+}
+
+TEST(SceneValidation, RepulsionFromTheDimensionlessShearRateKeepsTheContactPhysics) {
+  EXPECT_NEAR(repulsion_of(0.0529, 5.75, 1.0, R"({"shear_rate_star": 1.27})"), 2.115, 0.002);
+  const double base = repulsion_of(0.0529, 5.75, 1.0, R"({"shear_rate_star": 1.27})") / (8.46 * 1.0 * 0.0529);
+  EXPECT_NEAR(repulsion_of(0.423, 5.75, 1.0, R"({"shear_rate_star": 1.27})") / (8.46 * 1.0 * 0.423), base, 1e-12);
+  EXPECT_NEAR(repulsion_of(0.423, 11.5, 1.5, R"({"shear_rate_star": 1.27})") / (14.21 * 1.5 * 0.423), base, 1e-12);
+  // The magnitude itself stays fixed whatever γ̇ when given directly.
+  EXPECT_EQ(repulsion_of(0.423, 5.75, 1.0, R"({"magnitude": 2.115})"), 2.115);
+}
+
+TEST(SceneValidation, RepulsionGivenTwiceOrWithoutShearIsNamed) {
+  auto key_of = [](const std::string& repulsion, double shear_rate) {
+    try {
+      (void)repulsion_of(shear_rate, 5.75, 1.0, repulsion);
+    } catch (const SceneError& e) {
+      return e.key();
+    }
+    return std::string("<accepted>");
+  };
+  EXPECT_EQ(key_of(R"({"magnitude": 2.0, "shear_rate_star": 1.27})", 0.4), "spheres.repulsion.shear_rate_star");
+  EXPECT_EQ(key_of(R"({"shear_rate_star": 1.27})", 0.0), "spheres.repulsion.shear_rate_star");
+  EXPECT_EQ(key_of(R"({"shear_rate_star": -1})", 0.4), "spheres.repulsion.shear_rate_star");
+}
+
+}  // namespace
+}  // namespace vesph
