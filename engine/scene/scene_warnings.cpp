@@ -20,15 +20,15 @@ std::vector<std::string> scene_warnings(const SceneSpec& spec) {
       out.emplace_back(b);
     }
   }
-  // Weak compressibility: the measured η_r still moves by 1 % from Ma 0.1 to 0.05 in the
-  // single-sphere scene (results/convergence/single_sphere_convergence).
+  // Weak compressibility: the measured η_r still moves by 1 % from Ma = V_w/c_s 0.24 to 0.12
+  // in the single-sphere scene (results/convergence/single_sphere_convergence).
   if (spec.shear_rate > 0.0 && spec.boundaries == Boundaries::walls) {
     const double mach = spec.wall_speed() / spec.fluid.sound_speed;
     if (mach > 0.3) {
       char b[300];
       std::snprintf(b, sizeof b,
                     "fluid.sound_speed: Ma = V_w/c_s = %.3g; the weakly compressible model needs Ma well below 1 "
-                    "(measured: eta_r moves by 1 %% between Ma 0.1 and 0.05 around a sphere); raise sound_speed",
+                    "(measured: eta_r moves by 1 %% between Ma 0.24 and 0.12 around a sphere); raise sound_speed",
                     mach);
       out.emplace_back(b);
     }
