@@ -52,6 +52,7 @@ StateAverages average_state(const System& system, bool with_eigenvalues) {
   });
   StateAverages out;
   out.kinetic_energy = s.kinetic;
+  out.fluid_volume = s.volume;
   out.momentum = s.momentum;
   out.min_density = m * s.min_d;
   out.max_density = m * s.max_d;

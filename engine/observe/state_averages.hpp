@@ -4,9 +4,13 @@
 namespace vesph {
 
 // Volume averages over the fluid (particle volume 1/d_i) and extremes used for
-// the observables and the stability report.
+// the observables and the stability report. Every ⟨·⟩ vesph reports is over this one
+// volume, V_f = Σ 1/d_i (the box less what the spheres occupy); the dissipation
+// viscosities and the energy budget are per box volume V, as a stress times γ̇ must be,
+// so that ⟨θ⟩ V_f/V is what they carry.
 struct StateAverages {
   double kinetic_energy = 0.0;
+  double fluid_volume = 0.0;  // V_f
   Vec3 momentum = Vec3::Zero();
   double min_density = 0.0, max_density = 0.0;  // ρ = m d
   // Only meaningful when the scene has a polymer:

@@ -24,6 +24,7 @@ std::vector<std::string> column_names(const System& s) {
     names.push_back("viscosity");
     names.push_back("relative_viscosity");
   }
+  if (s.spheres) names.emplace_back("fluid_volume_fraction");  // V_f/V
   if (s.polymer) {
     for (const char* n : {"polymer_shear_stress", "first_normal_stress_difference",
                           "second_normal_stress_difference", "mean_trace_c", "mean_conformation_excess",
@@ -157,6 +158,7 @@ RunResult Simulation::run(const RunControl& control) {
       row.push_back(shear_stress / gamma);
       row.push_back(shear_stress / gamma / eta_t);
     }
+    if (system_.spheres) row.push_back(avg.fluid_volume / spec.box.volume());
     if (system_.polymer) {
       const double g = system_.polymer->modulus();
       const Mat3& c = avg.mean_conformation;

@@ -6,7 +6,9 @@
 
 #include <cmath>
 
+#include "engine/fluid/oldroyd_b.hpp"
 #include "engine/observe/energy_budget.hpp"
+#include "engine/observe/state_averages.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/step/sphere_phase.hpp"
 #include "tests/engine/sphere_scenes.hpp"
@@ -61,6 +63,32 @@ TEST(EnergyBudget, RatesEqualSourcesAndTheKineticRateIsThePowerOfTheStepsForces)
     power += lubrication.force(pair, relative).dot(relative);
   }
   EXPECT_NEAR(b.kinetic_rate * s.box().volume(), power, 1e-10 * scale * s.box().volume());
+}
+
+// One averaging volume: ⟨θ^elast⟩, ⟨Tr c + Tr c⁻¹ − 6⟩ and ⟨c⟩ are means over the fluid
+// volume V_f = Σ 1/d_i, and the budget's (per box volume V) elastic dissipation is exactly
+// V_f/V times the mean, with θ^elast = (η_p/2λ²)(Tr c + Tr c⁻¹ − 6) transcribed here.
+TEST(EnergyBudget, MeansAreOverTheFluidVolumeAndTheBudgetOverTheBox) {
+  Simulation sim(parse_scene_text(two_spheres(1.0).json()));
+  sim.advance(40);
+  const System& s = sim.system();
+  const StateAverages avg = average_state(s, false);
+  const Particles& p = s.particles;
+  double fluid_volume = 0.0, excess = 0.0;
+  for (std::size_t i = 0; i < p.fluid_count; ++i) {
+    const Mat3& c = p.conformation[i];
+    fluid_volume += 1.0 / p.number_density[i];
+    excess += (c.trace() + c.inverse().trace() - 6.0) / p.number_density[i];
+  }
+  const double theta_scale = 2.71 / (2.0 * std::pow(s.polymer->relaxation_time, 2));  // η_p/2λ²
+  EXPECT_NEAR(avg.fluid_volume, fluid_volume, 1e-12 * fluid_volume);
+  EXPECT_NEAR(avg.mean_conformation_excess, excess / fluid_volume, 1e-12 * avg.mean_conformation_excess);
+  EXPECT_NEAR(avg.mean_elastic_dissipation, theta_scale * excess / fluid_volume, 1e-12 * avg.mean_elastic_dissipation);
+  const EnergyBudget b = budget_of(s);
+  const double fraction = fluid_volume / s.box().volume();
+  EXPECT_NEAR(b.elastic_dissipation, fraction * avg.mean_elastic_dissipation, 1e-12 * b.elastic_dissipation);
+  // Two spheres of a = 1 in 4.8 × 3.6 × 4.8: V_f/V = 1 − φ to the lattice's resolution of the surface.
+  EXPECT_NEAR(fraction, 1.0 - 2.0 * 4.0 / 3.0 * M_PI / s.box().volume(), 0.01);
 }
 
 // ΔE over `steps` steps of a fixed Δt, less the trapezoidal integral of the sources.
