@@ -147,7 +147,15 @@ int run_study_file(const nlohmann::json& document, const std::string& file, cons
   return report.failed > 0 ? 3 : 0;
 }
 
-int plot_directory(const std::string& dir) {
+namespace {
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+}  // namespace
+
+int plot_directory(const std::string& dir, const PlotOptions& options) {
   std::string script;
   if (fs::exists(fs::path(dir) / "study.h5"))
     script = fs::exists(fs::path(dir) / "study.json") && read_json_file((fs::path(dir) / "study.json").string())
@@ -156,7 +164,20 @@ int plot_directory(const std::string& dir) {
                  : "plot_study.py";
   else if (fs::exists(fs::path(dir) / "run.h5")) script = "plot_run.py";
   else throw SceneError("", "'" + dir + "' holds neither study.h5 nor run.h5");
-  const std::string command = "/usr/bin/python3 '" + scripts_dir() + "/figures/" + script + "' '" + dir + "'";
+  std::string command = "/usr/bin/python3 " + quoted(scripts_dir() + "/figures/" + script) + " " + quoted(dir);
+  if (script == "plot_study.py") {
+    for (const std::string& other : options.with) {
+      if (!fs::exists(fs::path(other) / "study.json")) throw SceneError("--with", "'" + other + "' holds no study.json");
+      command += " --with " + quoted(other);
+    }
+    if (options.discretisation_error > 0.0)
+      command += " --discretisation-error " + std::to_string(options.discretisation_error);
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) command += " --vesph " + quoted(self.string());
+  } else if (!options.with.empty() || options.discretisation_error > 0.0) {
+    throw SceneError("--with", "only a study's figures draw other studies or a discretisation band");
+  }
   const int rc = std::system(command.c_str());
   if (rc != 0) {
     std::fprintf(stderr, "vesph plot: '%s' failed\n", command.c_str());

@@ -3,14 +3,20 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 namespace vesph::cli {
 
 int run_study_file(const nlohmann::json& document, const std::string& file, const std::string& out_dir, bool quiet,
                    bool retry_failed);
 int validate_study_file(const nlohmann::json& document, const std::string& file);
+// What `vesph plot` draws beside a study's own data.
+struct PlotOptions {
+  std::vector<std::string> with;      // other study directories drawn beside (the single sphere of fig. 1a, plateau points)
+  double discretisation_error = 0.0;  // relative error of η_r drawn as a band (a convergence study's); 0: none
+};
 // DIR is a study (study.h5) or a run (run.h5); draws its figures with Debian's python3.
-int plot_directory(const std::string& directory);
+int plot_directory(const std::string& directory, const PlotOptions& options = {});
 // The stability matrix; writes DIR/stability.{json,md}; 1 when a case fails a check or stops.
 int stress_test(bool quick, const std::string& out_dir, const std::string& only);
 

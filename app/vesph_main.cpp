@@ -185,6 +185,11 @@ int main(int argc, char** argv) {
   std::string plot_dir;
   auto* plot = app.add_subcommand("plot", "draw the figures of a study or run directory (matplotlib, /usr/bin/python3)");
   plot->add_option("directory", plot_dir, "a study output (study.h5) or a run output (run.h5)")->required();
+  vesph::cli::PlotOptions plot_options;
+  plot->add_option("--with", plot_options.with, "another study directory drawn beside (repeatable)");
+  plot->add_option("--discretisation-error", plot_options.discretisation_error,
+                   "relative discretisation error of eta_r, drawn as a band (from a convergence study)")
+      ->check(CLI::Range(0.0, 1.0));
 
   const auto run_fit = vesph::cli::add_fit_commands(app);
 
@@ -201,7 +206,7 @@ int main(int argc, char** argv) {
 
   try {
     if (run_fit()) return 0;
-    if (*plot) return vesph::cli::plot_directory(plot_dir);
+    if (*plot) return vesph::cli::plot_directory(plot_dir, plot_options);
     if (*stress) return vesph::cli::stress_test(stress_quick, stress_out, stress_case);
     const nlohmann::json document = vesph::read_json_file(scene_file);
     if (vesph::studies::is_study(document)) {

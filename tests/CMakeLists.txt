@@ -51,6 +51,10 @@ add_test(NAME cli.fit_verbs_on_examples
          COMMAND sh -c "$<TARGET_FILE:vesph> fit viscosity-law ${PROJECT_SOURCE_DIR}/fitting/examples/viscosity_phi_synthetic.csv --out law.json && $<TARGET_FILE:vesph> fit dissipation-scaling ${PROJECT_SOURCE_DIR}/fitting/examples/dissipation_synthetic.csv --out scaling.json")
 add_test(NAME cli.bad_command_line_exits_2
          COMMAND sh -c "$<TARGET_FILE:vesph> run; test $? -eq 2 && $<TARGET_FILE:vesph> run x.json --threads zero; test $? -eq 2 && $<TARGET_FILE:vesph> --help > /dev/null")
+# The paper's figure kinds drawn from a fabricated study whose numbers are known, read back
+# from each figure's JSON side file (needs Debian's python3-h5py and python3-matplotlib).
+add_test(NAME figures.paper_kinds
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/figures/paper_figures_test.py $<TARGET_FILE:vesph>)
 # Every committed study and scene file passes validation (a rule made stricter must not
 # silently break a reference study).
 add_test(NAME cli.committed_studies_validate

@@ -8,7 +8,17 @@ Writes into DIR/figures/ whichever of these the study's sweeps allow:
   spin_vs_de.png                 <omega_y>/shear rate vs De (fig 6b)
   trace_c_vs_de.png              <Tr c> vs De with the exact phi = 0 curve 3 + 2 De^2 (fig 7h)
   dissipation_scaling.png        <Tr c + Tr c^-1 - 6>/De^2 vs De (fig 8)
+and the paper's figure kinds (paper_figures.py), each PNG with a JSON of the numbers drawn:
+  paper_viscosity_vs_de          every member marked (lattice: squares), ensemble mean +/- stderr,
+                                 the discretisation band (--discretisation-error), --with studies as curves
+  paper_viscosity_vs_phi         the low-De plateau of this and the --with studies, with the laws
+  paper_pdfs                     sphere z, omega_y/shear rate (bulk spheres), log10 Tr c per De
+  paper_maps                     x-z maps of Tr c, theta^elast, Q, theta^elast/De_loc^2 per De
+  paper_dissipation_scaling      with alpha from `vesph fit dissipation-scaling` (--vesph BINARY)
+  paper_snapshot_phi*_de*        3-D view of the last snapshot per point
+Usage: /usr/bin/python3 plot_study.py DIR [--with DIR ...] [--discretisation-error R] [--vesph BINARY]
 """
+import argparse
 import os
 import sys
 
@@ -31,7 +41,7 @@ def label(v):
     return "phi = %g" % v if v is not None else "study"
 
 
-def main(directory):
+def main(directory, others=(), discretisation=None, vesph=None):
     with h5py.File(os.path.join(directory, "study.h5"), "r") as f:
         name = f.attrs["study"]
         name = name.decode() if isinstance(name, bytes) else str(name)
@@ -102,10 +112,25 @@ def main(directory):
         ax.set_ylabel("$\\eta_r$ of each member (red: mean +/- std)")
         ax.set_title(name, fontsize=9)
         save(fig, "member_spread.png")
+    import paper_figures as pf
+    study = pf.Study(directory)
+    extra = tuple(pf.Study(o) for o in others)
+    for drawn in (pf.viscosity_vs_de(study, plt, out, discretisation=discretisation, compare=extra),
+                  pf.viscosity_vs_phi(study, plt, out, extra=extra),
+                  pf.pdfs(study, h5py, np, plt, out),
+                  pf.maps(study, h5py, np, plt, out),
+                  pf.dissipation_scaling(study, plt, out, vesph)):
+        if drawn:
+            written.append(drawn)
+    written.extend(pf.snapshots(study, h5py, np, plt, out))
     print("wrote " + ", ".join(os.path.join(out, w) for w in written) if written else "no figures apply to this study")
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    main(sys.argv[1])
+    parser = argparse.ArgumentParser(description="figures of a study directory", usage=__doc__)
+    parser.add_argument("directory")
+    parser.add_argument("--with", dest="others", action="append", default=[], help="another study directory to draw beside")
+    parser.add_argument("--discretisation-error", type=float, help="relative discretisation error of eta_r (a band)")
+    parser.add_argument("--vesph", help="the vesph binary, for the dissipation-scaling fit")
+    a = parser.parse_args()
+    main(a.directory, a.others, a.discretisation_error, a.vesph)

@@ -1,0 +1,144 @@
+"""The paper's figure kinds (scripts/figures/paper_figures.py) drawn from a fabricated study
+whose numbers are known; each figure's JSON side file must hold exactly those numbers.
+Run: /usr/bin/python3 tests/figures/paper_figures_test.py VESPH_BINARY"""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPTS = os.path.join(HERE, "..", "..", "scripts", "figures")
+sys.path.insert(0, SCRIPTS)
+from requirements import load  # noqa: E402
+
+h5py, np, plt = load("paper_figures_test")
+
+ALPHA = 2.3  # the fabricated <Tr c + Tr c^-1 - 6> = 2 (1 + phi) De^ALPHA
+DES, PHIS = [0.1, 0.5, 1.0], [0.05, 0.1]
+
+
+def viscosity(phi, de, member):
+    return 1.0 + 2.5 * phi + 0.05 * de + 0.01 * member
+
+
+def fabricate(root):
+    """Two phi x two De, two random members each, plus a lattice member at phi = 0.05; each
+    member's run.h5 holds a known p.d.f. and known maps, and one snapshot."""
+    points, k = [], 0
+    for phi in PHIS:
+        for de in DES:
+            for placement in (["random", "lattice"] if phi == 0.05 else ["random"]):
+                members = []
+                for m in range(2 if placement == "random" else 1):
+                    rid = "p%03d-m%02d" % (k, m)
+                    excess = 2.0 * (1 + phi) * de ** ALPHA
+                    summary = {"deborah": de, "spheres": {"count": 3, "radius": 1.0, "volume_fraction": phi},
+                               "relative_viscosity": {"mean": viscosity(phi, de, m) + (0.1 if placement == "lattice" else 0.0),
+                                                      "stderr": 0.001, "samples": 40},
+                               "mean_conformation_excess": {"mean": excess, "stderr": 1e-4 * excess, "samples": 40}}
+                    members.append({"id": rid, "seed": m, "status": "done", "summary": summary})
+                    write_run(os.path.join(root, "runs", rid), phi, de, m)
+                ex = [mm["summary"]["mean_conformation_excess"]["mean"] for mm in members]
+                points.append({"parameters": {"fluid.polymer.deborah": de, "spheres.volume_fraction": phi,
+                                              "spheres.placement": placement},
+                               "members": members,
+                               "statistics": {"mean_conformation_excess": {"mean": float(np.mean(ex)), "stderr": 1e-4 * ex[0],
+                                                                           "std": 0.0, "n": len(ex), "members": ex}}})
+                k += 1
+    with open(os.path.join(root, "study.json"), "w") as f:
+        json.dump({"study": "fabricated", "kind": "sweep", "points": points, "runs": {}}, f)
+    with h5py.File(os.path.join(root, "study.h5"), "w") as f:
+        f.attrs["study"] = "fabricated"
+        f.create_group("parameters")
+        f.create_group("statistics")
+
+
+def write_run(directory, phi, de, member):
+    os.makedirs(os.path.join(directory, "snapshots"))
+    with h5py.File(os.path.join(directory, "run.h5"), "w") as f:
+        # sphere height: all of member 0's 10 samples in bin 0, member 1's 30 in bin 1
+        g = f.create_group("pdf/sphere_height")
+        edges = np.array([0.0, 1.0, 2.0])
+        g["edges"] = edges
+        g["density"] = np.array([1.0, 0.0]) if member == 0 else np.array([0.0, 1.0])
+        g.attrs["samples"] = 10.0 if member == 0 else 30.0
+        g.attrs["variable"] = "sphere centre z"
+        g = f.create_group("pdf/spin_over_shear_rate")
+        g["edges"] = edges
+        g["density"] = np.array([0.5, 0.5])
+        g.attrs["samples"] = 5.0
+        g.attrs["variable"] = "omega_y / shear rate, spheres at least 6a from the walls"
+        m = f.create_group("maps")
+        m["x_edges"] = np.array([0.0, 1.0, 2.0])
+        m["z_edges"] = np.array([0.0, 1.0])
+        for name in ("trace_c", "elastic_dissipation", "flow_type", "elastic_dissipation_over_de_loc2"):
+            m[name] = np.full((1, 2), 3.0 + de + member)  # mean over the two members: 3.5 + De
+    with h5py.File(os.path.join(directory, "snapshots", "snapshot_00000.h5"), "w") as f:
+        f["position"] = np.array([[0.5, 0.5, 0.5], [1.0, 1.0, 1.0], [1.5, 1.5, 1.5]])
+        f["kind"] = np.array([0, 3, 3], dtype=np.uint8)
+        f["trace_c"] = np.array([3.0])
+        f.attrs["strain"] = 4.0
+
+
+def check(condition, what):
+    if not condition:
+        sys.exit("FAILED: " + what)
+
+
+def main(vesph):
+    with tempfile.TemporaryDirectory() as root:
+        fabricate(root)
+        subprocess.run(["/usr/bin/python3", os.path.join(SCRIPTS, "plot_study.py"), root, "--vesph", vesph,
+                        "--discretisation-error", "0.03"], check=True)
+        fig = os.path.join(root, "figures")
+
+        def side(name):
+            check(os.path.getsize(os.path.join(fig, name + ".png")) > 0, name + ".png drawn")
+            with open(os.path.join(fig, name + ".json")) as f:
+                return json.load(f)
+
+        d = side("paper_viscosity_vs_de")
+        for e in d["ensemble"]:
+            for de, mean, err, n in zip(e["de"], e["mean"], e["stderr"], e["members"]):
+                # the random members only: the lattice member is marked, not averaged
+                want = [viscosity(e["phi"], de, 0), viscosity(e["phi"], de, 1)]
+                check(n == 2 and abs(mean - np.mean(want)) < 1e-12, "ensemble mean at phi %g De %g" % (e["phi"], de))
+                check(abs(err - np.std(want, ddof=1) / math.sqrt(2)) < 1e-12, "ensemble stderr")
+        lattice = [s for s in d["series"] if s["placement"] == "lattice"]
+        check(len(lattice) == len(DES) and all(abs(s["value"] - viscosity(0.05, s["de"], 0) - 0.1) < 1e-12 for s in lattice),
+              "the lattice members are marked with their values")
+        check(d["discretisation_band"][0]["relative"] == 0.03, "discretisation band")
+
+        d = side("paper_viscosity_vs_phi")
+        check(sorted(p["phi"] for p in d["points"]) == PHIS and all(p["de"] == 0.1 for p in d["points"]),
+              "plateau at the lowest De of each phi")
+
+        d = side("paper_pdfs")
+        h = [p for p in d["pdfs"] if p["pdf"] == "sphere_height" and p["phi"] == 0.1 and p["de"] == 1.0][0]
+        check(np.allclose(h["density"], [0.25, 0.75]), "members pooled by their samples: %s" % h["density"])
+        s = [p for p in d["pdfs"] if p["pdf"] == "spin_over_shear_rate"][0]
+        check("6a" in s["variable"], "the spin p.d.f. says it is over the bulk")
+
+        d = side("paper_maps")
+        check(d["phi"] == 0.1, "maps at the largest phi")
+        for m in d["maps"]:
+            check(abs(m["mean"] - (3.5 + m["de"])) < 1e-12 and m["members"] == 2, "map averaged over members")
+
+        d = side("paper_dissipation_scaling")
+        for s in d["series"]:
+            scaled = [2.0 * (1 + s["phi"]) * de ** (ALPHA - 2) for de in DES]
+            check(np.allclose(s["scaled"], scaled), "scaled dissipation")
+            check(s["alpha"] is not None and abs(s["alpha"]["value"] - ALPHA) < 1e-6,
+                  "alpha fitted by vesph: %s" % s["alpha"])
+
+        d = side("paper_snapshot_phi0.05_de0.1")
+        check(d["sphere_particles"] == 2 and d["strain"] == 4.0, "snapshot")
+    print("paper figures: every side file holds the fabricated numbers")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
