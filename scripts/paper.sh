@@ -5,6 +5,9 @@
 # checkpoints, draws its figures and copies study.json, study.h5 and figures/ to
 # results/paper/<name>/. Hours of computing (each study's description states its cost
 # and expected error); give the same command again to continue.
+# The η_r(De) figures carry the single sphere (results/studies/single_sphere_de_sweep) and a
+# band of the largest relative uncertainty of η_r the single-sphere convergence study
+# measured; the plateau figure gathers the lowest De of every paper study that has finished.
 # Usage: bash scripts/paper.sh [fig01_phi005_de_sweep …]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,3 +18,19 @@ if [ ${#names[@]} -eq 0 ]; then
   for f in studies/paper/*.json; do names+=("$(basename "$f" .json)"); done
 fi
 bash scripts/study_results.sh results/paper "${names[@]/#/paper/}"
+
+band=$(/usr/bin/python3 -c '
+import json
+d = json.load(open("results/convergence/single_sphere_convergence/study.json"))
+print(max(g["quantities"]["relative_viscosity"]["relative_uncertainty"] for g in d["convergence"]["groups"]))')
+for name in "${names[@]}"; do
+  out=out/studies/paper/$name
+  [ -f "$out/study.json" ] || continue
+  others=()
+  for f in studies/paper/*.json; do
+    n=$(basename "$f" .json)
+    [ "$n" != "$name" ] && [ -f "results/paper/$n/study.json" ] && others+=("--with" "out/studies/paper/$n")
+  done
+  ./build/vesph plot "$out" --with results/studies/single_sphere_de_sweep --discretisation-error "$band" "${others[@]}"
+  rm -rf "results/paper/$name/figures" && cp -r "$out/figures" "results/paper/$name/figures"
+done
