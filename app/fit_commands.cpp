@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "engine/io/atomic_file.hpp"
 #include "fitting/data/csv_table.hpp"
 #include "fitting/io/plot.hpp"
 #include "fitting/io/results_input.hpp"
@@ -44,9 +45,7 @@ void emit(const nlohmann::json& j, const std::string& out) {
   if (out.empty()) {
     std::cout << j.dump(2) << "\n";
   } else {
-    const std::string tmp = out + ".tmp";
-    std::ofstream(tmp) << j.dump(2) << "\n";
-    std::rename(tmp.c_str(), out.c_str());
+    write_text_atomically(out, j.dump(2) + "\n");  // names the file and errno when it cannot
     std::printf("wrote %s\n", out.c_str());
   }
 }
@@ -100,7 +99,7 @@ int run_calibrate(const CalibrateArgs& a) {
       throw DataError("--to-scene needs the experiment's --shear-rate (1/s) and sphere --radius (m)");
     nlohmann::json mapping;
     const nlohmann::json scene = scene_for(fit, a, mapping);
-    std::ofstream(a.to_scene) << scene.dump(2) << "\n";
+    write_text_atomically(a.to_scene, scene.dump(2) + "\n");
     j["to_scene"] = mapping;
     j["to_scene"]["file"] = a.to_scene;
   }
@@ -148,6 +147,8 @@ int run_viscosity_law(const LawArgs& a) {
       j["fits"][name] = {{"error", e.what()}};
     }
   }
+  if (std::none_of(j["fits"].begin(), j["fits"].end(), [](const nlohmann::json& f) { return !f.contains("error"); }))
+    throw DataError(a.results + ": no law could be fitted: " + j["fits"].begin().value()["error"].get<std::string>());
   for (const auto& [label, k] : {std::pair{"Batchelor 1 + 2.5phi + 7.6phi^2", 7.6},
                                  std::pair{"Pasquino et al. 1 + 2.5phi + 20.9phi^2", 20.9}}) {
     std::vector<double> y;
@@ -224,22 +225,27 @@ std::function<bool()> add_fit_commands(CLI::App& app) {
   cal->add_option("data", c->data, "CSV with columns shear_rate, N1 [, viscosity, N2, N1_stderr, viscosity_stderr]")
       ->required();
   cal->add_option("--model", c->model, "oldroyd-b (default) or giesekus");
-  cal->add_option("--polymer-fraction", c->polymer_fraction, "hold eta_p/eta_t fixed (the paper: 0.32)");
-  cal->add_option("--total-viscosity", c->total_viscosity, "eta_t in Pa s (else from the viscosity column)");
+  cal->add_option("--polymer-fraction", c->polymer_fraction, "hold eta_p/eta_t fixed (the paper: 0.32)")
+      ->check(CLI::Range(0.0, 1.0) & CLI::PositiveNumber);
+  cal->add_option("--total-viscosity", c->total_viscosity, "eta_t in Pa s (else from the viscosity column)")
+      ->check(CLI::PositiveNumber);
   cal->add_option("--residual", c->residual, "log (default), relative or absolute");
   cal->add_option("--loss", c->loss, "robust loss: none (default), huber or cauchy");
-  cal->add_option("--loss-scale", c->loss_scale, "scale of the robust loss, in residual units");
+  cal->add_option("--loss-scale", c->loss_scale, "scale of the robust loss, in residual units")->check(CLI::PositiveNumber);
   cal->add_option("--rate-unit", c->units.rate, "unit of shear_rate when the header gives none (1/s, 1/min)");
   cal->add_option("--stress-unit", c->units.stress, "unit of N1, N2 (Pa, mPa, kPa, dyn/cm2)");
   cal->add_option("--viscosity-unit", c->units.viscosity, "unit of viscosity (Pa.s, mPa.s, cP, P)");
   cal->add_option("--out", c->out, "write the JSON here instead of standard output");
   cal->add_option("--plot", c->plot, "PNG of data and model");
   cal->add_option("--to-scene", c->to_scene, "write a simulation scene with the calibrated matrix");
-  cal->add_option("--shear-rate", c->shear_rate, "experiment's shear rate (1/s) for --to-scene");
-  cal->add_option("--radius", c->radius, "experiment's sphere radius (m) for --to-scene");
-  cal->add_option("--density", c->density, "fluid density (kg/m^3) for the experiment's Re_p (default 1000)");
-  cal->add_option("--sim-total-viscosity", c->sim_total_viscosity, "eta_t in simulation units (default 8.46)");
-  cal->add_option("--sim-shear-rate", c->sim_shear_rate, "shear rate in simulation units (default 0.051)");
+  cal->add_option("--shear-rate", c->shear_rate, "experiment's shear rate (1/s) for --to-scene")->check(CLI::PositiveNumber);
+  cal->add_option("--radius", c->radius, "experiment's sphere radius (m) for --to-scene")->check(CLI::PositiveNumber);
+  cal->add_option("--density", c->density, "fluid density (kg/m^3) for the experiment's Re_p (default 1000)")
+      ->check(CLI::PositiveNumber);
+  cal->add_option("--sim-total-viscosity", c->sim_total_viscosity, "eta_t in simulation units (default 8.46)")
+      ->check(CLI::PositiveNumber);
+  cal->add_option("--sim-shear-rate", c->sim_shear_rate, "shear rate in simulation units (default 0.051)")
+      ->check(CLI::PositiveNumber);
 
   auto* fit = app.add_subcommand("fit", "fit laws to simulation results");
   fit->require_subcommand(1);
@@ -255,9 +261,10 @@ std::function<bool()> add_fit_commands(CLI::App& app) {
   scaling->add_option("results", s->results, "a study directory or a CSV deborah, <quantity>[, <quantity>_stderr, volume_fraction]")
       ->required();
   scaling->add_option("--quantity", s->quantity, "mean_conformation_excess (default) or mean_elastic_dissipation");
-  scaling->add_option("--from", s->low, "lower De of the power-law window");
-  scaling->add_option("--to", s->high, "upper De of the power-law window");
-  scaling->add_option("--sigmas", s->sigmas, "margin of the thickening criterion in standard errors (default 1)");
+  scaling->add_option("--from", s->low, "lower De of the power-law window")->check(CLI::PositiveNumber);
+  scaling->add_option("--to", s->high, "upper De of the power-law window")->check(CLI::PositiveNumber);
+  scaling->add_option("--sigmas", s->sigmas, "margin of the thickening criterion in standard errors (default 1)")
+      ->check(CLI::NonNegativeNumber);
   scaling->add_option("--out", s->out, "write the JSON here");
   scaling->add_option("--plot", s->plot, "PNG of the scaled dissipation and the local exponent");
 

@@ -59,6 +59,10 @@ add_test(NAME figures.paper_kinds
 # silently break a reference study).
 add_test(NAME cli.committed_studies_validate
          COMMAND sh -c "for f in $(find ${PROJECT_SOURCE_DIR}/studies -name '*.json' | sort); do $<TARGET_FILE:vesph> validate $f > /dev/null || exit 1; done")
+# A fit written into a directory that does not exist creates it; one that cannot be
+# written says so and exits 1 (it used to print "wrote" and exit 0).
+add_test(NAME cli.fit_output_is_written_or_refused
+         COMMAND sh -c "rm -rf newdir && $<TARGET_FILE:vesph> calibrate ${PROJECT_SOURCE_DIR}/fitting/examples/boger_giesekus_synthetic.csv --polymer-fraction 0.32 --out newdir/fit.json && test -s newdir/fit.json && ! $<TARGET_FILE:vesph> calibrate ${PROJECT_SOURCE_DIR}/fitting/examples/boger_giesekus_synthetic.csv --polymer-fraction 0.32 --out /proc/fit.json; test $? -eq 0 && $<TARGET_FILE:vesph> calibrate ${PROJECT_SOURCE_DIR}/fitting/examples/boger_giesekus_synthetic.csv --polymer-fraction 0.32 --total-viscosity -2; test $? -eq 2")
 add_test(NAME cli.bad_data_exits_2
          COMMAND sh -c "printf 'rate,N1\\n1,2\\n' > bad.csv; $<TARGET_FILE:vesph> calibrate bad.csv --polymer-fraction 0.3 --total-viscosity 2; test $? -eq 2")
 

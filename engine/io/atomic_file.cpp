@@ -2,6 +2,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
+
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -24,10 +27,12 @@ void write_atomically(const std::string& path, const std::function<void(const st
 
 void write_text_atomically(const std::string& path, const std::string& text) {
   write_atomically(path, [&](const std::string& temporary) {
+    errno = 0;
     std::ofstream out(temporary, std::ios::binary);
     out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write '" + temporary + "'");
+    out.close();
+    if (!out)
+      throw std::runtime_error("cannot write '" + path + "'" + (errno ? std::string(": ") + std::strerror(errno) : std::string()));
   });
 }
 

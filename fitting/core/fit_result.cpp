@@ -1,5 +1,6 @@
 #include "fitting/core/fit_result.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace vesph::fitting {
@@ -16,7 +17,7 @@ nlohmann::json FitResult::to_json() const {
   auto& params = j["parameters"];
   params = nlohmann::json::object();
   for (const auto& p : parameters) {
-    params[p.name] = {{"value", p.value}, {"stderr", p.stderr_}};
+    params[p.name] = {{"value", p.value}, {"stderr", std::isfinite(p.stderr_) ? nlohmann::json(p.stderr_) : nlohmann::json(nullptr)}};
     if (p.fixed) params[p.name]["fixed"] = true;
     if (p.at_bound) params[p.name]["at_bound"] = true;
   }
@@ -29,6 +30,8 @@ nlohmann::json FitResult::to_json() const {
   j["residuals"] = residual_form;
   j["loss"] = loss;
   j["converged"] = converged;
+  if (!uncertainty_estimable)
+    j["uncertainty"] = "not estimable: the data lie exactly on the model and carry no measurement errors";
   j["solver"] = solver_report;
   return j;
 }

@@ -11,7 +11,7 @@ namespace vesph::fitting {
 struct FittedParameter {
   std::string name;
   double value = 0.0;
-  double stderr_ = 0.0;  // 1σ; 0 for a parameter held fixed
+  double stderr_ = 0.0;  // 1σ; 0 for a parameter held fixed, NaN where not estimable
   bool fixed = false;
   bool at_bound = false;  // the optimum sits on a bound: the data do not pin this parameter inside it
 };
@@ -31,6 +31,9 @@ struct FitResult {
   std::string residual_form;
   std::string loss;
   bool converged = false;
+  // False when the data lie exactly on the model and carry no errors: nothing measures the
+  // scatter, so the standard errors are unknown (NaN, null in JSON), not zero.
+  bool uncertainty_estimable = true;
   std::string solver_report;
 
   [[nodiscard]] const FittedParameter& parameter(const std::string& name) const;

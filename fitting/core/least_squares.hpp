@@ -6,8 +6,11 @@
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
 
+#include <algorithm>
 #include <array>
+#include <limits>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,8 +89,29 @@ FitResult fit_curve(const std::string& model_name, const std::vector<Observation
   if (options.residual == ResidualForm::log)
     for (const auto& o : data)
       if (!(o.y > 0.0)) throw DataError(model_name + ": log residuals need positive data (got " + std::to_string(o.y) + ")");
+  // Repeated rows add no shape: the parameters need more distinct abscissae (per quantity) than there are of them.
+  std::vector<std::pair<int, double>> distinct;
+  for (const auto& o : data) distinct.emplace_back(o.channel, o.x);
+  std::sort(distinct.begin(), distinct.end());
+  const auto distinct_count = std::unique(distinct.begin(), distinct.end()) - distinct.begin();
+  if (distinct_count <= free)
+    throw DataError(model_name + ": the " + std::to_string(data.size()) + " data rows hold only " +
+                    std::to_string(distinct_count) + " distinct shear rates (per quantity), which cannot determine " +
+                    std::to_string(free) + " free parameters");
   std::array<double, NP> p{};
   for (int k = 0; k < NP; ++k) p[k] = setup[k].initial;
+  // Every residual must be finite where the fit starts, or the solver has nothing to work with.
+  for (std::size_t k = 0; k < data.size(); ++k) {
+    double r = 0.0;
+    const bool ok = CurveResidual<NP, Model>{model, data[k], options.residual}(p.data(), &r);
+    if (!ok || !std::isfinite(r))
+    {
+      char values[96];
+      std::snprintf(values, sizeof values, "x = %g, y = %g", data[k].x, data[k].y);
+      throw DataError(model_name + ": data row " + std::to_string(k + 1) + " (" + values +
+                      ") gives a non-finite model value at the starting guess: a value out of range?");
+    }
+  }
 
   ceres::Problem problem;
   const bool weighted = std::all_of(data.begin(), data.end(), [](const Observation& o) { return o.stderr_ > 0.0; });
@@ -125,6 +149,8 @@ FitResult fit_curve(const std::string& model_name, const std::vector<Observation
   result.loss = loss_name(options.loss, options.loss_scale);
   result.converged = summary.IsSolutionUsable();
   result.solver_report = summary.BriefReport();
+  if (!result.converged || !std::all_of(p.begin(), p.end(), [](double v) { return std::isfinite(v); }))
+    throw DataError(model_name + ": the fit failed (" + result.solver_report + ")");
   // χ² from the plain residuals (the loss only shapes the solution).
   double chi2 = 0.0;
   for (const auto& o : data) {
@@ -149,7 +175,10 @@ FitResult fit_curve(const std::string& model_name, const std::vector<Observation
     if (!have_cov)
       throw DataError(model_name + ": the parameters are not all identifiable from these data (singular covariance)");
   }
-  // Without measurement errors the residual scatter sets the scale (as curve_fit does).
+  // Without measurement errors the residual scatter sets the scale (as curve_fit does). Data
+  // exactly on the model with no errors leave nothing to set it: the uncertainty is unknown, not 0.
+  const bool exact = !weighted && result.goodness.rms_residual <= 1e-12;
+  result.uncertainty_estimable = !exact;
   const double scale = weighted ? 1.0 : result.goodness.reduced_chi_squared;
   int tangent = 0;
   for (int k = 0; k < NP; ++k) {
@@ -157,7 +186,8 @@ FitResult fit_curve(const std::string& model_name, const std::vector<Observation
     auto near = [&](double bound) { return std::abs(p[k] - bound) <= 1e-7 * std::max(1.0, std::abs(bound)); };
     fp.at_bound = !setup[k].fixed && ((setup[k].lower && near(*setup[k].lower)) || (setup[k].upper && near(*setup[k].upper)));
     if (!setup[k].fixed && have_cov) {
-      fp.stderr_ = std::sqrt(std::max(0.0, cov[tangent * free + tangent] * scale));
+      fp.stderr_ = exact ? std::numeric_limits<double>::quiet_NaN()
+                         : std::sqrt(std::max(0.0, cov[tangent * free + tangent] * scale));
       ++tangent;
     }
     result.parameters.push_back(fp);

@@ -1,5 +1,8 @@
 #include "fitting/data/csv_table.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -102,6 +105,24 @@ const CsvColumn& CsvTable::column(const std::string& name) const {
   std::string list;
   for (const auto& c : columns_) list += (list.empty() ? "" : ", ") + c.name;
   throw DataError(source_ + ": missing column '" + name + "' (columns present: " + list + ")");
+}
+
+void CsvTable::require_known_columns(const std::vector<std::string>& known) const {
+  for (const auto& c : columns_)
+    if (std::find(known.begin(), known.end(), c.name) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw DataError(source_ + ": unknown column '" + c.name + "' (known: " + list + ")");
+    }
+}
+
+void CsvTable::require_positive(const std::string& name) const {
+  if (!has(name)) return;
+  const auto& v = column(name).values;
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (!(v[k] > 0.0) || !std::isfinite(v[k]))
+      throw DataError(source_ + ": data row " + std::to_string(k + 1) + ", column " + name +
+                      ": an error must be positive and finite, got " + std::to_string(v[k]));
 }
 
 std::vector<std::string> CsvTable::names() const {

@@ -31,6 +31,10 @@ class CsvTable {
   [[nodiscard]] std::size_t rows() const { return rows_; }
   [[nodiscard]] const std::string& source() const { return source_; }
   [[nodiscard]] std::vector<std::string> names() const;
+  // A column not in `known` is an error naming it (a misspelt N1_sterr must not be ignored).
+  void require_known_columns(const std::vector<std::string>& known) const;
+  // Every value of an error column, where present, must be positive: the row is named.
+  void require_positive(const std::string& name) const;
 
  private:
   std::vector<CsvColumn> columns_;

@@ -1,5 +1,7 @@
 #include "fitting/io/results_input.hpp"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -52,15 +54,36 @@ std::vector<StudyPoint> study_points(const std::string& dir, const std::string& 
 
 }  // namespace
 
+namespace {
+// η_r(φ) rows a law can be fitted to: 0 ≤ φ < 1, η_r > 0 and finite, and at least two of them.
+PhiData checked(PhiData d) {
+  if (d.volume_fraction.size() < 2)
+    throw DataError(d.source + ": " + std::to_string(d.volume_fraction.size()) +
+                    " row(s); an eta_r(phi) law needs at least two volume fractions");
+  for (std::size_t k = 0; k < d.volume_fraction.size(); ++k) {
+    const double phi = d.volume_fraction[k], eta = d.relative_viscosity[k];
+    if (!(phi >= 0.0 && phi < 1.0))
+      throw DataError(d.source + ": data row " + std::to_string(k + 1) + ": volume_fraction must lie in [0, 1), got " +
+                      std::to_string(phi));
+    if (!(eta > 0.0) || !std::isfinite(eta))
+      throw DataError(d.source + ": data row " + std::to_string(k + 1) +
+                      ": relative_viscosity must be positive and finite, got " + std::to_string(eta));
+  }
+  return d;
+}
+}  // namespace
+
 PhiData read_phi_data(const std::string& path) {
   PhiData d;
   d.source = path;
   if (!is_study(path)) {
     const CsvTable t = CsvTable::read(path);
+    t.require_known_columns({"volume_fraction", "relative_viscosity", "relative_viscosity_stderr"});
+    t.require_positive("relative_viscosity_stderr");
     d.volume_fraction = t.column("volume_fraction").values;
     d.relative_viscosity = t.column("relative_viscosity").values;
     if (t.has("relative_viscosity_stderr")) d.stderr_ = t.column("relative_viscosity_stderr").values;
-    return d;
+    return checked(std::move(d));
   }
   const auto points = study_points(path, "relative_viscosity");
   std::map<double, StudyPoint> lowest_de;
@@ -78,7 +101,7 @@ PhiData read_phi_data(const std::string& path) {
   }
   if (any_de) d.note = "the lowest De of the study at each volume fraction";
   if (std::any_of(d.stderr_.begin(), d.stderr_.end(), [](double e) { return !(e > 0.0); })) d.stderr_.clear();
-  return d;
+  return checked(std::move(d));
 }
 
 std::vector<ScalingData> read_scaling_data(const std::string& path, const std::string& quantity) {
@@ -92,6 +115,8 @@ std::vector<ScalingData> read_scaling_data(const std::string& path, const std::s
   };
   if (!is_study(path)) {
     const CsvTable t = CsvTable::read(path);
+    t.require_known_columns({"deborah", quantity, quantity + "_stderr", "volume_fraction"});
+    t.require_positive(quantity + "_stderr");
     const auto& de = t.column("deborah").values;
     const auto& value = t.column(quantity).values;
     const bool has_err = t.has(quantity + "_stderr");

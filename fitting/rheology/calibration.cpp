@@ -93,6 +93,9 @@ ShearData parse_shear_data(const std::string& text, const std::string& source, c
   d.source = source;
   d.rate = converted(t, "shear_rate", units.rate, Dimension::rate);
   d.first_normal_stress = converted(t, "N1", units.stress, Dimension::stress);
+  t.require_known_columns({"shear_rate", "N1", "N1_stderr", "viscosity", "viscosity_stderr", "N2"});
+  t.require_positive("N1_stderr");
+  t.require_positive("viscosity_stderr");
   if (t.has("N1_stderr")) d.first_normal_stress_error = converted(t, "N1_stderr", units.stress, Dimension::stress);
   if (t.has("viscosity")) d.viscosity = converted(t, "viscosity", units.viscosity, Dimension::viscosity);
   if (t.has("viscosity_stderr"))

@@ -138,10 +138,28 @@ TEST(Calibration, BadCsvCasesEachGiveTheirError) {
   expect_data_error("shear_rate,N1\n", "no data rows");
   expect_data_error("shear_rate [1/h],N1\n1,2\n2,4\n", "unknown unit '1/h'");
   expect_data_error("shear_rate,N1\n1,2\n", "cannot determine 1 free parameters");
+  expect_data_error("shear_rate,N1,N1_sterr\n1,2,0.1\n2,8,0.1\n", "unknown column 'N1_sterr'");
+  expect_data_error("shear_rate,N1,N1_stderr\n1,2,0\n2,8,0.1\n3,18,0.1\n", "row 1, column N1_stderr");
+  expect_data_error("shear_rate,N1,N1_stderr\n1,2,-1\n2,8,0.1\n3,18,0.1\n", "row 1, column N1_stderr");
+  expect_data_error("shear_rate,N1\n1,2\n1,2\n1,2\n1,2\n1,2\n1,2\n", "only 1 distinct shear rates");
+  expect_data_error("shear_rate,N1\n1e160,2\n2,8\n3,18\n", "data row 1 (x = 1e+160");
   CalibrationOptions g;
   g.model = FluidModel::giesekus;
   expect_data_error("shear_rate,N1\n1,2\n2,8\n", "cannot determine 2 free parameters", g);
   EXPECT_THROW((void)read_shear_data("/nonexistent/dir/data.csv"), DataError);
+}
+
+// Data exactly on the model with no errors: nothing measures the scatter, so λ's error is
+// unknown (NaN, null in JSON), not the 1e-17 of round-off.
+TEST(Calibration, ExactDataWithoutErrorsLeaveTheUncertaintyUnknown) {
+  CalibrationOptions o;
+  o.polymer_fraction = 0.5;
+  o.total_viscosity = 2.0;  // η_p = 1: N1 = 2λγ̇², λ = 1
+  const FitResult r = calibrate(parse_shear_data("shear_rate,N1\n1,2\n2,8\n3,18\n4,32\n", "exact.csv"), o);
+  EXPECT_NEAR(r.parameter("relaxation_time").value, 1.0, 1e-10);
+  EXPECT_TRUE(std::isnan(r.parameter("relaxation_time").stderr_));
+  EXPECT_FALSE(r.uncertainty_estimable);
+  EXPECT_TRUE(r.to_json()["parameters"]["relaxation_time"]["stderr"].is_null());
 }
 
 TEST(Calibration, HeaderUnitsConvertToSi) {

@@ -43,6 +43,43 @@ TEST(ResultsInput, StudyScalingDataAreGroupedByVolumeFraction) {
   EXPECT_THROW((void)read_scaling_data(make_study(), "no_such_quantity"), DataError);
 }
 
+// Bad η_r(φ) and De-scaling tables each name their file, row or column.
+TEST(ResultsInput, BadCsvTablesNameTheRowOrColumn) {
+  const auto dir = std::filesystem::temp_directory_path() / "vesph_results_input_csv";
+  std::filesystem::create_directories(dir);
+  struct Case {
+    const char* csv;
+    bool scaling;
+    const char* fragment;
+  };
+  const Case cases[] = {
+      {"volume_fraction,relative_viscosity\n-0.1,1.1\n0.1,1.3\n", false, "row 1: volume_fraction must lie in [0, 1)"},
+      {"volume_fraction,relative_viscosity\n0.1,1.1\n1.2,1.3\n", false, "row 2: volume_fraction must lie in [0, 1)"},
+      {"volume_fraction,relative_viscosity\n0.1,1.3\n", false, "needs at least two volume fractions"},
+      {"volume_fraction,relative_viscosity\n0.05,-1.1\n0.1,1.3\n", false, "row 1: relative_viscosity must be positive"},
+      {"volume_fraction,relative_viscosity,relative_viscosity_sterr\n0.05,1.1,0.1\n0.1,1.3,0.1\n", false,
+       "unknown column 'relative_viscosity_sterr'"},
+      {"volume_fraction,relative_viscosity,relative_viscosity_stderr\n0.05,1.1,0\n0.1,1.3,0.1\n", false,
+       "row 1, column relative_viscosity_stderr"},
+      {"deborah,mean_conformation_excess,phi\n0.1,0.02,0.05\n", true, "unknown column 'phi'"},
+      {"deborah,mean_conformation_excess,mean_conformation_excess_stderr\n0.1,0.02,-1\n", true,
+       "row 1, column mean_conformation_excess_stderr"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    const auto file = dir / ("case" + std::to_string(k++) + ".csv");
+    std::ofstream(file) << c.csv;
+    try {
+      if (c.scaling) (void)read_scaling_data(file.string(), "mean_conformation_excess");
+      else (void)read_phi_data(file.string());
+      ADD_FAILURE() << "accepted: " << c.csv;
+    } catch (const DataError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.fragment), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ResultsInput, DirectoryWithoutStudyJsonIsAClearError) {
   const auto dir = std::filesystem::temp_directory_path() / "vesph_results_input_empty";
   std::filesystem::create_directories(dir);
