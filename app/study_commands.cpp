@@ -1,3 +1,4 @@
+#include "engine/scene/resource_estimate.hpp"
 #include "engine/io/directory_lock.hpp"
 #include "app/study_commands.hpp"
 
@@ -92,8 +93,17 @@ void print_convergence(const nlohmann::json& c) {
   }
 }
 
-studies::StudyPlan plan_for(const nlohmann::json& document, const std::string& file) {
-  return studies::plan_study(studies::parse_study(document, fs::path(file).parent_path().string()));
+// The plan, every run's resources checked before any is built.
+studies::StudyPlan plan_for(const nlohmann::json& document, const std::string& file, bool allow_large) {
+  studies::StudyPlan plan = studies::plan_study(studies::parse_study(document, fs::path(file).parent_path().string()));
+  for (const auto& run : plan.runs) {
+    try {
+      check_resources(estimate_resources(run.spec), allow_large, "--allow-large");
+    } catch (const SceneError& e) {
+      throw SceneError(e.key(), std::string(e.what()) + " (run " + run.id + ")");
+    }
+  }
+  return plan;
 }
 
 std::string scripts_dir() {
@@ -103,8 +113,8 @@ std::string scripts_dir() {
 
 }  // namespace
 
-int validate_study_file(const nlohmann::json& document, const std::string& file) {
-  const auto plan = plan_for(document, file);
+int validate_study_file(const nlohmann::json& document, const std::string& file, bool allow_large) {
+  const auto plan = plan_for(document, file, allow_large);
   std::printf("study '%s': %zu sweep points x %zu members = %zu runs, estimated cost %.3g particle-steps\n",
               plan.study.name.c_str(), plan.points.size(), plan.study.members, plan.runs.size(), plan.cost());
   for (std::size_t p = 0; p < plan.points.size(); ++p) {
@@ -124,8 +134,8 @@ int validate_study_file(const nlohmann::json& document, const std::string& file)
 }
 
 int run_study_file(const nlohmann::json& document, const std::string& file, const std::string& out_dir, bool quiet,
-                   bool retry_failed) {
-  const auto plan = plan_for(document, file);
+                   bool retry_failed, bool allow_large) {
+  const auto plan = plan_for(document, file, allow_large);
   if (!quiet)
     std::printf("study '%s': %zu runs (%zu points x %zu members), %.3g particle-steps, output %s\n",
                 plan.study.name.c_str(), plan.runs.size(), plan.points.size(), plan.study.members, plan.cost(),

@@ -7,9 +7,10 @@
 
 namespace vesph::cli {
 
+// allow_large: plan runs estimated to need more than 3/4 of the machine's memory.
 int run_study_file(const nlohmann::json& document, const std::string& file, const std::string& out_dir, bool quiet,
-                   bool retry_failed);
-int validate_study_file(const nlohmann::json& document, const std::string& file);
+                   bool retry_failed, bool allow_large);
+int validate_study_file(const nlohmann::json& document, const std::string& file, bool allow_large);
 // What `vesph plot` draws beside a study's own data.
 struct PlotOptions {
   std::vector<std::string> with;      // other study directories drawn beside (the single sphere of fig. 1a, plateau points)

@@ -16,6 +16,7 @@
 #include "fitting/data/csv_table.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_error.hpp"
+#include "engine/scene/resource_estimate.hpp"
 #include "engine/scene/scene_warnings.hpp"
 #include "engine/step/instability.hpp"
 #include "engine/system/system.hpp"
@@ -26,8 +27,13 @@
 
 namespace {
 
-void print_scene(const vesph::SceneSpec& spec) {
+void print_scene(const vesph::SceneSpec& spec, bool allow_large) {
   const auto t = vesph::automatic_time_step(spec);
+  const vesph::ResourceEstimate estimate = vesph::estimate_resources(spec);
+  std::printf("resources: about %.3g particles, %.3g MB of memory, %.3g steps, %.0f samples, %.3g MB of output\n",
+              estimate.particles(), estimate.memory_bytes / 1e6, estimate.steps, estimate.samples,
+              estimate.output_bytes / 1e6);
+  vesph::check_resources(estimate, allow_large, "--allow-large");  // before anything is built
   const vesph::System system = vesph::make_system(spec);
   const auto& p = system.particles;
   const double steps = std::ceil(spec.run.duration / t.chosen);
@@ -79,9 +85,10 @@ void print_value(const vesph::RunResult& r, const char* name, const char* label,
   std::printf("\n");
 }
 
-int run_scene(const std::string& scene_file, const std::string& out_dir, bool quiet) {
+int run_scene(const std::string& scene_file, const std::string& out_dir, bool quiet, bool allow_large) {
   const vesph::SceneSpec spec = vesph::parse_scene_file(scene_file);
-  if (!quiet) print_scene(spec);
+  if (!quiet) print_scene(spec, allow_large);
+  else vesph::check_resources(vesph::estimate_resources(spec), allow_large, "--allow-large");
   const vesph::DirectoryLock lock(out_dir);  // one writer per run directory
   // The pure-matrix companion first (cached under DIR/matrix/<key>/): a failure stops here,
   // before the suspension's run, and names it.
@@ -167,13 +174,15 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", quiet, "print nothing but errors");
   run->add_option("--threads", threads, "cap the number of TBB threads")->check(CLI::PositiveNumber);
 
-  bool retry_failed = false;
+  bool retry_failed = false, allow_large = false;
   run->add_flag("--retry-failed", retry_failed, "study: run again the runs recorded as failed");
+  run->add_flag("--allow-large", allow_large, "run a scene estimated to need more than 3/4 of this machine's memory");
   run->description("run a scene (writes DIR/summary.json, DIR/run.h5) or a study (DIR/study.json, DIR/study.h5, DIR/runs/); "
                    "an interrupted run or study resumes when the same command is given again");
 
   auto* validate = app.add_subcommand("validate", "check a scene or study file and print what it would run");
   validate->add_option("scene", scene_file, "scene or study JSON file")->required();
+  validate->add_flag("--allow-large", allow_large, "check a scene estimated to need more than 3/4 of this machine's memory");
 
   bool stress_quick = false;
   std::string stress_out, stress_case;
@@ -210,15 +219,15 @@ int main(int argc, char** argv) {
     if (*stress) return vesph::cli::stress_test(stress_quick, stress_out, stress_case);
     const nlohmann::json document = vesph::read_json_file(scene_file);
     if (vesph::studies::is_study(document)) {
-      if (*validate) return vesph::cli::validate_study_file(document, scene_file);
-      return vesph::cli::run_study_file(document, scene_file, out_dir, quiet, retry_failed);
+      if (*validate) return vesph::cli::validate_study_file(document, scene_file, allow_large);
+      return vesph::cli::run_study_file(document, scene_file, out_dir, quiet, retry_failed, allow_large);
     }
     if (*validate) {
-      print_scene(vesph::parse_scene_file(scene_file));
+      print_scene(vesph::parse_scene_file(scene_file), allow_large);
       std::printf("valid\n");
       return 0;
     }
-    return run_scene(scene_file, out_dir, quiet);
+    return run_scene(scene_file, out_dir, quiet, allow_large);
   } catch (const vesph::SceneError& e) {
     std::fprintf(stderr, "vesph: invalid scene %s: %s\n", scene_file.c_str(), e.what());
     return 2;

@@ -3,6 +3,7 @@ add_library(vesph_engine
   scene/scene_parse.cpp
   scene/scene_json.cpp
   scene/sphere_parse.cpp
+  scene/resource_estimate.cpp
   scene/scene_warnings.cpp
   solids/placement.cpp
   solids/sphere_shells.cpp

@@ -63,6 +63,10 @@ add_test(NAME cli.committed_studies_validate
 # written says so and exits 1 (it used to print "wrote" and exit 0).
 add_test(NAME cli.fit_output_is_written_or_refused
          COMMAND sh -c "rm -rf newdir && $<TARGET_FILE:vesph> calibrate ${PROJECT_SOURCE_DIR}/fitting/examples/boger_giesekus_synthetic.csv --polymer-fraction 0.32 --out newdir/fit.json && test -s newdir/fit.json && ! $<TARGET_FILE:vesph> calibrate ${PROJECT_SOURCE_DIR}/fitting/examples/boger_giesekus_synthetic.csv --polymer-fraction 0.32 --out /proc/fit.json; test $? -eq 0 && $<TARGET_FILE:vesph> calibrate ${PROJECT_SOURCE_DIR}/fitting/examples/boger_giesekus_synthetic.csv --polymer-fraction 0.32 --total-viscosity -2; test $? -eq 2")
+# A sweep of scenes far beyond the machine is refused from the estimate, naming the
+# override, before any system is built (planning used to build every run's system).
+add_test(NAME cli.huge_study_refused_before_building
+         COMMAND sh -c "printf '{\"study\": \"huge\", \"scene\": {\"box\": [48, 48, 48], \"dx\": 0.1, \"fluid\": {\"density\": 1, \"solvent_viscosity\": 1, \"sound_speed\": 20}, \"shear_rate\": 1, \"run\": {\"strain\": 1, \"sample_every_strain\": 0.1}}, \"sweep\": {\"fluid.solvent_viscosity\": [1, 2, 3, 4, 5, 6, 7, 8]}}' > huge_study.json && $<TARGET_FILE:vesph> validate huge_study.json 2> huge.err; test $? -eq 2 && grep -q -- --allow-large huge.err")
 add_test(NAME cli.bad_data_exits_2
          COMMAND sh -c "printf 'rate,N1\\n1,2\\n' > bad.csv; $<TARGET_FILE:vesph> calibrate bad.csv --polymer-fraction 0.3 --total-viscosity 2; test $? -eq 2")
 

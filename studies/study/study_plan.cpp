@@ -1,5 +1,7 @@
 #include "studies/study/study_plan.hpp"
 
+#include "engine/scene/resource_estimate.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -81,8 +83,9 @@ StudyPlan plan_study(const StudySpec& study) {
       } catch (const SceneError& e) {
         throw SceneError(e.key(), std::string(e.what()) + " (at " + describe(point.parameters) + ")");
       }
-      const double steps = std::ceil(run.spec.run.duration / automatic_time_step(run.spec).chosen);
-      run.cost = steps * static_cast<double>(make_system(run.spec).particles.fluid_count);
+      // From the spec alone: planning a sweep of large scenes must not build them.
+      const ResourceEstimate estimate = estimate_resources(run.spec);
+      run.cost = estimate.steps * estimate.fluid_particles;
       plan.runs.push_back(std::move(run));
     }
     plan.points.push_back(std::move(point));

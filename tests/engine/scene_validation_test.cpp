@@ -235,3 +235,44 @@ TEST(SceneValidation, RepulsionGivenTwiceOrWithoutShearIsNamed) {
 
 }  // namespace
 }  // namespace vesph
+
+#include "engine/scene/resource_estimate.hpp"
+#include "engine/system/system.hpp"
+
+namespace vesph {
+namespace {
+
+// The estimate that validate and study planning use instead of building the system: close
+// to the built system's counts, and a scene beyond the machine is refused naming the flag.
+TEST(ResourceEstimate, CountsMatchTheBuiltSystemAndHugeScenesAreRefused) {
+  auto j = nlohmann::json::parse(R"({"box": [8.8, 8.8, 16.0], "dx": 0.4,
+    "fluid": {"density": 1.0, "solvent_viscosity": 5.75, "sound_speed": 33.84, "polymer": {"viscosity": 2.71, "deborah": 0.5}},
+    "shear_rate": 0.423, "initial_velocity": "couette",
+    "spheres": {"radius": 1.0, "volume_fraction": 0.05, "placement": "random"},
+    "run": {"strain": 1, "average_from_strain": 0.5, "sample_every_strain": 0.1}})");
+  const SceneSpec spec = parse_scene_text(j.dump());
+  const ResourceEstimate e = estimate_resources(spec);
+  const System s = make_system(spec);
+  const Particles& p = s.particles;
+  EXPECT_NEAR(e.fluid_particles, static_cast<double>(p.fluid_count), 0.02 * p.fluid_count);
+  EXPECT_NEAR(e.wall_particles, static_cast<double>(p.first_sphere_boundary() - p.fluid_count), 0.02 * p.fluid_count);
+  EXPECT_NEAR(e.sphere_particles, static_cast<double>(p.sphere_boundary_count), 0.25 * p.sphere_boundary_count);
+  EXPECT_NO_THROW(check_resources(e, false, "--allow-large"));
+
+  j["box"] = {48.0, 48.0, 48.0};
+  j["dx"] = 0.1;
+  j.erase("spheres");
+  const ResourceEstimate huge = estimate_resources(parse_scene_text(j.dump()));
+  EXPECT_GT(huge.memory_bytes, 1e11);
+  try {
+    check_resources(huge, false, "--allow-large");
+    if (physical_memory_bytes() > 0.0 && physical_memory_bytes() < 1e11) ADD_FAILURE() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key(), "dx");
+    EXPECT_NE(std::string(e.what()).find("--allow-large"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(check_resources(huge, true, "--allow-large"));
+}
+
+}  // namespace
+}  // namespace vesph
