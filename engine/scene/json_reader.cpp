@@ -1,5 +1,7 @@
 #include "engine/scene/json_reader.hpp"
 
+#include <cstdio>
+
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -24,11 +26,31 @@ const nlohmann::json& JsonReader::lookup(const std::string& key) {
   return json_.at(key);
 }
 
+namespace {
+// Every scene quantity is computed with in double precision, with products of several of
+// them (c_s²ρ, η/h², …): a magnitude beyond 1e15 or below 1e-15 in the scene's own units
+// overflows or underflows on the way (1e308 for a viscosity gave "about inf steps", then
+// "unstable: velocity -nan" at step 1), and no physical scene needs one; rescaling the units does.
+constexpr double kLargest = 1e15, kSmallest = 1e-15;
+void check_magnitude(const std::string& where, double x) {
+  if (!std::isfinite(x)) throw SceneError(where, "must be finite");
+  const double m = std::abs(x);
+  if (m > kLargest || (m > 0.0 && m < kSmallest)) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "%g is outside the range vesph computes in (1e-15 to 1e15 in magnitude, in the scene's units); "
+                  "choose units in which it is nearer 1",
+                  x);
+    throw SceneError(where, text);
+  }
+}
+}  // namespace
+
 double JsonReader::number(const std::string& key) {
   const auto& v = lookup(key);
   if (!v.is_number()) throw SceneError(key_path(key), "expected a number, got " + v.dump());
   const double x = v.get<double>();
-  if (!std::isfinite(x)) throw SceneError(key_path(key), "must be finite");
+  check_magnitude(key_path(key), x);
   return x;
 }
 
@@ -84,6 +106,7 @@ std::vector<double> JsonReader::numbers(const std::string& key, std::size_t coun
   std::vector<double> out;
   for (const auto& e : v) {
     if (!e.is_number()) throw SceneError(key_path(key), "expected numbers, got " + e.dump());
+    check_magnitude(key_path(key), e.get<double>());
     out.push_back(e.get<double>());
   }
   return out;
@@ -100,8 +123,8 @@ std::vector<std::vector<double>> JsonReader::number_rows(const std::string& key,
                                           " numbers, got " + row.dump());
     std::vector<double>& out = rows.emplace_back();
     for (const auto& e : row) {
-      if (!e.is_number() || !std::isfinite(e.get<double>()))
-        throw SceneError(key_path(key), "expected finite numbers, got " + e.dump());
+      if (!e.is_number()) throw SceneError(key_path(key), "expected finite numbers, got " + e.dump());
+      check_magnitude(key_path(key), e.get<double>());
       out.push_back(e.get<double>());
     }
   }

@@ -36,7 +36,10 @@ ResourceEstimate estimate_resources(const SceneSpec& spec) {
   const double reach = std::pow(spec.cutoff / (4.0 * spec.dx), 3);
   e.memory_bytes = kBaseBytes + kBytesPerFluidParticle * reach * e.fluid_particles +
                    kBytesPerBoundaryParticle * (e.wall_particles + e.sphere_particles);
-  e.steps = std::ceil(spec.run.duration / automatic_time_step(spec).chosen);
+  const TimeStepLimits limits = automatic_time_step(spec);
+  e.time_step = limits.chosen;
+  e.time_step_limited_by = limits.limited_by;
+  e.steps = std::ceil(spec.run.duration / limits.chosen);
   e.samples = spec.run.sample_interval > 0.0 ? std::ceil(spec.run.duration / spec.run.sample_interval) : 0.0;
   const double snapshots =
       spec.run.snapshot_interval > 0.0 ? std::floor(spec.run.duration / spec.run.snapshot_interval) : 0.0;
@@ -61,9 +64,11 @@ void check_resources(const ResourceEstimate& e, bool allow_large, const std::str
                   e.memory_bytes / 1e9, e.particles() / 1e6, machine / 1e9, override_flag.c_str());
     throw SceneError("dx", text);
   }
-  if (e.steps > kMaxSteps) {
-    std::snprintf(text, sizeof text, "the run would take about %.3g steps; shorten run.strain or give %s", e.steps,
-                  override_flag.c_str());
+  if (!(e.steps <= kMaxSteps)) {
+    std::snprintf(text, sizeof text,
+                  "the time step %.3g (%s limit) makes the run about %.3g steps; shorten run.strain or change the "
+                  "quantity that sets that limit, or give %s",
+                  e.time_step, e.time_step_limited_by.c_str(), e.steps, override_flag.c_str());
     throw SceneError("run", text);
   }
 }

@@ -276,3 +276,29 @@ TEST(ResourceEstimate, CountsMatchTheBuiltSystemAndHugeScenesAreRefused) {
 
 }  // namespace
 }  // namespace vesph
+
+namespace vesph {
+namespace {
+
+// A magnitude the double-precision arithmetic cannot carry through (1e308 for a viscosity
+// used to validate as "about inf steps" and stop as "unstable: velocity -nan" at step 1) is
+// refused naming its key, for every quantity the issue listed.
+TEST(SceneValidation, AbsurdMagnitudesNameTheirKey) {
+  const std::vector<std::pair<std::vector<std::string>, double>> cases = {
+      {{"fluid", "solvent_viscosity"}, 1e308}, {{"fluid", "density"}, 1e308}, {{"fluid", "sound_speed"}, 1e308},
+      {{"shear_rate"}, 1e308},                 {{"fluid", "polymer", "relaxation_time"}, 1e308},
+      {{"run", "strain"}, 1e308},              {{"fluid", "solvent_viscosity"}, 1e-300},
+      {{"dx"}, 1e-300}};
+  for (const auto& [path, value] : cases) {
+    auto j = valid_scene();
+    nlohmann::json* node = &j;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) node = &(*node)[path[k]];
+    (*node)[path.back()] = value;
+    std::string key;
+    for (const auto& p : path) key += (key.empty() ? "" : ".") + p;
+    EXPECT_EQ(error_key(j), key) << key << " = " << value;
+  }
+}
+
+}  // namespace
+}  // namespace vesph
