@@ -1,6 +1,7 @@
 #include "engine/scene/resource_estimate.hpp"
 #include "engine/io/directory_lock.hpp"
 #include "app/study_commands.hpp"
+#include "app/stop_signals.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -141,7 +142,7 @@ int run_study_file(const nlohmann::json& document, const std::string& file, cons
                 plan.study.name.c_str(), plan.runs.size(), plan.points.size(), plan.study.members, plan.cost(),
                 out_dir.c_str());
   const DirectoryLock lock(out_dir);  // one writer per study directory
-  const auto report = studies::run_study(plan, out_dir, {quiet, retry_failed});
+  const auto report = studies::run_study(plan, out_dir, {quiet, retry_failed, stop_signal});
   const nlohmann::json study = studies::aggregate_study(plan, out_dir);
   if (!quiet) {
     std::printf("%zu runs completed, %zu already done, %zu failed, %.1f s\n", report.completed, report.skipped,
@@ -153,6 +154,13 @@ int run_study_file(const nlohmann::json& document, const std::string& file, cons
         if (m["status"] == "failed")
           std::printf("failed %s: %s\n", m["id"].get<std::string>().c_str(), m["error"].get<std::string>().c_str());
     std::printf("wrote %s/study.json and %s/study.h5\n", out_dir.c_str(), out_dir.c_str());
+  }
+  if (report.interrupted > 0) {
+    std::fprintf(stderr,
+                 "vesph: stopped by signal %d: %zu run(s) left at a checkpoint or not started; study.json holds what "
+                 "finished; give the same command to resume\n",
+                 stop_signal(), report.interrupted);
+    return kExitInterrupted;
   }
   return report.failed > 0 ? 3 : 0;
 }

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "app/fit_commands.hpp"
+#include "app/stop_signals.hpp"
 #include "app/study_commands.hpp"
 #include "engine/scene/json_reader.hpp"
 #include "studies/study/study_spec.hpp"
@@ -107,6 +108,7 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
   const bool tty = !quiet && ::isatty(STDERR_FILENO);
   vesph::RunControl control;
   control.checkpoint_file = out_dir + "/checkpoint.bin";
+  control.stop_requested = vesph::cli::stop_signal;
   control.progress = [&](double f, double strain) {
     if (tty) std::fprintf(stderr, "\r  running: %5.1f %% (strain %.3g)", 100.0 * f, strain);
   };
@@ -213,6 +215,7 @@ int main(int argc, char** argv) {
   std::unique_ptr<tbb::global_control> cap;
   if (threads > 0) cap = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
 
+  if (*run) vesph::cli::install_stop_signals();  // a run or study stops at a checkpoint on SIGINT/SIGTERM/SIGUSR1
   try {
     if (run_fit()) return 0;
     if (*plot) return vesph::cli::plot_directory(plot_dir, plot_options);
@@ -237,6 +240,9 @@ int main(int argc, char** argv) {
   } catch (const vesph::InstabilityError& e) {
     std::fprintf(stderr, "vesph: run stopped, %s\n", e.what());
     return 3;
+  } catch (const vesph::RunInterrupted& e) {
+    std::fprintf(stderr, "\nvesph: %s; give the same command to resume\n", e.what());
+    return vesph::cli::kExitInterrupted;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vesph: error: %s\n", e.what());
     return 1;

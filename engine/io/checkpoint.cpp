@@ -1,5 +1,7 @@
 #include "engine/io/checkpoint.hpp"
 
+#include "engine/step/velocity_verlet.hpp"
+
 #include <zlib.h>
 
 #include <filesystem>
@@ -14,7 +16,8 @@
 
 namespace vesph {
 namespace {
-constexpr std::uint64_t kMagic = 0x3430'4b43'4850'5356ULL;  // "VSPHCK04": format 04 ends in a CRC-32
+constexpr std::uint64_t kMagic = 0x3530'4b43'4850'5356ULL;  // "VSPHCK05": 04 and the neighbour list's reference positions
+constexpr std::uint64_t kMagicBeforeReference = 0x3430'4b43'4850'5356ULL;  // "VSPHCK04": taken right after a rebuild
 constexpr std::uint64_t kMagicFamily = 0x0000'4b43'4850'5356ULL, kFamilyMask = 0x0000'ffff'ffff'ffffULL;  // "VSPHCK"
 
 std::uint32_t crc_of(const char* data, std::size_t n) {
@@ -36,8 +39,12 @@ void save_checkpoint(const std::string& path, const System& s, const CheckpointP
   out.string(resolved_scene_json(s.spec));
   out.value(progress.next_sample);
   out.value(progress.wall_seconds);
+  out.value(progress.steps_into_sample);
+  out.eigen_vector(std::vector<Vec3>{progress.partial_force_bottom, progress.partial_force_top});
   out.value(s.time);
   out.value(s.step);
+  out.value(s.neighbours_built_at);
+  out.eigen_vector(s.neighbours.reference_positions());
   const Particles& p = s.particles;
   out.eigen_vector(p.position);
   out.eigen_vector(p.velocity);
@@ -93,7 +100,8 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
   std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   std::uint64_t magic = 0;
   if (bytes.size() >= sizeof magic) std::memcpy(&magic, bytes.data(), sizeof magic);
-  if (magic != kMagic)
+  const bool with_reference = magic == kMagic;
+  if (magic != kMagic && magic != kMagicBeforeReference)
     throw DamagedCheckpoint(path + ((magic & kFamilyMask) == kMagicFamily
                                         ? " was written by another vesph version (another checkpoint format)"
                                         : " is not a vesph checkpoint (or its header is damaged)") +
@@ -112,8 +120,20 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
     throw std::runtime_error(path + " belongs to another scene; remove it to start afresh");
   progress.next_sample = in.value<std::int64_t>();
   progress.wall_seconds = in.value<double>();
+  std::vector<Vec3> reference;
+  if (with_reference) {
+    progress.steps_into_sample = in.value<std::int64_t>();
+    const auto partial = in.eigen_vector<Vec3>();
+    if (partial.size() != 2) throw DamagedCheckpoint(path + " is damaged (partial sample)");
+    progress.partial_force_bottom = partial[0];
+    progress.partial_force_top = partial[1];
+  }
   s.time = in.value<double>();
   s.step = in.value<std::int64_t>();
+  if (with_reference) {
+    s.neighbours_built_at = in.value<double>();
+    reference = in.eigen_vector<Vec3>();
+  }
   Particles& p = s.particles;
   auto same_size = [&](auto&& loaded, auto& target) {
     if (loaded.size() != target.size()) throw std::runtime_error(path + " does not match the scene's particles");
@@ -159,6 +179,15 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
   series.restore_columns(std::move(columns));
   micro.load(in);
   if (!in.done()) throw std::runtime_error(path + " is damaged (trailing data)");
+  // The list the run had: built from the saved reference positions at the saved time (a
+  // format-04 checkpoint was taken right after a rebuild from the current positions).
+  if (reference.empty()) {
+    VelocityVerlet::refresh_neighbours(s);
+  } else {
+    if (reference.size() != p.position.size()) throw std::runtime_error(path + " does not match the scene's particles");
+    s.neighbours.set_affine_shear(s.spec.shear_rate, 0.5 * s.box().length.z());
+    s.neighbours.build(reference, p.fluid_count, s.box(), s.spec.cutoff, s.spec.numerics.neighbour_skin * s.spec.cutoff);
+  }
   return true;
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // Checkpoints of a running simulation: the full dynamic state (particles,
-// spheres, forces of the last evaluation, time) and what the run has recorded
-// so far, at a sample boundary. Taken right after a neighbour-list rebuild, so a
-// resumed run rebuilds the same list from the same positions and continues bit
-// for bit as the uninterrupted one.
+// spheres, forces of the last evaluation, time), the positions the neighbour list
+// was last built from, and what the run has recorded so far, at any step. A resumed
+// run rebuilds the same list from those positions and continues bit for bit as the
+// uninterrupted one, whether the checkpoint was a scheduled one or written on a signal.
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -17,6 +17,9 @@ namespace vesph {
 struct CheckpointProgress {
   std::int64_t next_sample = 0;
   double wall_seconds = 0.0;  // spent by the run before this checkpoint
+  // Within sample next_sample: the steps already taken and their summed wall forces.
+  std::int64_t steps_into_sample = 0;
+  Vec3 partial_force_bottom = Vec3::Zero(), partial_force_top = Vec3::Zero();
 };
 
 // Written atomically (no partial checkpoint is ever visible under `path`).

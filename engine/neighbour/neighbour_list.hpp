@@ -46,6 +46,9 @@ class NeighbourList {
   // γ̇ (cutoff + skin) t: a sheared sample does not rebuild at the wall speed.
   [[nodiscard]] bool needs_rebuild(const std::vector<Vec3>& positions, double elapsed) const;
   void set_affine_shear(double shear_rate, double z_mid) { shear_rate_ = shear_rate; z_mid_ = z_mid; }
+  // The positions the list was built from (what a checkpoint keeps, so that a resumed run
+  // rebuilds exactly this list and continues bit for bit).
+  [[nodiscard]] const std::vector<Vec3>& reference_positions() const { return reference_positions_; }
 
   // Cluster c has cluster_size(c) ≤ cluster_width fluid particles as members; its
   // member array always holds cluster_width indices, the unused lanes repeating the

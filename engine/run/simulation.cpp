@@ -133,17 +133,29 @@ RunResult Simulation::run(const RunControl& control) {
 
   CheckpointProgress resumed;
   if (!control.checkpoint_file.empty() &&
-      load_checkpoint(control.checkpoint_file, system_, resumed, result.series, micro)) {
-    // The checkpoint was taken right after a rebuild from these positions: rebuild the same list.
-    VelocityVerlet::refresh_neighbours(system_);
+      load_checkpoint(control.checkpoint_file, system_, resumed, result.series, micro))  // rebuilds the run's list
     result.resumed_from_sample = resumed.next_sample;
-  }
+  auto spent = [&] {
+    return resumed.wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
 
   for (std::int64_t sample = resumed.next_sample; sample < samples_; ++sample) {
     WallForces mean_forces;
-    for (std::int64_t k = 0; k < steps_per_sample_; ++k) {
+    std::int64_t first_step = 0;
+    if (sample == resumed.next_sample) {  // a checkpoint may have been taken inside this sample
+      first_step = resumed.steps_into_sample;
+      mean_forces.bottom = resumed.partial_force_bottom;
+      mean_forces.top = resumed.partial_force_top;
+    }
+    for (std::int64_t k = first_step; k < steps_per_sample_; ++k) {
       step_once();
       mean_forces += last_wall_forces_;
+      if (const int signal = control.stop_requested ? control.stop_requested() : 0) {
+        if (!control.checkpoint_file.empty())
+          save_checkpoint(control.checkpoint_file, system_, {sample, spent(), k + 1, mean_forces.bottom, mean_forces.top},
+                          result.series, micro);
+        throw RunInterrupted(signal, system_.step, control.checkpoint_file);
+      }
     }
     mean_forces.bottom /= static_cast<double>(steps_per_sample_);
     mean_forces.top /= static_cast<double>(steps_per_sample_);
@@ -173,12 +185,8 @@ RunResult Simulation::run(const RunControl& control) {
     if (control.progress) control.progress(static_cast<double>(sample + 1) / samples_, gamma > 0 ? gamma * system_.time : system_.time);
     if (snapshot_every > 0 && (sample + 1) % snapshot_every == 0)
       control.snapshot(system_, micro, static_cast<std::size_t>((sample + 1) / snapshot_every - 1));
-    if (checkpoint_every > 0 && (sample + 1) % checkpoint_every == 0 && sample + 1 < samples_) {
-      VelocityVerlet::refresh_neighbours(system_);
-      const double spent = resumed.wall_seconds +
-                           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      save_checkpoint(control.checkpoint_file, system_, {sample + 1, spent}, result.series, micro);
-    }
+    if (checkpoint_every > 0 && (sample + 1) % checkpoint_every == 0 && sample + 1 < samples_)
+      save_checkpoint(control.checkpoint_file, system_, {sample + 1, spent()}, result.series, micro);
   }
 
   // Steady window: the samples whose averaging interval lies after average_from.
@@ -200,8 +208,7 @@ RunResult Simulation::run(const RunControl& control) {
   result.bytes_per_fluid_particle = (system_.particles.bytes() + (system_.spheres ? system_.spheres->bytes() : 0)) /
                                     std::max<std::size_t>(1, result.fluid_particles);
   result.neighbour_builds = system_.neighbours.builds();
-  result.wall_seconds =
-      resumed.wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall_seconds = spent();
   return result;
 }
 

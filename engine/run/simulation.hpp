@@ -38,6 +38,26 @@ struct RunControl {
   std::string checkpoint_file;
   // Called every run.snapshot_every_* with the snapshot's index (0, 1, …).
   std::function<void(const System&, const Microstructure&, std::size_t index)> snapshot;
+  // Polled after every step: a non-zero value (the signal that asked, e.g. SIGTERM) stops
+  // the run there, writing a checkpoint first when there is a checkpoint file.
+  std::function<int()> stop_requested;
+};
+
+// A run stopped on request at a step boundary; `checkpoint` is where it was saved (empty
+// when the run had no checkpoint file), and the same run resumes from it bit for bit.
+class RunInterrupted : public std::runtime_error {
+ public:
+  RunInterrupted(int signal, std::int64_t step, std::string checkpoint)
+      : std::runtime_error("stopped by signal " + std::to_string(signal) + " after step " + std::to_string(step) +
+                           (checkpoint.empty() ? std::string(", without a checkpoint")
+                                               : ", checkpoint written to " + checkpoint)),
+        signal_(signal), checkpoint_(std::move(checkpoint)) {}
+  [[nodiscard]] int signal() const { return signal_; }
+  [[nodiscard]] const std::string& checkpoint() const { return checkpoint_; }
+
+ private:
+  int signal_;
+  std::string checkpoint_;
 };
 
 class Simulation {

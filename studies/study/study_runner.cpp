@@ -209,7 +209,8 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
 
   std::vector<RunState> states(plan.runs.size());
   RunnerReport report;
-  std::atomic<std::size_t> completed{0}, skipped{0}, failed{0};
+  std::atomic<std::size_t> completed{0}, skipped{0}, failed{0}, interrupted{0};
+  auto stop = [&] { return options.stop_requested ? options.stop_requested() : 0; };
   {
     ProgressBar bar(plan, states, !options.quiet && ::isatty(STDERR_FILENO));
     auto execute = [&](std::size_t k) {
@@ -219,6 +220,10 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
       if (finished_or_given_up(dir)) {
         state.state = 4;
         ++skipped;
+        return;
+      }
+      if (stop()) {  // asked to stop: start nothing new (the run stays pending)
+        ++interrupted;
         return;
       }
       fs::create_directories(dir);
@@ -239,6 +244,7 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
           std::optional<Simulation> sim(std::in_place, run.spec);
           RunControl control;
           control.checkpoint_file = (dir / "checkpoint.bin").string();
+          control.stop_requested = stop;
           control.progress = [&](double f, double strain) {
             state.fraction = f;
             state.strain = strain;
@@ -267,6 +273,9 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
           fs::remove(dir / "checkpoint.bin");
           state.state = 2;
           ++completed;
+        } catch (const RunInterrupted&) {  // its checkpoint is written; it resumes next time
+          state.state = 0;
+          ++interrupted;
         } catch (const InstabilityError& e) {
           record_failure(dir, "instability", e.what());
           state.state = 3;
@@ -288,6 +297,7 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
   report.completed = completed;
   report.skipped = skipped;
   report.failed = failed;
+  report.interrupted = interrupted;
   report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

@@ -4,6 +4,7 @@
 // work; a convergence study's runs one after another, so that each wall time
 // is the run's own), resuming where a previous invocation stopped: finished runs are
 // skipped, unfinished ones continue from their checkpoint.
+#include <functional>
 #include <string>
 
 #include "studies/study/study_plan.hpp"
@@ -13,10 +14,13 @@ namespace vesph::studies {
 struct RunnerOptions {
   bool quiet = false;         // no progress bar (it is also off when stderr is not a terminal)
   bool retry_failed = false;  // run again the runs recorded as failed
+  // Polled by every run after each step: non-zero stops the running runs at a checkpoint
+  // and starts no more (RunnerReport::interrupted counts the ones stopped).
+  std::function<int()> stop_requested;
 };
 
 struct RunnerReport {
-  std::size_t completed = 0, skipped = 0, failed = 0;
+  std::size_t completed = 0, skipped = 0, failed = 0, interrupted = 0;
   double wall_seconds = 0.0;
 };
 
