@@ -30,6 +30,14 @@ find_package(Ceres REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
+# The commit the build was configured at, written into every run.h5 and study.h5 (only
+# the two writers see it, so that a new commit does not recompile everything).
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty --abbrev=12
+                OUTPUT_VARIABLE VESPH_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT VESPH_VERSION)
+  set(VESPH_VERSION "unknown (not built from a git checkout)")
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(fitting)
 add_subdirectory(studies)

@@ -55,3 +55,4 @@ target_include_directories(vesph_engine PRIVATE ${HDF5_C_INCLUDE_DIRS})
 # intrinsic's deliberately undefined pass-through operand), hence the -Wno.
 set_source_files_properties(step/density_phase.cpp step/force_phase.cpp observe/flow_fields.cpp observe/energy_budget.cpp PROPERTIES
   COMPILE_OPTIONS "-Wno-maybe-uninitialized;$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>")
+set_property(SOURCE io/run_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS VESPH_VERSION="${VESPH_VERSION}")

@@ -1,5 +1,7 @@
 #include "engine/io/hdf5_writer.hpp"
 
+#include "engine/io/quantity_units.hpp"
+
 #include <hdf5.h>
 
 #include <stdexcept>
@@ -25,8 +27,15 @@ void Hdf5Writer::group(const std::string& path) {
         "close group");
 }
 
+namespace {
+std::string last_component(const std::string& path) {
+  const auto slash = path.rfind('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+}  // namespace
+
 void Hdf5Writer::dataset(const std::string& path, const std::vector<double>& data,
-                         const std::vector<std::size_t>& shape) {
+                         const std::vector<std::size_t>& shape, const std::string& units) {
   std::vector<hsize_t> dims(shape.begin(), shape.end());
   const hid_t space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace");
   const hid_t set = checked(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
@@ -34,6 +43,7 @@ void Hdf5Writer::dataset(const std::string& path, const std::vector<double>& dat
   if (!data.empty()) check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + path);
   H5Dclose(set);
   H5Sclose(space);
+  attribute(path, "units", units.empty() ? units_of(last_component(path)) : units);
 }
 
 void Hdf5Writer::dataset(const std::string& path, const std::vector<std::uint8_t>& data) {
@@ -44,6 +54,7 @@ void Hdf5Writer::dataset(const std::string& path, const std::vector<std::uint8_t
   if (!data.empty()) check(H5Dwrite(set, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + path);
   H5Dclose(set);
   H5Sclose(space);
+  attribute(path, "units", units_of(last_component(path)));
 }
 
 void Hdf5Writer::string_dataset(const std::string& path, const std::string& text) {

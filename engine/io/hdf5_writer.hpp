@@ -15,8 +15,11 @@ class Hdf5Writer {
   Hdf5Writer& operator=(const Hdf5Writer&) = delete;
 
   void group(const std::string& path);
-  // Row-major array of doubles with the given shape.
-  void dataset(const std::string& path, const std::vector<double>& data, const std::vector<std::size_t>& shape);
+  // Row-major array of doubles with the given shape. Every dataset gets a `units`
+  // attribute: `units` when given, else the table's for the path's last component
+  // (engine/io/quantity_units.hpp).
+  void dataset(const std::string& path, const std::vector<double>& data, const std::vector<std::size_t>& shape,
+               const std::string& units = "");
   void dataset(const std::string& path, const std::vector<std::uint8_t>& data);
   void string_dataset(const std::string& path, const std::string& text);
   void attribute(const std::string& object, const std::string& name, double value);

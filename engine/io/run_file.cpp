@@ -4,6 +4,7 @@
 
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/hdf5_writer.hpp"
+#include "engine/io/quantity_units.hpp"
 #include "engine/scene/scene_json.hpp"
 #include "engine/fluid/oldroyd_b.hpp"
 
@@ -17,12 +18,14 @@ std::vector<double> flatten(const std::vector<Vec3>& v, std::size_t begin, std::
   return out;
 }
 
-void write_histogram(Hdf5Writer& h5, const std::string& group, const Histogram& h, const std::string& variable) {
+// variable_units: of the variable binned ("1" or "L"); the density is per unit of it.
+void write_histogram(Hdf5Writer& h5, const std::string& group, const Histogram& h, const std::string& variable,
+                     const std::string& variable_units) {
   h5.group(group);
   const std::vector<double> edges = h.edges();
-  h5.dataset(group + "/edges", edges, {edges.size()});
+  h5.dataset(group + "/edges", edges, {edges.size()}, variable_units);
   const std::vector<double> density = h.density();
-  h5.dataset(group + "/density", density, {density.size()});
+  h5.dataset(group + "/density", density, {density.size()}, variable_units == "1" ? "1" : variable_units + "^-1");
   h5.attribute(group, "variable", variable);
   h5.attribute(group, "samples", static_cast<double>(h.samples()));
   h5.attribute(group, "below_range", static_cast<double>(h.below()));
@@ -40,7 +43,7 @@ void write_microstructure(Hdf5Writer& h5, const System& system, const Microstruc
       h5.dataset("/particles/elastic_dissipation", f.elastic_dissipation, {p.fluid_count});
   }
   h5.group("/pdf");
-  if (system.polymer) write_histogram(h5, "/pdf/log10_trace_c", m.trace_c_pdf(), "log10(Tr c), fluid particles");
+  if (system.polymer) write_histogram(h5, "/pdf/log10_trace_c", m.trace_c_pdf(), "log10(Tr c), fluid particles", "1");
 
   const PlaneMap& maps = m.maps();
   if (maps.samples() > 0) {
@@ -95,8 +98,8 @@ void write_microstructure(Hdf5Writer& h5, const System& system, const Microstruc
     h5.dataset("/spheres/hydrodynamic_force", r->hydrodynamic_force, {samples, r->count, 3});
     h5.dataset("/spheres/hydrodynamic_torque", r->hydrodynamic_torque, {samples, r->count, 3});
     h5.attribute("/spheres", "motion", motion_name(system.spec.spheres->motion));
-    write_histogram(h5, "/pdf/spin_over_shear_rate", r->spin_pdf, "omega_y / shear rate, " + r->spin_average_over);
-    write_histogram(h5, "/pdf/sphere_height", r->height_pdf, "sphere centre z");
+    write_histogram(h5, "/pdf/spin_over_shear_rate", r->spin_pdf, "omega_y / shear rate, " + r->spin_average_over, "1");
+    write_histogram(h5, "/pdf/sphere_height", r->height_pdf, "sphere centre z", "L");
   }
 }
 
@@ -105,7 +108,9 @@ void write_microstructure(Hdf5Writer& h5, const System& system, const Microstruc
 void write_run_file(const std::string& path, const System& system, const RunResult& result) {
   write_atomically(path, [&](const std::string& temporary) {
     Hdf5Writer h5(temporary);
-    h5.attribute("/", "format", "vesph-run-1");
+    h5.attribute("/", "format", "vesph-run-2");
+    h5.attribute("/", "vesph_version", VESPH_VERSION);
+    h5.attribute("/", "units", "the scene's own: M, L, T are the mass, length and time units its file is written in");
     h5.group("/input");
     h5.string_dataset("/input/scene", resolved_scene_json(system.spec));
 
@@ -117,8 +122,13 @@ void write_run_file(const std::string& path, const System& system, const RunResu
     h5.group("/steady");
     h5.attribute("/steady", "window_begin_time", result.window_begin);
     h5.attribute("/steady", "window_end_time", result.window_end);
-    for (const auto& [name, v] : result.steady)
-      h5.dataset("/steady/" + name, {v.mean, v.stderr_, static_cast<double>(v.samples)}, {3});
+    for (const auto& [name, v] : result.steady) {
+      const std::string g = "/steady/" + name;
+      h5.group(g);
+      h5.dataset(g + "/mean", {v.mean}, {1}, units_of(name));
+      h5.dataset(g + "/stderr", {v.stderr_}, {1}, units_of(name));
+      h5.dataset(g + "/samples", {static_cast<double>(v.samples)}, {1}, "1");
+    }
 
     const Particles& p = system.particles;
     h5.group("/particles");

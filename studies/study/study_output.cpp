@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <set>
 
+#include "engine/io/quantity_units.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/hdf5_writer.hpp"
 #include "studies/convergence/convergence_analysis.hpp"
@@ -130,7 +131,9 @@ nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directo
   // study.h5: a table over points per quantity, and the swept parameters as columns.
   write_atomically((root / "study.h5").string(), [&](const std::string& temporary) {
     Hdf5Writer h5(temporary);
-    h5.attribute("/", "format", "vesph-study-1");
+    h5.attribute("/", "format", "vesph-study-2");
+    h5.attribute("/", "vesph_version", VESPH_VERSION);
+    h5.attribute("/", "units", "the scene's own: M, L, T are the mass, length and time units its file is written in");
     h5.attribute("/", "study", plan.study.name);
     h5.attribute("/", "points", static_cast<double>(plan.points.size()));
     h5.attribute("/", "members_per_point", static_cast<double>(plan.study.members));
@@ -145,7 +148,7 @@ nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directo
         const auto it = plan.points[p].parameters.find(path);
         if (it != plan.points[p].parameters.end() && it->second.is_number()) column[p] = it->second.get<double>();
       }
-      h5.dataset("/parameters/" + path, column, {np});
+      h5.dataset("/parameters/" + path, column, {np}, units_of(path.substr(path.rfind('.') + 1)));
     }
     h5.group("/statistics");
     std::size_t members = 1;
@@ -163,11 +166,12 @@ nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directo
         for (std::size_t m = 0; m < it->second.members.size() && m < members; ++m)
           member_values[p * members + m] = it->second.members[m];
       }
-      h5.dataset(g + "/mean", mean, {np});
-      h5.dataset(g + "/std", std, {np});
-      h5.dataset(g + "/stderr", se, {np});
-      h5.dataset(g + "/n", n, {np});
-      h5.dataset(g + "/members", member_values, {np, members});
+      const std::string units = units_of(q);
+      h5.dataset(g + "/mean", mean, {np}, units);
+      h5.dataset(g + "/std", std, {np}, units);
+      h5.dataset(g + "/stderr", se, {np}, units);
+      h5.dataset(g + "/n", n, {np}, "1");
+      h5.dataset(g + "/members", member_values, {np, members}, units);
     }
     if (plan.study.convergence) write_convergence(h5, study["convergence"], np);
   });

@@ -48,7 +48,8 @@ TEST(RunOutput, WritesSummaryAndHdf5WithTheDocumentedLayout) {
   EXPECT_EQ(dataset_shape(file, "/particles/position"), (std::vector<hsize_t>{n, 3}));
   EXPECT_EQ(dataset_shape(file, "/particles/velocity"), (std::vector<hsize_t>{nf, 3}));
   EXPECT_EQ(dataset_shape(file, "/particles/conformation"), (std::vector<hsize_t>{nf, 3, 3}));
-  EXPECT_EQ(dataset_shape(file, "/steady/mean_trace_c"), std::vector<hsize_t>{3});
+  EXPECT_EQ(dataset_shape(file, "/steady/mean_trace_c/mean"), std::vector<hsize_t>{1});
+  EXPECT_EQ(dataset_shape(file, "/steady/mean_trace_c/samples"), std::vector<hsize_t>{1});
   EXPECT_EQ(H5Lexists(file, "/input/scene", H5P_DEFAULT), 1);
   H5Fclose(file);
   for (const auto& entry : std::filesystem::directory_iterator(dir))
@@ -85,6 +86,60 @@ TEST(BlockAverage, MatchesHandComputedValues) {
   for (int k = 0; k < 64; ++k) drift.push_back(k < 32 ? 0.0 : 1.0);
   const MeanError d = block_average(drift, 8);
   EXPECT_GT(d.stderr_, std::sqrt(0.25 * 64.0 / 63.0 / 64.0) * 1.5);
+}
+
+}  // namespace
+}  // namespace vesph
+
+#include "tests/engine/sphere_scenes.hpp"
+
+namespace vesph {
+namespace {
+
+std::string string_attribute(hid_t object, const char* name) {
+  const hid_t attr = H5Aopen(object, name, H5P_DEFAULT);
+  if (attr < 0) return "";
+  const hid_t type = H5Aget_type(attr);
+  std::string value(H5Tget_size(type), '\0');
+  H5Aread(attr, type, value.data());
+  H5Tclose(type);
+  H5Aclose(attr);
+  return value.substr(0, value.find('\0'));
+}
+
+// Every dataset of a sphere run's run.h5 (time series, steady means, particles, maps,
+// p.d.f.s, sphere records) carries its units from the table, and the file its format
+// and the commit it was written by.
+TEST(RunOutput, EveryDatasetHasUnitsAndTheFileItsVersion) {
+  test::SphereCase c;
+  c.deborah = 0.5;
+  c.strain = 0.3;
+  Simulation sim(parse_scene_text(c.json()));
+  const RunResult r = sim.run();
+  const auto dir = std::filesystem::temp_directory_path() / ("vesph_units_test_" + std::to_string(::getpid()));
+  write_run_file((dir / "run.h5").string(), sim.system(), r);
+  const hid_t file = H5Fopen((dir / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  EXPECT_EQ(string_attribute(file, "format"), "vesph-run-2");
+  EXPECT_FALSE(string_attribute(file, "vesph_version").empty());
+  std::vector<std::string> datasets;
+  H5Ovisit(file, H5_INDEX_NAME, H5_ITER_NATIVE,
+           [](hid_t, const char* name, const H5O_info_t* info, void* out) -> herr_t {
+             if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(out)->push_back(name);
+             return 0;
+           },
+           &datasets);
+  EXPECT_GT(datasets.size(), 100u);
+  for (const auto& name : datasets) {
+    if (name == "input/scene") continue;  // the scene's JSON text
+    const hid_t set = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+    const std::string units = string_attribute(set, "units");
+    H5Dclose(set);
+    EXPECT_FALSE(units.empty()) << name;
+    EXPECT_EQ(units.find("see README"), std::string::npos) << name << " is not in the units table";
+  }
+  H5Fclose(file);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
