@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include "fitting/data/csv_table.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_error.hpp"
+#include "engine/io/snapshot.hpp"
 #include "engine/scene/resource_estimate.hpp"
 #include "engine/scene/scene_warnings.hpp"
 #include "engine/step/instability.hpp"
@@ -109,8 +111,25 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
   vesph::RunControl control;
   control.checkpoint_file = out_dir + "/checkpoint.bin";
   control.stop_requested = vesph::cli::stop_signal;
+  // Progress with an ETA: redrawn in place on a terminal, a plain line every 10 % otherwise
+  // (a batch job's log). The ETA counts from this invocation's own start and fraction.
+  const auto started = std::chrono::steady_clock::now();
+  double first_fraction = -1.0, next_line = 0.1;
   control.progress = [&](double f, double strain) {
-    if (tty) std::fprintf(stderr, "\r  running: %5.1f %% (strain %.3g)", 100.0 * f, strain);
+    if (quiet) return;
+    if (first_fraction < 0.0) first_fraction = f;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double eta = f > first_fraction ? elapsed * (1.0 - f) / (f - first_fraction) : 0.0;
+    if (tty) {
+      std::fprintf(stderr, "\r  running: %5.1f %% (strain %.3g), %.0f s left   ", 100.0 * f, strain, eta);
+    } else if (f >= next_line - 1e-12 || f >= 1.0) {
+      std::fprintf(stderr, "vesph: %.0f %% done (strain %.3g), %.0f s elapsed, about %.0f s left\n", 100.0 * f, strain,
+                   elapsed, eta);
+      while (next_line <= f + 1e-12) next_line += 0.1;
+    }
+  };
+  control.snapshot = [&](const vesph::System& s, const vesph::Microstructure& m, std::size_t index) {
+    vesph::write_snapshot(out_dir, s, m, index);  // DIR/snapshots/ and DIR/snapshots.xdmf, as a study run's
   };
   const auto result = sim.run(control);
   if (tty) std::fprintf(stderr, "\n");
