@@ -143,6 +143,19 @@ int run_study_file(const nlohmann::json& document, const std::string& file, cons
                 out_dir.c_str());
   const DirectoryLock lock(out_dir);  // one writer per study directory
   const auto report = studies::run_study(plan, out_dir, {quiet, retry_failed, stop_signal});
+  if (!report.write_error.empty()) {
+    std::fprintf(stderr,
+                 "vesph: %s\n  %zu run(s) finished and are kept; %zu stopped at their last checkpoint or not started; "
+                 "free space and give the same command to continue\n",
+                 report.write_error.c_str(), report.completed + report.skipped, report.interrupted);
+    try {
+      (void)studies::aggregate_study(plan, out_dir);
+      std::fprintf(stderr, "  study.json and study.h5 hold what finished\n");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "  study.json could not be written either: %s\n", e.what());
+    }
+    return 1;
+  }
   const nlohmann::json study = studies::aggregate_study(plan, out_dir);
   if (!quiet) {
     std::printf("%zu runs completed, %zu already done, %zu failed, %.1f s\n", report.completed, report.skipped,

@@ -1,5 +1,7 @@
 #include "engine/io/atomic_file.hpp"
 
+#include "engine/io/write_error.hpp"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,26 +15,32 @@ namespace vesph {
 
 void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
   const std::filesystem::path target(path);
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+  std::error_code ec;
+  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path(), ec);
+  if (ec) throw WriteError(path, ec.value(), "creating its directory");
   const std::string temporary = path + ".partial-" + std::to_string(::getpid());
   try {
+    errno = 0;
     write(temporary);
-    std::filesystem::rename(temporary, target);
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
+    std::filesystem::rename(temporary, target, ec);
+    if (ec) throw WriteError(path, ec.value(), "renaming the finished file into place");
+  } catch (const WriteError&) {
+    std::filesystem::remove(temporary, ec);
     throw;
+  } catch (const std::exception& e) {
+    // The writer's own failure (a stream, HDF5): name the file it was for and the system's reason.
+    const int reason = errno;
+    std::filesystem::remove(temporary, ec);
+    throw WriteError(path, reason, e.what());
   }
 }
 
 void write_text_atomically(const std::string& path, const std::string& text) {
   write_atomically(path, [&](const std::string& temporary) {
-    errno = 0;
     std::ofstream out(temporary, std::ios::binary);
     out << text;
     out.close();
-    if (!out)
-      throw std::runtime_error("cannot write '" + path + "'" + (errno ? std::string(": ") + std::strerror(errno) : std::string()));
+    if (!out) throw WriteError(path, errno);
   });
 }
 

@@ -12,6 +12,7 @@
 
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/binary_stream.hpp"
+#include "engine/io/write_error.hpp"
 #include "engine/scene/scene_json.hpp"
 
 namespace vesph {
@@ -89,7 +90,8 @@ void save_checkpoint(const std::string& path, const System& s, const CheckpointP
   write_atomically(path, [&](const std::string& temporary) {
     std::ofstream f(temporary, std::ios::binary);
     f.write(out.bytes().data(), static_cast<std::streamsize>(out.bytes().size()));
-    if (!f) throw std::runtime_error("cannot write checkpoint " + temporary);
+    f.close();
+    if (!f) throw WriteError(path, errno, "the checkpoint");
   });
 }
 

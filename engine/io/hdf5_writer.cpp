@@ -17,10 +17,26 @@ hid_t checked(hid_t id, const std::string& what) {
 }
 }  // namespace
 
-Hdf5Writer::Hdf5Writer(const std::string& path)
-    : file_(checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + path)) {}
+namespace {
+// HDF5 prints its whole error stack (45 lines for a full disk) unless told not to; the
+// exception's message, which write_atomically completes with the file and errno, says it.
+hid_t create_quietly(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  return checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + path);
+}
+}  // namespace
 
-Hdf5Writer::~Hdf5Writer() { H5Fclose(file_); }
+Hdf5Writer::Hdf5Writer(const std::string& path) : file_(create_quietly(path)) {}
+
+Hdf5Writer::~Hdf5Writer() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void Hdf5Writer::finish() {
+  const hid_t file = file_;
+  file_ = -1;
+  check(H5Fclose(file), "close the file (its buffered data could not be written)");
+}
 
 void Hdf5Writer::group(const std::string& path) {
   check(H5Gclose(checked(H5Gcreate2(file_, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create group " + path)),

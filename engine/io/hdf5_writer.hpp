@@ -24,6 +24,9 @@ class Hdf5Writer {
   void string_dataset(const std::string& path, const std::string& text);
   void attribute(const std::string& object, const std::string& name, double value);
   void attribute(const std::string& object, const std::string& name, const std::string& value);
+  // Closes the file, throwing when what HDF5 still buffered cannot be written (a full disk
+  // often shows only here). A writer not finished closes in its destructor, unchecked.
+  void finish();
 
  private:
   std::int64_t file_;

@@ -157,6 +157,7 @@ void write_run_file(const std::string& path, const System& system, const RunResu
     h5.attribute("/run", "time_step", result.time_step);
     h5.attribute("/run", "time", system.time);
     h5.attribute("/run", "wall_seconds", result.wall_seconds);
+    h5.finish();
   });
 }
 

@@ -87,6 +87,7 @@ void write_snapshot(const std::string& dir, const System& s, const Microstructur
     h5.dataset("/trace_c", trace, {n});
     h5.dataset("/elastic_dissipation", theta, {n});
     h5.dataset("/flow_type", q, {n});
+    h5.finish();
   });
   // The collection lists every snapshot so far; their times follow from the index.
   std::vector<double> times(index + 1);

@@ -174,6 +174,7 @@ nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directo
       h5.dataset(g + "/members", member_values, {np, members}, units);
     }
     if (plan.study.convergence) write_convergence(h5, study["convergence"], np);
+    h5.finish();
   });
   return study;
 }

@@ -15,6 +15,7 @@
 #include <optional>
 #include <thread>
 
+#include "engine/io/write_error.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/checkpoint.hpp"
 #include "engine/io/hdf5_reader.hpp"
@@ -210,7 +211,9 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
   std::vector<RunState> states(plan.runs.size());
   RunnerReport report;
   std::atomic<std::size_t> completed{0}, skipped{0}, failed{0}, interrupted{0};
-  auto stop = [&] { return options.stop_requested ? options.stop_requested() : 0; };
+  std::atomic<bool> cannot_write{false};
+  std::mutex write_error_mutex;
+  auto stop = [&] { return cannot_write ? 1 : options.stop_requested ? options.stop_requested() : 0; };
   {
     ProgressBar bar(plan, states, !options.quiet && ::isatty(STDERR_FILENO));
     auto execute = [&](std::size_t k) {
@@ -276,6 +279,11 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
         } catch (const RunInterrupted&) {  // its checkpoint is written; it resumes next time
           state.state = 0;
           ++interrupted;
+        } catch (const WriteError& e) {  // not the run's fault: stop starting runs, keep what finished
+          state.state = 0;
+          ++interrupted;
+          const std::lock_guard lock(write_error_mutex);
+          if (!cannot_write.exchange(true)) report.write_error = e.what();
         } catch (const InstabilityError& e) {
           record_failure(dir, "instability", e.what());
           state.state = 3;

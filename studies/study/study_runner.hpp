@@ -21,6 +21,9 @@ struct RunnerOptions {
 
 struct RunnerReport {
   std::size_t completed = 0, skipped = 0, failed = 0, interrupted = 0;
+  // The first file that could not be written (a full disk): the runs then running stopped
+  // where their last checkpoint left them and no more were started; they are not failures.
+  std::string write_error;
   double wall_seconds = 0.0;
 };
 
