@@ -1,5 +1,7 @@
 #include "app/fit_commands.hpp"
 
+#include "app/cli_checks.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -226,26 +228,26 @@ std::function<bool()> add_fit_commands(CLI::App& app) {
       ->required();
   cal->add_option("--model", c->model, "oldroyd-b (default) or giesekus");
   cal->add_option("--polymer-fraction", c->polymer_fraction, "hold eta_p/eta_t fixed (the paper: 0.32)")
-      ->check(CLI::Range(0.0, 1.0) & CLI::PositiveNumber);
+      ->check(CLI::Range(0.0, 1.0) & kPositive);
   cal->add_option("--total-viscosity", c->total_viscosity, "eta_t in Pa s (else from the viscosity column)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cal->add_option("--residual", c->residual, "log (default), relative or absolute");
   cal->add_option("--loss", c->loss, "robust loss: none (default), huber or cauchy");
-  cal->add_option("--loss-scale", c->loss_scale, "scale of the robust loss, in residual units")->check(CLI::PositiveNumber);
+  cal->add_option("--loss-scale", c->loss_scale, "scale of the robust loss, in residual units")->check(kPositive);
   cal->add_option("--rate-unit", c->units.rate, "unit of shear_rate when the header gives none (1/s, 1/min)");
   cal->add_option("--stress-unit", c->units.stress, "unit of N1, N2 (Pa, mPa, kPa, dyn/cm2)");
   cal->add_option("--viscosity-unit", c->units.viscosity, "unit of viscosity (Pa.s, mPa.s, cP, P)");
   cal->add_option("--out", c->out, "write the JSON here instead of standard output");
   cal->add_option("--plot", c->plot, "PNG of data and model");
   cal->add_option("--to-scene", c->to_scene, "write a simulation scene with the calibrated matrix");
-  cal->add_option("--shear-rate", c->shear_rate, "experiment's shear rate (1/s) for --to-scene")->check(CLI::PositiveNumber);
-  cal->add_option("--radius", c->radius, "experiment's sphere radius (m) for --to-scene")->check(CLI::PositiveNumber);
+  cal->add_option("--shear-rate", c->shear_rate, "experiment's shear rate (1/s) for --to-scene")->check(kPositive);
+  cal->add_option("--radius", c->radius, "experiment's sphere radius (m) for --to-scene")->check(kPositive);
   cal->add_option("--density", c->density, "fluid density (kg/m^3) for the experiment's Re_p (default 1000)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cal->add_option("--sim-total-viscosity", c->sim_total_viscosity, "eta_t in simulation units (default 8.46)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cal->add_option("--sim-shear-rate", c->sim_shear_rate, "shear rate in simulation units (default 0.051)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
 
   auto* fit = app.add_subcommand("fit", "fit laws to simulation results");
   fit->require_subcommand(1);
@@ -261,10 +263,10 @@ std::function<bool()> add_fit_commands(CLI::App& app) {
   scaling->add_option("results", s->results, "a study directory or a CSV deborah, <quantity>[, <quantity>_stderr, volume_fraction]")
       ->required();
   scaling->add_option("--quantity", s->quantity, "mean_conformation_excess (default) or mean_elastic_dissipation");
-  scaling->add_option("--from", s->low, "lower De of the power-law window")->check(CLI::PositiveNumber);
-  scaling->add_option("--to", s->high, "upper De of the power-law window")->check(CLI::PositiveNumber);
+  scaling->add_option("--from", s->low, "lower De of the power-law window")->check(kPositive);
+  scaling->add_option("--to", s->high, "upper De of the power-law window")->check(kPositive);
   scaling->add_option("--sigmas", s->sigmas, "margin of the thickening criterion in standard errors (default 1)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   scaling->add_option("--out", s->out, "write the JSON here");
   scaling->add_option("--plot", s->plot, "PNG of the scaled dissipation and the local exponent");
 

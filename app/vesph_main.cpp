@@ -9,6 +9,7 @@
 #include <memory>
 #include <unistd.h>
 
+#include "app/cli_checks.hpp"
 #include "app/fit_commands.hpp"
 #include "app/stop_signals.hpp"
 #include "app/study_commands.hpp"
@@ -185,7 +186,7 @@ int main(int argc, char** argv) {
   CLI::App app{"vesph: SPH rheology of suspensions in viscoelastic (Boger) fluids"};
   app.require_subcommand(1);
   int threads = 0;
-  app.add_option("--threads", threads, "cap the number of TBB threads (default: all cores)")->check(CLI::PositiveNumber);
+  app.add_option("--threads", threads, "cap the number of TBB threads (default: all cores)")->check(vesph::cli::kPositive);
 
   std::string scene_file, out_dir = "out";
   bool quiet = false;
@@ -193,7 +194,7 @@ int main(int argc, char** argv) {
   run->add_option("scene", scene_file, "scene JSON file")->required();
   run->add_option("--out", out_dir, "output directory")->required();
   run->add_flag("--quiet", quiet, "print nothing but errors");
-  run->add_option("--threads", threads, "cap the number of TBB threads")->check(CLI::PositiveNumber);
+  run->add_option("--threads", threads, "cap the number of TBB threads")->check(vesph::cli::kPositive);
 
   bool retry_failed = false, allow_large = false;
   run->add_flag("--retry-failed", retry_failed, "study: run again the runs recorded as failed");
