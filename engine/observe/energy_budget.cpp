@@ -9,6 +9,7 @@
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
 #include "engine/step/pair_loop.hpp"
+#include "engine/step/velocity_gradient_term.hpp"
 #include "engine/step/sphere_phase.hpp"
 
 namespace vesph {
@@ -84,13 +85,7 @@ template <bool Polymer, bool Spheres>
   auto times = [](const std::array<Lanes, 6>& t, const Lanes& ex, const Lanes& ey, const Lanes& ez) -> Lanes3 {
     return {t[0] * ex + t[3] * ey + t[4] * ez, t[3] * ex + t[1] * ey + t[5] * ez, t[4] * ex + t[5] * ey + t[2] * ez};
   };
-  auto add_gradient = [&](const Lanes& w, const Lanes& vx, const Lanes& vy, const Lanes& vz, const Lanes& ex,
-                          const Lanes& ey, const Lanes& ez) {
-    const Lanes wx = w * vx, wy = w * vy, wz = w * vz;
-    s.kappa[0] -= wx * ex; s.kappa[1] -= wx * ey; s.kappa[2] -= wx * ez;
-    s.kappa[3] -= wy * ex; s.kappa[4] -= wy * ey; s.kappa[5] -= wy * ez;
-    s.kappa[6] -= wz * ex; s.kappa[7] -= wz * ey; s.kappa[8] -= wz * ez;
-  };
+
   for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.boundary_begin(c),
                          [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
     const Lanes rij = stdx::sqrt(r2);
@@ -109,7 +104,7 @@ template <bool Polymer, bool Spheres>
     s.fz += viscous_part * ez - dw * pe.z;
     s.density_rate_fluid += dw * ev;
     if constexpr (Polymer) {
-      add_gradient(dw * inv_dj, vx, vy, vz, ex, ey, ez);
+      add_velocity_gradient_term(s.kappa, dw * inv_dj, vx, vy, vz, ex, ey, ez);
       const Lanes3 te = times(tau_i, ex, ey, ez);
       s.polymer_fluid += dw * (vx * te.x + vy * te.y + vz * te.z);
     }
@@ -134,7 +129,7 @@ template <bool Polymer, bool Spheres>
     s.fz += fz;
     s.density_rate_boundary += dw * (ex * ux + ey * uy + ez * uz);
     if constexpr (Polymer) {
-      add_gradient(dw * inv_di, vx, vy, vz, ex, ey, ez);
+      add_velocity_gradient_term(s.kappa, dw * inv_di, vx, vy, vz, ex, ey, ez);
       const Lanes3 te = times(tau_i, ex, ey, ez);
       s.polymer_boundary += 2.0 * dw * (ux * te.x + uy * te.y + uz * te.z);
     }

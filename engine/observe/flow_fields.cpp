@@ -7,6 +7,7 @@
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
 #include "engine/step/pair_loop.hpp"
+#include "engine/step/velocity_gradient_term.hpp"
 #include "engine/step/viscous_pair_power.hpp"
 
 namespace vesph {
@@ -42,14 +43,7 @@ template <bool Spheres>
   const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
   ClusterFlowSums s;
   for (Lanes& k : s.kappa) k = 0.0;
-  // κ's term −(W'/d) v_ij eᵀ of one partner, d = d_j (fluid) or d_i (boundary).
-  auto add_gradient = [&](const Lanes& w, const Lanes& vx, const Lanes& vy, const Lanes& vz, const Lanes& ex,
-                          const Lanes& ey, const Lanes& ez) {
-    const Lanes wx = w * vx, wy = w * vy, wz = w * vz;
-    s.kappa[0] -= wx * ex; s.kappa[1] -= wx * ey; s.kappa[2] -= wx * ez;
-    s.kappa[3] -= wy * ex; s.kappa[4] -= wy * ey; s.kappa[5] -= wy * ez;
-    s.kappa[6] -= wz * ex; s.kappa[7] -= wz * ey; s.kappa[8] -= wz * ez;
-  };
+
   for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.boundary_begin(c),
                          [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
     const Lanes rij = stdx::sqrt(r2);
@@ -58,7 +52,7 @@ template <bool Spheres>
     const Lanes w = kernel.derivative(rij) * inv_d[j];
     const Lanes vx = vi.x - v[3 * j], vy = vi.y - v[3 * j + 1], vz = vi.z - v[3 * j + 2];
     s.theta += fluid_pair_viscous_power(w, ex * vx + ey * vy + ez * vz, inv_r);
-    add_gradient(w, vx, vy, vz, ex, ey, ez);
+    add_velocity_gradient_term(s.kappa, w, vx, vy, vz, ex, ey, ez);
   });
   for_each_cluster_entry(list, x, c, list.boundary_begin(c), list.cluster_end(c),
                          [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
@@ -71,7 +65,7 @@ template <bool Spheres>
     const Lanes e_rigid = ex * (vi.x - no_slip.rigid.x()) + ey * (vi.y - no_slip.rigid.y()) +
                           ez * (vi.z - no_slip.rigid.z());
     s.theta += boundary_pair_viscous_power(w, ex * vx + ey * vy + ez * vz, e_rigid, inv_r);
-    add_gradient(w, vx, vy, vz, ex, ey, ez);
+    add_velocity_gradient_term(s.kappa, w, vx, vy, vz, ex, ey, ez);
   });
   return s;
 }
