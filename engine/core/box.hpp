@@ -6,6 +6,8 @@
 
 namespace vesph {
 
+inline constexpr double kDimensions = 3.0;  // D, the dimension of space in (2.1)
+
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 

@@ -15,7 +15,6 @@
 namespace vesph {
 namespace {
 
-constexpr double kDimensions = 3.0;  // D in (2.1)
 
 // The box-wide sums of the pass, before the division by the volume.
 struct Totals {
@@ -225,7 +224,6 @@ EnergyBudget compute_energy_budget(const System& system, const FlowFields& field
   double boundary_power = t.boundary_power;
   if (spheres) {
     const RigidSpheres& s = *system.spheres;
-    const SphereSpec& spec = *system.spec.spheres;
     const BodyPairPower pairs = body_pair_power(system);
     boundary_power += pairs.boundary_power;
     kinetic_rate += pairs.free_body_power;
@@ -233,17 +231,16 @@ EnergyBudget compute_energy_budget(const System& system, const FlowFields& field
     if (s.moves_freely) {
       for (std::size_t k = 0; k < s.count(); ++k) {
         kinetic += 0.5 * s.mass * s.velocity[k].squaredNorm() + 0.5 * s.inertia * s.spin[k].squaredNorm();
-        if (spec.repulsion.enabled) {
+        if (system.repulsion) {
           const double power = s.velocity[k].dot(s.contact_force[k]);
           kinetic_rate += power;
           b.contact_power += power / volume;
         }
       }
-      if (spec.lubrication.enabled) {
-        const Lubrication lubrication = scene_lubrication(system);
+      if (system.lubrication) {
         for (const SpherePair& pair : s.close_pairs) {
           const Vec3 relative = s.velocity[pair.first] - s.velocity[pair.second];
-          const double power = lubrication.force(pair, relative).dot(relative);  // on the pair, ≤ 0
+          const double power = system.lubrication->force(pair, relative).dot(relative);  // on the pair, ≤ 0
           kinetic_rate += power;
           b.lubrication_dissipation -= power / volume;
         }
@@ -280,9 +277,8 @@ std::vector<std::pair<std::string, double EnergyBudget::*>> energy_budget_column
                        {"dissipation_elastic", &B::elastic_dissipation},
                        {"power_mirrored_stress", &B::mirrored_stress_power}});
   if (system.spheres) {
-    const SphereSpec& spec = *system.spec.spheres;
-    if (spec.lubrication.enabled) c.emplace_back("dissipation_lubrication", &B::lubrication_dissipation);
-    if (spec.repulsion.enabled) c.emplace_back("power_contact", &B::contact_power);
+    if (system.lubrication) c.emplace_back("dissipation_lubrication", &B::lubrication_dissipation);
+    if (system.repulsion) c.emplace_back("power_contact", &B::contact_power);
     if (system.body_pairs) c.emplace_back("power_body_pair_pressure", &B::body_pair_pressure_power);
   }
   return c;

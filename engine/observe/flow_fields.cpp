@@ -12,7 +12,6 @@
 
 namespace vesph {
 namespace {
-constexpr double kDimensions = 3.0;
 
 struct Totals {
   double viscous = 0.0, elastic = 0.0;

@@ -22,7 +22,6 @@ struct BodyPairLaw {
 
   static BodyPairLaw from(const QuinticKernel& kernel, const EquationOfState& eos, double solvent_viscosity,
                           double reference_number_density) {
-    constexpr double kDimensions = 3.0;  // D in (2.1)
     const double n0 = reference_number_density;
     return {kernel, 2.0 * eos.pressure(n0) / (n0 * n0), 2.0 * (kDimensions + 2.0) * solvent_viscosity / (n0 * n0)};
   }

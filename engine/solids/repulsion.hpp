@@ -5,7 +5,7 @@
 
 #include "engine/scene/sphere_spec.hpp"
 #include "engine/solids/sphere_pairs.hpp"
-#include "engine/step/force_phase.hpp"
+#include "engine/solids/wall_forces.hpp"
 
 namespace vesph {
 

@@ -9,7 +9,6 @@
 namespace vesph {
 namespace {
 
-constexpr double kDimensions = 3.0;  // D in (2.1)
 
 // What the fluid–boundary pairs exert back on the boundaries.
 struct Reactions {

@@ -13,24 +13,6 @@ namespace {
 
 constexpr std::size_t kMaxContactSubsteps = 100000;
 
-double lubrication_viscosity(const SceneSpec& spec) {
-  return spec.spheres->lubrication.viscosity == LubricationViscosity::solvent ? spec.fluid.solvent_viscosity
-                                                                              : spec.fluid.total_viscosity();
-}
-
-}  // namespace
-
-Lubrication scene_lubrication(const System& system) {
-  return {system.spec.spheres->lubrication, system.spheres->radius, lubrication_viscosity(system.spec)};
-}
-
-namespace {
-
-Repulsion make_repulsion(const System& system) {
-  const SphereSpec& spec = *system.spec.spheres;
-  return {spec.repulsion, system.spheres->radius, spec.lubrication.min_gap * system.spheres->radius};
-}
-
 ContactDriftInput contact_input(const System& system, const Repulsion& repulsion) {
   const RigidSpheres& s = *system.spheres;
   return {repulsion,         system.box(),     s.radius, s.mass, system.spec.boundaries == Boundaries::walls,
@@ -40,12 +22,9 @@ ContactDriftInput contact_input(const System& system, const Repulsion& repulsion
 }  // namespace
 
 WallForces compute_sphere_contacts(System& system) {
-  const SphereSpec& spec = *system.spec.spheres;
   RigidSpheres& s = *system.spheres;
-  const Lubrication lubrication = scene_lubrication(system);
-  const Repulsion repulsion = make_repulsion(system);
-  const double reach = std::max(spec.lubrication.enabled ? lubrication.reach() : 0.0,
-                                spec.repulsion.enabled ? repulsion.reach() : 0.0);
+  const double reach = std::max(system.lubrication ? system.lubrication->reach() : 0.0,
+                                system.repulsion ? system.repulsion->reach() : 0.0);
   SpherePairs pairs = find_sphere_pairs(s.centre, s.radius, system.box(), reach);
   s.close_pairs = std::move(pairs.close);
   s.smallest_gap = pairs.smallest_gap;
@@ -56,18 +35,15 @@ WallForces compute_sphere_contacts(System& system) {
       s.smallest_wall_gap_seen =
           std::min({s.smallest_wall_gap_seen, c.z() - s.radius, system.walls.top - c.z() - s.radius});
   // Held spheres: what holds them takes every contact force.
-  if (!spec.repulsion.enabled || !s.moves_freely) return {};
-  return repulsion_forces(contact_input(system, repulsion), s.close_pairs, s.centre, s.contact_force);
+  if (!system.repulsion || !s.moves_freely) return {};
+  return repulsion_forces(contact_input(system, *system.repulsion), s.close_pairs, s.centre, s.contact_force);
 }
 
 void kick_spheres_with_lubrication(System& system, double h) {
   RigidSpheres& s = *system.spheres;
   if (!s.moves_freely) return;
   kick_spheres(s, h);
-  const SphereSpec& spec = *system.spec.spheres;
-  if (!spec.lubrication.enabled) return;
-  const Lubrication lubrication = scene_lubrication(system);
-  (void)lubrication.integrate(s.close_pairs, s.mass, s.velocity, h);
+  if (system.lubrication) (void)system.lubrication->integrate(s.close_pairs, s.mass, s.velocity, h);
 }
 
 WallForces drift_spheres_with_contacts(System& system, double dt) {
@@ -77,13 +53,12 @@ WallForces drift_spheres_with_contacts(System& system, double dt) {
     else rotate_spheres(s, system.particles, dt);
     return {};
   }
-  if (!system.spec.spheres->repulsion.enabled) {
+  if (!system.repulsion) {
     drift_spheres(s, system.particles, dt);
     return {};
   }
-  const Repulsion repulsion = make_repulsion(system);
-  const ContactDriftResult r =
-      drift_with_repulsion(contact_input(system, repulsion), s.close_pairs, s.centre, s.velocity, s.contact_force, dt);
+  const ContactDriftResult r = drift_with_repulsion(contact_input(system, *system.repulsion), s.close_pairs, s.centre,
+                                                    s.velocity, s.contact_force, dt);
   if (r.exceeded)
     throw InstabilityError("contact sub-steps", r.sphere, system.step, static_cast<double>(r.substeps),
                            "its repulsion needs sub-steps of " + std::to_string(r.substep) + " against a step of " +

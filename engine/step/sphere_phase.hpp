@@ -2,13 +2,9 @@
 // The sphere-only parts of a step: contact forces at the current positions, the
 // semi-implicit lubrication after each kick, and the drift with the repulsion
 // sub-stepped inside it. Called only for scenes with spheres.
-#include "engine/solids/lubrication.hpp"
 #include "engine/step/force_phase.hpp"
 
 namespace vesph {
-
-// The scene's lubrication law (η_s or η_t as it says).
-Lubrication scene_lubrication(const System& system);
 
 // Finds close sphere pairs, records the smallest gaps, and sets the repulsion
 // (contact_force) at the current positions; returns the walls' repulsion on the spheres.

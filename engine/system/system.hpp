@@ -12,6 +12,8 @@
 #include "engine/neighbour/neighbour_list.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/solids/body_pair_law.hpp"
+#include "engine/solids/lubrication.hpp"
+#include "engine/solids/repulsion.hpp"
 #include "engine/solids/rigid_spheres.hpp"
 #include "engine/system/particles.hpp"
 
@@ -27,6 +29,8 @@ struct System {
   std::optional<OldroydB> polymer;
   std::optional<RigidSpheres> spheres;  // absent ⇒ no sphere data, lubrication or repulsion
   std::optional<BodyPairLaw> body_pairs;  // absent ⇒ boundary particles of different bodies ignore each other
+  std::optional<Lubrication> lubrication;  // absent ⇒ no lubrication (no spheres, or switched off)
+  std::optional<Repulsion> repulsion;      // absent ⇒ no repulsion
   NeighbourList neighbours;
   double neighbours_built_at = 0.0;  // time of the last neighbour-list build
   double time = 0.0;

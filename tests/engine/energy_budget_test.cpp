@@ -57,10 +57,9 @@ TEST(EnergyBudget, RatesEqualSourcesAndTheKineticRateIsThePowerOfTheStepsForces)
   const RigidSpheres& sp = *s.spheres;
   for (std::size_t k = 0; k < sp.count(); ++k)
     power += sp.velocity[k].dot(sp.force[k] + sp.contact_force[k]) + sp.spin[k].dot(sp.torque[k]);
-  const Lubrication lubrication = scene_lubrication(s);
   for (const SpherePair& pair : sp.close_pairs) {
     const Vec3 relative = sp.velocity[pair.first] - sp.velocity[pair.second];
-    power += lubrication.force(pair, relative).dot(relative);
+    power += s.lubrication->force(pair, relative).dot(relative);
   }
   EXPECT_NEAR(b.kinetic_rate * s.box().volume(), power, 1e-10 * scale * s.box().volume());
 }
