@@ -20,6 +20,7 @@
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_error.hpp"
 #include "engine/io/snapshot.hpp"
+#include "engine/io/write_error.hpp"
 #include "engine/scene/resource_estimate.hpp"
 #include "engine/scene/scene_warnings.hpp"
 #include "engine/step/instability.hpp"
@@ -102,7 +103,11 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
     matrix_run = "matrix/" + vesph::studies::companion_key(*companion);
     if (!quiet) std::printf("matrix companion (the pure matrix at this dx, L_z, shear rate): %s/%s\n", out_dir.c_str(), matrix_run.c_str());
     try {
-      matrix = vesph::studies::run_matrix_companion(*companion, out_dir + "/" + matrix_run);
+      matrix = vesph::studies::run_matrix_companion(*companion, out_dir + "/" + matrix_run, vesph::cli::stop_signal);
+    } catch (const vesph::RunInterrupted&) {
+      throw;  // stopped at its checkpoint: the same command resumes it
+    } catch (const vesph::WriteError&) {
+      throw;
     } catch (const std::exception& e) {
       throw std::runtime_error("the matrix companion " + out_dir + "/" + matrix_run + " failed: " + e.what());
     }

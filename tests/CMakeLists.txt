@@ -30,6 +30,7 @@ vesph_test(single_sphere_shear_test engine/single_sphere_shear_test.cpp)
 vesph_test(sphere_motion_test engine/sphere_motion_test.cpp)
 vesph_test(body_pairs_test engine/body_pairs_test.cpp)
 vesph_test(energy_budget_test engine/energy_budget_test.cpp)
+vesph_test(stop_resume_test engine/stop_resume_test.cpp)
 vesph_test(bulk_spin_test engine/bulk_spin_test.cpp)
 vesph_test(suspension_contact_test engine/suspension_contact_test.cpp)
 

@@ -24,14 +24,13 @@ void write_atomically(const std::string& path, const std::function<void(const st
     write(temporary);
     std::filesystem::rename(temporary, target, ec);
     if (ec) throw WriteError(path, ec.value(), "renaming the finished file into place");
-  } catch (const WriteError&) {
+  } catch (const WriteError& e) {
+    std::filesystem::remove(temporary, ec);
+    // Name the file the caller asked for, not its temporary.
+    throw WriteError(path, e.error_number(), e.detail());
+  } catch (...) {
     std::filesystem::remove(temporary, ec);
     throw;
-  } catch (const std::exception& e) {
-    // The writer's own failure (a stream, HDF5): name the file it was for and the system's reason.
-    const int reason = errno;
-    std::filesystem::remove(temporary, ec);
-    throw WriteError(path, reason, e.what());
   }
 }
 

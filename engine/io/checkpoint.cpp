@@ -83,7 +83,8 @@ void save_checkpoint(const std::string& path, const System& s, const CheckpointP
     out.value(sp->smallest_gap_seen);
     out.value(sp->smallest_wall_gap_seen);
   }
-  out.vector(std::vector<std::uint64_t>{series.rows()});
+  out.vector(std::vector<std::uint64_t>{series.rows(), series.names().size()});
+  for (const auto& name : series.names()) out.string(name);
   for (const auto& column : series.columns()) out.vector(column);
   micro.save(out);
   out.value(crc_of(out.bytes().data(), out.bytes().size()));
@@ -120,67 +121,85 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
   (void)in.value<std::uint64_t>();
   if (in.string() != resolved_scene_json(s.spec))
     throw std::runtime_error(path + " belongs to another scene; remove it to start afresh");
-  progress.next_sample = in.value<std::int64_t>();
-  progress.wall_seconds = in.value<double>();
+  // Format 04 carried no column names: a layout it does not match reads as garbage, which
+  // is another version, not a damaged file of this one.
   std::vector<Vec3> reference;
-  if (with_reference) {
-    progress.steps_into_sample = in.value<std::int64_t>();
-    const auto partial = in.eigen_vector<Vec3>();
-    if (partial.size() != 2) throw DamagedCheckpoint(path + " is damaged (partial sample)");
-    progress.partial_force_bottom = partial[0];
-    progress.partial_force_top = partial[1];
-  }
-  s.time = in.value<double>();
-  s.step = in.value<std::int64_t>();
-  if (with_reference) {
-    s.neighbours_built_at = in.value<double>();
-    reference = in.eigen_vector<Vec3>();
-  }
   Particles& p = s.particles;
-  auto same_size = [&](auto&& loaded, auto& target) {
-    if (loaded.size() != target.size()) throw std::runtime_error(path + " does not match the scene's particles");
-    target = std::move(loaded);
-  };
-  same_size(in.eigen_vector<Vec3>(), p.position);
-  same_size(in.eigen_vector<Vec3>(), p.velocity);
-  same_size(in.eigen_vector<Vec3>(), p.acceleration);
-  same_size(in.vector<double>(), p.number_density);
-  same_size(in.eigen_vector<Mat3>(), p.conformation);
-  same_size(in.eigen_vector<Mat3>(), p.velocity_gradient);
-  same_size(in.vector<std::array<double, 6>>(), p.boundary_drag);
-  const bool has_spheres = in.value<std::uint8_t>() != 0;
-  if (has_spheres != s.spheres.has_value()) throw std::runtime_error(path + " does not match the scene's spheres");
-  if (auto& sp = s.spheres) {
-    same_size(in.eigen_vector<Vec3>(), sp->centre);
-    same_size(in.eigen_vector<Vec3>(), sp->velocity);
-    same_size(in.eigen_vector<Vec3>(), sp->spin);
-    const auto q = in.eigen_vector<Eigen::Vector4d>();
-    if (q.size() != sp->orientation.size()) throw std::runtime_error(path + " does not match the scene's spheres");
-    for (std::size_t k = 0; k < q.size(); ++k) sp->orientation[k].coeffs() = q[k];
-    same_size(in.eigen_vector<Vec3>(), sp->force);
-    same_size(in.eigen_vector<Vec3>(), sp->torque);
-    same_size(in.eigen_vector<Vec3>(), sp->contact_force);
-    sp->contact_substeps_most = in.value<std::uint64_t>();
-    same_size(in.eigen_vector<Vec3>(), sp->offset);
-    same_size(in.eigen_vector<Vec3>(), sp->image);
-    const auto index = in.vector<std::uint32_t>();
-    const auto normal = in.eigen_vector<Vec3>();
-    const auto gap = in.vector<double>();
-    sp->close_pairs.clear();
-    for (std::size_t k = 0; k < gap.size(); ++k) sp->close_pairs.push_back({index[2 * k], index[2 * k + 1], normal[k], gap[k]});
-    sp->smallest_gap = in.value<double>();
-    sp->smallest_gap_seen = in.value<double>();
-    sp->smallest_wall_gap_seen = in.value<double>();
+  try {
+    progress.next_sample = in.value<std::int64_t>();
+    progress.wall_seconds = in.value<double>();
+    if (with_reference) {
+      progress.steps_into_sample = in.value<std::int64_t>();
+      const auto partial = in.eigen_vector<Vec3>();
+      if (partial.size() != 2) throw DamagedCheckpoint(path + " is damaged (partial sample)");
+      progress.partial_force_bottom = partial[0];
+      progress.partial_force_top = partial[1];
+    }
+    s.time = in.value<double>();
+    s.step = in.value<std::int64_t>();
+    if (with_reference) {
+      s.neighbours_built_at = in.value<double>();
+      reference = in.eigen_vector<Vec3>();
+    }
+    auto same_size = [&](auto&& loaded, auto& target) {
+      if (loaded.size() != target.size()) throw std::runtime_error(path + " does not match the scene's particles");
+      target = std::move(loaded);
+    };
+    same_size(in.eigen_vector<Vec3>(), p.position);
+    same_size(in.eigen_vector<Vec3>(), p.velocity);
+    same_size(in.eigen_vector<Vec3>(), p.acceleration);
+    same_size(in.vector<double>(), p.number_density);
+    same_size(in.eigen_vector<Mat3>(), p.conformation);
+    same_size(in.eigen_vector<Mat3>(), p.velocity_gradient);
+    same_size(in.vector<std::array<double, 6>>(), p.boundary_drag);
+    const bool has_spheres = in.value<std::uint8_t>() != 0;
+    if (has_spheres != s.spheres.has_value()) throw std::runtime_error(path + " does not match the scene's spheres");
+    if (auto& sp = s.spheres) {
+      same_size(in.eigen_vector<Vec3>(), sp->centre);
+      same_size(in.eigen_vector<Vec3>(), sp->velocity);
+      same_size(in.eigen_vector<Vec3>(), sp->spin);
+      const auto q = in.eigen_vector<Eigen::Vector4d>();
+      if (q.size() != sp->orientation.size()) throw std::runtime_error(path + " does not match the scene's spheres");
+      for (std::size_t k = 0; k < q.size(); ++k) sp->orientation[k].coeffs() = q[k];
+      same_size(in.eigen_vector<Vec3>(), sp->force);
+      same_size(in.eigen_vector<Vec3>(), sp->torque);
+      same_size(in.eigen_vector<Vec3>(), sp->contact_force);
+      sp->contact_substeps_most = in.value<std::uint64_t>();
+      same_size(in.eigen_vector<Vec3>(), sp->offset);
+      same_size(in.eigen_vector<Vec3>(), sp->image);
+      const auto index = in.vector<std::uint32_t>();
+      const auto normal = in.eigen_vector<Vec3>();
+      const auto gap = in.vector<double>();
+      sp->close_pairs.clear();
+      for (std::size_t k = 0; k < gap.size(); ++k) sp->close_pairs.push_back({index[2 * k], index[2 * k + 1], normal[k], gap[k]});
+      sp->smallest_gap = in.value<double>();
+      sp->smallest_gap_seen = in.value<double>();
+      sp->smallest_wall_gap_seen = in.value<double>();
+    }
+    const auto rows = in.vector<std::uint64_t>();
+    if (with_reference) {
+      // Columns are added as vesph grows: a checkpoint recorded with others is of another version.
+      std::vector<std::string> names(rows.size() > 1 ? rows[1] : 0);
+      for (auto& n : names) n = in.string();
+      if (names != series.names())
+        throw DamagedCheckpoint(path + " was written by another vesph version (its time series has other columns); "
+                                       "remove it to restart the run from the beginning");
+    }
+    std::vector<std::vector<double>> columns(series.names().size());
+    for (auto& c : columns) {
+      c = in.vector<double>();
+      if (c.size() != rows.at(0)) throw std::runtime_error(path + " is damaged (time-series lengths)");
+    }
+    series.restore_columns(std::move(columns));
+    micro.load(in);
+    if (!in.done()) throw std::runtime_error(path + " is damaged (trailing data)");
+  } catch (const DamagedCheckpoint&) {
+    throw;
+  } catch (const std::exception& e) {
+    if (with_reference) throw;
+    throw DamagedCheckpoint(path + " (format 04) does not match this vesph's layout (" + e.what() +
+                            "); remove it to restart the run from the beginning");
   }
-  const auto rows = in.vector<std::uint64_t>();
-  std::vector<std::vector<double>> columns(series.names().size());
-  for (auto& c : columns) {
-    c = in.vector<double>();
-    if (c.size() != rows.at(0)) throw std::runtime_error(path + " is damaged (time-series lengths)");
-  }
-  series.restore_columns(std::move(columns));
-  micro.load(in);
-  if (!in.done()) throw std::runtime_error(path + " is damaged (trailing data)");
   // The list the run had: built from the saved reference positions at the saved time (a
   // format-04 checkpoint was taken right after a rebuild from the current positions).
   if (reference.empty()) {
@@ -190,6 +209,10 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
     s.neighbours.set_affine_shear(s.spec.shear_rate, 0.5 * s.box().length.z());
     s.neighbours.build(reference, p.fluid_count, s.box(), s.spec.cutoff, s.spec.numerics.neighbour_skin * s.spec.cutoff);
   }
+  // 1/d as the density pass forms it from the saved d: a sample taken before the next step
+  // (a stop on a sample's last step) reads it.
+  p.inverse_density.resize(p.number_density.size());
+  for (std::size_t i = 0; i < p.number_density.size(); ++i) p.inverse_density[i] = 1.0 / p.number_density[i];
   return true;
 }
 

@@ -1,6 +1,7 @@
 #include "engine/io/hdf5_writer.hpp"
 
 #include "engine/io/quantity_units.hpp"
+#include "engine/io/write_error.hpp"
 
 #include <hdf5.h>
 
@@ -8,11 +9,13 @@
 
 namespace vesph {
 namespace {
+// The file being written, for the messages (one writer at a time per thread).
+thread_local std::string current_file;
 void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: failed to " + what);
+  if (status < 0) throw WriteError(current_file, errno, "HDF5 could not " + what);
 }
 hid_t checked(hid_t id, const std::string& what) {
-  if (id < 0) throw std::runtime_error("HDF5: failed to " + what);
+  if (id < 0) throw WriteError(current_file, errno, "HDF5 could not " + what);
   return id;
 }
 }  // namespace
@@ -22,6 +25,8 @@ namespace {
 // exception's message, which write_atomically completes with the file and errno, says it.
 hid_t create_quietly(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  current_file = path;
+  errno = 0;
   return checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + path);
 }
 }  // namespace

@@ -15,12 +15,13 @@ class WriteError : public std::runtime_error {
   WriteError(const std::string& path, int error_number, const std::string& what = "")
       : std::runtime_error("cannot write '" + path + "'" + (what.empty() ? "" : " (" + what + ")") +
                            (error_number ? std::string(": ") + std::strerror(error_number) : std::string())),
-        path_(path), error_number_(error_number) {}
+        path_(path), detail_(what), error_number_(error_number) {}
   [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] const std::string& detail() const { return detail_; }
   [[nodiscard]] int error_number() const { return error_number_; }
 
  private:
-  std::string path_;
+  std::string path_, detail_;
   int error_number_;
 };
 

@@ -28,14 +28,16 @@ const nlohmann::json& JsonReader::lookup(const std::string& key) {
 
 namespace {
 // Every scene quantity is computed with in double precision, with products of several of
-// them (c_s²ρ, η/h², …): a magnitude beyond 1e15 or below 1e-15 in the scene's own units
-// overflows or underflows on the way (1e308 for a viscosity gave "about inf steps", then
-// "unstable: velocity -nan" at step 1), and no physical scene needs one; rescaling the units does.
+// them (c_s²ρ, η/h², …): a magnitude beyond 1e15 in the scene's own units overflows on the
+// way (1e308 for a viscosity gave "about inf steps", then "unstable: velocity -nan" at step
+// 1), and a scale (a positive quantity: dx, a viscosity, a time) below 1e-15 underflows; no
+// physical scene needs either, rescaling the units does. Signed values (coordinates,
+// velocities) may be as small as they like: 5.6e-17 for a computed 0 is fine.
 constexpr double kLargest = 1e15, kSmallest = 1e-15;
-void check_magnitude(const std::string& where, double x) {
+void check_magnitude(const std::string& where, double x, bool scale = false) {
   if (!std::isfinite(x)) throw SceneError(where, "must be finite");
   const double m = std::abs(x);
-  if (m > kLargest || (m > 0.0 && m < kSmallest)) {
+  if (m > kLargest || (scale && m > 0.0 && m < kSmallest)) {
     char text[200];
     std::snprintf(text, sizeof text,
                   "%g is outside the range vesph computes in (1e-15 to 1e15 in magnitude, in the scene's units); "
@@ -62,12 +64,14 @@ std::optional<double> JsonReader::optional_number(const std::string& key) {
 double JsonReader::positive(const std::string& key) {
   const double x = number(key);
   if (!(x > 0.0)) throw SceneError(key_path(key), "must be positive, got " + std::to_string(x));
+  check_magnitude(key_path(key), x, true);
   return x;
 }
 
 double JsonReader::non_negative(const std::string& key) {
   const double x = number(key);
   if (x < 0.0) throw SceneError(key_path(key), "must not be negative, got " + std::to_string(x));
+  check_magnitude(key_path(key), x, true);
   return x;
 }
 

@@ -89,12 +89,13 @@ FitResult fit_curve(const std::string& model_name, const std::vector<Observation
   if (options.residual == ResidualForm::log)
     for (const auto& o : data)
       if (!(o.y > 0.0)) throw DataError(model_name + ": log residuals need positive data (got " + std::to_string(o.y) + ")");
-  // Repeated rows add no shape: the parameters need more distinct abscissae (per quantity) than there are of them.
+  // Repeated rows add no shape: the parameters need at least as many distinct abscissae (per
+  // quantity) as there are of them (replicates at one rate still fix a one-parameter scale).
   std::vector<std::pair<int, double>> distinct;
   for (const auto& o : data) distinct.emplace_back(o.channel, o.x);
   std::sort(distinct.begin(), distinct.end());
   const auto distinct_count = std::unique(distinct.begin(), distinct.end()) - distinct.begin();
-  if (distinct_count <= free)
+  if (distinct_count < free)
     throw DataError(model_name + ": the " + std::to_string(data.size()) + " data rows hold only " +
                     std::to_string(distinct_count) + " distinct shear rates (per quantity), which cannot determine " +
                     std::to_string(free) + " free parameters");
@@ -177,7 +178,10 @@ FitResult fit_curve(const std::string& model_name, const std::vector<Observation
   }
   // Without measurement errors the residual scatter sets the scale (as curve_fit does). Data
   // exactly on the model with no errors leave nothing to set it: the uncertainty is unknown, not 0.
-  const bool exact = !weighted && result.goodness.rms_residual <= 1e-12;
+  double y_scale = 0.0;
+  for (const auto& o : data) y_scale = std::max(y_scale, std::abs(o.y));
+  const double residual_scale = options.residual == ResidualForm::absolute ? y_scale : 1.0;
+  const bool exact = !weighted && result.goodness.rms_residual <= 1e-12 * residual_scale;
   result.uncertainty_estimable = !exact;
   const double scale = weighted ? 1.0 : result.goodness.reduced_chi_squared;
   int tangent = 0;

@@ -145,7 +145,8 @@ def viscosity_vs_phi(study, plt, out, quantity="relative_viscosity", extra=()):
             if phi <= 0:
                 continue
             de = s.des(phi)[0]
-            e = ensemble([s.value(m, quantity) for m in s.at(phi, de) if s.value(m, quantity) is not None])
+            e = ensemble([s.value(m, quantity) for m in s.at(phi, de)
+                          if m["placement"] != "lattice" and s.value(m, quantity) is not None])
             if e:
                 points.append({"study": s.name, "phi": phi, "de": de, "mean": e[0], "stderr": e[1], "members": e[2]})
     if len({p["phi"] for p in points}) < 2:
@@ -307,11 +308,13 @@ def dissipation_scaling(study, plt, out, vesph):
                 xs.append(de), ys.append(e[0]), es.append(e[1])
         series.append((phi, xs, ys, es))
     table = os.path.join(out, "paper_dissipation_fit.csv")
+    # An error of 0 (a window too short for block averaging) leaves the fit unweighted.
+    weighted = all(e > 0 for _, _, _, es in series for e in es)
     with open(table, "w") as f:
-        f.write("deborah,mean_conformation_excess,mean_conformation_excess_stderr,volume_fraction\n")
+        f.write("deborah,mean_conformation_excess,%svolume_fraction\n" % ("mean_conformation_excess_stderr," if weighted else ""))
         for phi, xs, ys, es in series:
             for x, y, e in zip(xs, ys, es):
-                f.write("%r,%r,%r,%r\n" % (x, y, e, phi))
+                f.write(("%r,%r,%r,%r\n" % (x, y, e, phi)) if weighted else ("%r,%r,%r\n" % (x, y, phi)))
     fit_file = os.path.join(out, "paper_dissipation_fit.json")
     r = subprocess.run([vesph, "fit", "dissipation-scaling", table, "--out", fit_file], capture_output=True, text=True)
     groups = []
@@ -324,7 +327,10 @@ def dissipation_scaling(study, plt, out, vesph):
     for k, (phi, xs, ys, es) in enumerate(series):
         g = fits.get(phi, {})
         alpha = g.get("power_law", {}).get("parameters", {}).get("alpha")
-        label = "phi = %g" % phi + (", alpha = %.3f +/- %.3f" % (alpha["value"], alpha["stderr"]) if alpha else "")
+        label = "phi = %g" % phi
+        if alpha:
+            label += ", alpha = %.3f" % alpha["value"]
+            label += " +/- %.3f" % alpha["stderr"] if alpha.get("stderr") is not None else " (error not estimable)"
         scaled = [y / x ** 2 for x, y in zip(xs, ys)]
         ax.errorbar(xs, scaled, [e / x ** 2 for x, e in zip(xs, es)], marker="o", capsize=3, color="C%d" % k, label=label)
         data["series"].append({"phi": phi, "de": xs, "scaled": scaled, "alpha": alpha,

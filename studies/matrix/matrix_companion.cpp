@@ -60,7 +60,8 @@ std::string companion_key(const SceneSpec& companion) {
   return text;
 }
 
-nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& directory) {
+nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& directory,
+                                    const std::function<int()>& stop_requested) {
   const nlohmann::json scene = nlohmann::json::parse(resolved_scene_json(companion));
   const fs::path scene_file = directory / "scene.json", summary_file = directory / "summary.json";
   if (fs::exists(scene_file) && read_json_file(scene_file) != scene)
@@ -77,6 +78,7 @@ nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& 
   Simulation sim(companion);
   RunControl control;
   control.checkpoint_file = (directory / "checkpoint.bin").string();
+  control.stop_requested = stop_requested;
   const RunResult result = sim.run(control);
   write_run_file((directory / "run.h5").string(), sim.system(), result);
   write_summary_file(summary_file.string(), sim.system(), result);  // last: marks it finished

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -27,7 +28,9 @@ std::string companion_key(const SceneSpec& companion);
 // Runs the companion in `directory` (DIR/scene.json, checkpoint.bin while running, run.h5,
 // summary.json), or reads its summary if a finished one for the same scene is there. A
 // directory holding another scene, or an unreadable summary, is an error naming the file.
-nlohmann::json run_matrix_companion(const SceneSpec& companion, const std::filesystem::path& directory);
+// stop_requested: as RunControl's (the companion stops at a checkpoint, RunInterrupted).
+nlohmann::json run_matrix_companion(const SceneSpec& companion, const std::filesystem::path& directory,
+                                    const std::function<int()>& stop_requested = {});
 
 // Rewrites a suspension's summary: `relative_viscosity` becomes η_wall / η_wall(matrix)
 // (errors combined in quadrature), the value relative to η_t moves to

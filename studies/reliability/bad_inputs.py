@@ -1,7 +1,8 @@
 """The reliability battery: malformed and hostile inputs, one class at a time, through the
 command line as a user would give them. Each case states what it must get: a clear error
-(exit 2, the message naming the key, file, row or option), a warning on a valid input, or a
-write failure (exit 1 naming the file). A crash (a signal), a hang (past the timeout) or any
+(exit 2, the message naming the key, file, row or option), a warning on a valid input, a
+degenerate input accepted with the degeneracy flagged in the output, or a write failure (exit 1
+naming the file). A crash (a signal), a hang (past the timeout) or any
 other outcome is a defect. Writes results/RELIABILITY.md.
 
 Run: bash scripts/reliability.sh   (or /usr/bin/python3 studies/reliability/bad_inputs.py BUILD/vesph OUT.md)
@@ -92,7 +93,8 @@ CASES = [
     ("CSV data", "not a number", "shear_rate,N1\n1,2\n2,abc\n", ["calibrate", "FILE", "--polymer-fraction", "0.3", "--total-viscosity", "2"], "error", "abc"),
     ("CSV data", "negative shear rate", "shear_rate,N1\n1,2\n-2,8\n3,18\n", ["calibrate", "FILE", "--polymer-fraction", "0.3", "--total-viscosity", "2"], "error", "row 2"),
     ("CSV data", "zero error", "shear_rate,N1,N1_stderr\n1,2,0\n2,8,0.1\n3,18,0.1\n", ["calibrate", "FILE", "--polymer-fraction", "0.3", "--total-viscosity", "2"], "error", "row 1"),
-    ("CSV data", "six identical rows", "shear_rate,N1\n" + "1,2\n" * 6, ["calibrate", "FILE", "--polymer-fraction", "0.3", "--total-viscosity", "2"], "error", "distinct"),
+    ("CSV data", "six identical rows", "shear_rate,N1\n" + "1,2\n" * 6, ["calibrate", "FILE", "--polymer-fraction", "0.3", "--total-viscosity", "2"], "flagged", "not estimable"),
+    ("CSV data", "one shear rate for two parameters", "shear_rate,N1\n" + "1,2\n" * 4, ["calibrate", "FILE", "--model", "giesekus", "--polymer-fraction", "0.3", "--total-viscosity", "2"], "error", "distinct"),
     ("CSV data", "a rate of 1e160", "shear_rate,N1\n1e160,2\n2,8\n3,18\n", ["calibrate", "FILE", "--polymer-fraction", "0.3", "--total-viscosity", "2"], "error", "row 1"),
     ("CSV data", "header only", "shear_rate,N1\n", ["calibrate", "FILE", "--polymer-fraction", "0.3", "--total-viscosity", "2"], "error", "no data rows"),
     ("CSV data", "phi < 0", "volume_fraction,relative_viscosity\n-0.1,1.1\n0.1,1.3\n0.2,1.6\n", ["fit", "viscosity-law", "FILE"], "error", "row 1"),
@@ -109,7 +111,7 @@ CASES = [
     ("files", "plot a directory without results", None, ["plot", "DIR/none"], "error", "none"),
 ]
 
-EXPECTED_CODE = {"error": 2, "warning": 0, "write": 1}
+EXPECTED_CODE = {"error": 2, "warning": 0, "write": 1, "flagged": 0}
 
 
 def run_case(vesph, work, contents, command):
@@ -136,10 +138,12 @@ def main(vesph, out):
             elif code < 0:
                 outcome = "crash (signal %d)" % -code
             elif code == EXPECTED_CODE[kind] and fragment in text and (kind != "warning" or "warning" in text):
-                outcome = {"error": "clear error", "warning": "warning", "write": "write error named"}[kind]
+                outcome = {"error": "clear error", "warning": "warning", "write": "write error named",
+                           "flagged": "accepted, flagged in the output"}[kind]
             else:
                 outcome = "DEFECT: exit %d, %s" % (code, "message lacks '%s'" % fragment if fragment not in text else "wrong exit code")
-            first = next((l for l in text.splitlines() if "vesph:" in l or "warning" in l or "error" in l.lower()), text.strip()[:160])
+            first = next((l for l in text.splitlines() if "vesph:" in l or "warning" in l or "error" in l.lower()
+                          or (kind == "flagged" and fragment in l)), text.strip()[:160])
             first = first.replace(work, "TMP")[:200]
         good = not outcome.startswith(("DEFECT", "crash", "hang"))
         counts.setdefault(cls, [0, 0])

@@ -188,9 +188,21 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
     if (!added && resolved_scene_json(it->second) != resolved_scene_json(*c))
       throw std::runtime_error("two different matrix companions share the key " + companion_of[k]);
   }
+  // A stop request or a file that cannot be written (a full disk) stops the running runs at
+  // their checkpoints and starts no more; neither is a run's failure.
+  RunnerReport report;
+  std::atomic<std::size_t> interrupted{0};
+  std::atomic<bool> cannot_write{false};
+  std::mutex write_error_mutex;
+  auto stop = [&] { return cannot_write ? 1 : options.stop_requested ? options.stop_requested() : 0; };
+  auto note_write_error = [&](const WriteError& e) {
+    const std::lock_guard lock(write_error_mutex);
+    if (!cannot_write.exchange(true)) report.write_error = e.what();
+  };
   struct CompanionResult {
     nlohmann::json summary;
     std::string error;
+    bool stopped = false;  // interrupted or not written: its runs wait, they did not fail
   };
   std::map<std::string, CompanionResult> companion_results;
   {
@@ -199,7 +211,13 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
     tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
       tbb::this_task_arena::isolate([&] {
         try {
-          done[i].summary = run_matrix_companion(todo[i].second, root / "matrix" / todo[i].first);
+          if (stop()) throw RunInterrupted(stop(), 0, "");
+          done[i].summary = run_matrix_companion(todo[i].second, root / "matrix" / todo[i].first, stop);
+        } catch (const RunInterrupted&) {
+          done[i].stopped = true;
+        } catch (const WriteError& e) {
+          note_write_error(e);
+          done[i].stopped = true;
         } catch (const std::exception& e) {
           done[i].error = e.what();
         }
@@ -209,14 +227,10 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
   }
 
   std::vector<RunState> states(plan.runs.size());
-  RunnerReport report;
-  std::atomic<std::size_t> completed{0}, skipped{0}, failed{0}, interrupted{0};
-  std::atomic<bool> cannot_write{false};
-  std::mutex write_error_mutex;
-  auto stop = [&] { return cannot_write ? 1 : options.stop_requested ? options.stop_requested() : 0; };
+  std::atomic<std::size_t> completed{0}, skipped{0}, failed{0};
   {
     ProgressBar bar(plan, states, !options.quiet && ::isatty(STDERR_FILENO));
-    auto execute = [&](std::size_t k) {
+    auto execute_run = [&](std::size_t k) {
       const PlannedRun& run = plan.runs[k];
       const fs::path dir = root / "runs" / run.id;
       RunState& state = states[k];
@@ -232,6 +246,10 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
       fs::create_directories(dir);
       fs::remove(dir / "error.json");
       const CompanionResult* companion = companion_of[k].empty() ? nullptr : &companion_results.at(companion_of[k]);
+      if (companion && companion->stopped) {  // its companion waits at a checkpoint: so does this run
+        ++interrupted;
+        return;
+      }
       if (companion && !companion->error.empty()) {
         record_failure(dir, "matrix companion", "its matrix companion (matrix/" + companion_of[k] + ") failed: " + companion->error);
         state.state = 3;
@@ -282,8 +300,7 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
         } catch (const WriteError& e) {  // not the run's fault: stop starting runs, keep what finished
           state.state = 0;
           ++interrupted;
-          const std::lock_guard lock(write_error_mutex);
-          if (!cannot_write.exchange(true)) report.write_error = e.what();
+          note_write_error(e);
         } catch (const InstabilityError& e) {
           record_failure(dir, "instability", e.what());
           state.state = 3;
@@ -294,6 +311,16 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
           ++failed;
         }
       });
+    };
+    // Writing scene.json or error.json can fail too (the handlers above write the latter).
+    auto execute = [&](std::size_t k) {
+      try {
+        execute_run(k);
+      } catch (const WriteError& e) {
+        states[k].state = 0;
+        ++interrupted;
+        note_write_error(e);
+      }
     };
     // A convergence study reports each run's wall time against its error, so
     // its runs go one after another, each with every thread, and the time is the run's own.

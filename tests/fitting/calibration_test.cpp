@@ -141,7 +141,9 @@ TEST(Calibration, BadCsvCasesEachGiveTheirError) {
   expect_data_error("shear_rate,N1,N1_sterr\n1,2,0.1\n2,8,0.1\n", "unknown column 'N1_sterr'");
   expect_data_error("shear_rate,N1,N1_stderr\n1,2,0\n2,8,0.1\n3,18,0.1\n", "row 1, column N1_stderr");
   expect_data_error("shear_rate,N1,N1_stderr\n1,2,-1\n2,8,0.1\n3,18,0.1\n", "row 1, column N1_stderr");
-  expect_data_error("shear_rate,N1\n1,2\n1,2\n1,2\n1,2\n1,2\n1,2\n", "only 1 distinct shear rates");
+  CalibrationOptions two;
+  two.model = FluidModel::giesekus;
+  expect_data_error("shear_rate,N1\n1,2\n1,2\n1,2\n1,2\n", "only 1 distinct shear rates", two);  // λ and α from one rate
   expect_data_error("shear_rate,N1\n1e160,2\n2,8\n3,18\n", "data row 1 (x = 1e+160");
   CalibrationOptions g;
   g.model = FluidModel::giesekus;
@@ -160,6 +162,10 @@ TEST(Calibration, ExactDataWithoutErrorsLeaveTheUncertaintyUnknown) {
   EXPECT_TRUE(std::isnan(r.parameter("relaxation_time").stderr_));
   EXPECT_FALSE(r.uncertainty_estimable);
   EXPECT_TRUE(r.to_json()["parameters"]["relaxation_time"]["stderr"].is_null());
+  // Six identical rows: λ is fixed, its scatter unknown (it used to read 8e-18).
+  const FitResult same = calibrate(parse_shear_data("shear_rate,N1\n1,2\n1,2\n1,2\n1,2\n1,2\n1,2\n", "same.csv"), o);
+  EXPECT_NEAR(same.parameter("relaxation_time").value, 1.0, 1e-10);
+  EXPECT_FALSE(same.uncertainty_estimable);
 }
 
 TEST(Calibration, HeaderUnitsConvertToSi) {
