@@ -31,9 +31,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Where a run stands in this invocation; the progress bar counts the last three as done.
+enum class RunStatus { waiting, running, done, failed, skipped };
+
 struct RunState {
   std::atomic<double> fraction{0.0}, strain{0.0};
-  std::atomic<int> state{0};  // 0 waiting, 1 running, 2 done, 3 failed, 4 skipped
+  std::atomic<RunStatus> state{RunStatus::waiting};
 };
 
 // The terminal progress bar: runs done / total, the strain of the running ones, ETA.
@@ -65,12 +68,16 @@ class ProgressBar {
     std::size_t done = 0;
     std::string running;
     for (std::size_t k = 0; k < states_.size(); ++k) {
-      const int s = states_[k].state.load();
+      const RunStatus s = states_[k].state.load();
       const double c = plan_.runs[k].cost;
       total += c;
-      if (s >= 2) { ++done; done_cost += c; continue; }
+      if (s == RunStatus::done || s == RunStatus::failed || s == RunStatus::skipped) {
+        ++done;
+        done_cost += c;
+        continue;
+      }
       done_cost += c * states_[k].fraction.load();
-      if (s == 1) {
+      if (s == RunStatus::running) {
         char item[64];
         std::snprintf(item, sizeof item, " %s@%.2f", plan_.runs[k].id.c_str(), states_[k].strain.load());
         if (running.size() < 60) running += item;
@@ -235,7 +242,7 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
       const fs::path dir = root / "runs" / run.id;
       RunState& state = states[k];
       if (finished_or_given_up(dir)) {
-        state.state = 4;
+        state.state = RunStatus::skipped;
         ++skipped;
         return;
       }
@@ -252,12 +259,12 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
       }
       if (companion && !companion->error.empty()) {
         record_failure(dir, "matrix companion", "its matrix companion (matrix/" + companion_of[k] + ") failed: " + companion->error);
-        state.state = 3;
+        state.state = RunStatus::failed;
         ++failed;
         return;
       }
       write_text_atomically((dir / "scene.json").string(), run.scene.dump(2) + "\n");
-      state.state = 1;
+      state.state = RunStatus::running;
       // Isolation: while this run waits inside its own parallel loops, its thread
       // may only help with this run's tasks, never start another run on its stack.
       tbb::this_task_arena::isolate([&] {
@@ -292,22 +299,22 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
           if (companion) normalise_by_matrix(summary, companion->summary, "matrix/" + companion_of[k]);
           write_text_atomically((dir / "summary.json").string(), summary.dump(2) + "\n");  // last: marks it finished
           fs::remove(dir / "checkpoint.bin");
-          state.state = 2;
+          state.state = RunStatus::done;
           ++completed;
         } catch (const RunInterrupted&) {  // its checkpoint is written; it resumes next time
-          state.state = 0;
+          state.state = RunStatus::waiting;
           ++interrupted;
         } catch (const WriteError& e) {  // not the run's fault: stop starting runs, keep what finished
-          state.state = 0;
+          state.state = RunStatus::waiting;
           ++interrupted;
           note_write_error(e);
         } catch (const InstabilityError& e) {
           record_failure(dir, "instability", e.what());
-          state.state = 3;
+          state.state = RunStatus::failed;
           ++failed;
         } catch (const std::exception& e) {
           record_failure(dir, "error", e.what());
-          state.state = 3;
+          state.state = RunStatus::failed;
           ++failed;
         }
       });
@@ -317,7 +324,7 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
       try {
         execute_run(k);
       } catch (const WriteError& e) {
-        states[k].state = 0;
+        states[k].state = RunStatus::waiting;
         ++interrupted;
         note_write_error(e);
       }
