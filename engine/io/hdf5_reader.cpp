@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <stdexcept>
+#include <vector>
 
 namespace vesph {
 
@@ -28,6 +29,47 @@ std::vector<double> read_hdf5_doubles(const std::string& file, const std::string
   H5Fclose(f);
   if (!ok) throw std::runtime_error(file + " has no readable dataset " + dataset);
   return out;
+}
+
+namespace {
+struct Verification {
+  std::string failed;  // the first dataset that did not read back
+};
+
+herr_t read_dataset(hid_t file, const char* name, const H5O_info_t* info, void* data) {
+  if (info->type != H5O_TYPE_DATASET) return 0;
+  auto& v = *static_cast<Verification*>(data);
+  bool ok = false;
+  const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
+  if (set >= 0) {
+    const hid_t stored = H5Dget_type(set), space = H5Dget_space(set);
+    const hid_t type = stored >= 0 ? H5Tget_native_type(stored, H5T_DIR_ASCEND) : -1;
+    const hssize_t n = space >= 0 ? H5Sget_simple_extent_npoints(space) : -1;
+    if (type >= 0 && n >= 0) {
+      std::vector<unsigned char> buffer(static_cast<std::size_t>(n) * H5Tget_size(type) + 1);
+      ok = n == 0 || H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) >= 0;
+    }
+    if (type >= 0) H5Tclose(type);
+    if (stored >= 0) H5Tclose(stored);
+    if (space >= 0) H5Sclose(space);
+    H5Dclose(set);
+  }
+  if (ok) return 0;
+  v.failed = name;
+  return 1;  // stops the visit
+}
+}  // namespace
+
+void verify_hdf5_file(const std::string& file) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw std::runtime_error("cannot open " + file + " as HDF5 (missing, truncated or damaged)");
+  Verification v;
+  const herr_t visited = H5Ovisit2(f, H5_INDEX_NAME, H5_ITER_NATIVE, read_dataset, &v, H5O_INFO_BASIC);
+  H5Fclose(f);
+  if (!v.failed.empty())
+    throw std::runtime_error(file + ": dataset /" + v.failed + " does not read back (its checksum fails, or it is truncated)");
+  if (visited < 0) throw std::runtime_error(file + ": its structure does not read back (damaged metadata)");
 }
 
 }  // namespace vesph

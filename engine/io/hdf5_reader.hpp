@@ -9,4 +9,9 @@ namespace vesph {
 // dataset when either is missing or unreadable.
 std::vector<double> read_hdf5_doubles(const std::string& file, const std::string& dataset);
 
+// Reads every dataset of the file, so that HDF5 verifies every checksum it holds (the
+// metadata's and each chunk's Fletcher-32, see Hdf5Writer); std::runtime_error naming the
+// file and the first dataset that does not read back, or the file when it does not open.
+void verify_hdf5_file(const std::string& file);
+
 }  // namespace vesph

@@ -5,6 +5,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace vesph {
@@ -27,8 +28,42 @@ hid_t create_quietly(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   current_file = path;
   errno = 0;
-  return checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + path);
+  // File format 1.10 or later: its superblock, object headers and B-trees carry Jenkins
+  // checksums that the library verifies on every read; the datasets' Fletcher-32 (below)
+  // covers their data, so no byte of the file can change unnoticed.
+  const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_libver_bounds(access, H5F_LIBVER_V110, H5F_LIBVER_LATEST);
+  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+  H5Pclose(access);
+  return checked(file, "create " + path);
 }
+
+// Creation properties that give a dataset a Fletcher-32 checksum per chunk, which HDF5
+// verifies when the data are read. A checksum needs chunked storage; a chunk spans whole
+// rows, up to about 1 MiB. A dataset with no elements has nothing to check.
+class ChecksummedLayout {
+ public:
+  ChecksummedLayout(const std::vector<hsize_t>& dims, std::size_t element_bytes) : list_(H5Pcreate(H5P_DATASET_CREATE)) {
+    hsize_t elements = 1, row = 1;
+    for (std::size_t d = 0; d < dims.size(); ++d) {
+      elements *= dims[d];
+      if (d > 0) row *= dims[d];
+    }
+    if (elements == 0 || dims.empty()) return;
+    constexpr hsize_t kChunkBytes = 1 << 20;
+    std::vector<hsize_t> chunk = dims;
+    chunk[0] = std::clamp<hsize_t>(kChunkBytes / std::max<hsize_t>(1, row * element_bytes), 1, dims[0]);
+    check(H5Pset_chunk(list_, static_cast<int>(chunk.size()), chunk.data()), "set the chunk layout");
+    check(H5Pset_fletcher32(list_), "set the Fletcher-32 checksum");
+  }
+  ~ChecksummedLayout() { H5Pclose(list_); }
+  ChecksummedLayout(const ChecksummedLayout&) = delete;
+  ChecksummedLayout& operator=(const ChecksummedLayout&) = delete;
+  [[nodiscard]] hid_t id() const { return list_; }
+
+ private:
+  hid_t list_;
+};
 }  // namespace
 
 Hdf5Writer::Hdf5Writer(const std::string& path) : file_(create_quietly(path)) {}
@@ -59,7 +94,8 @@ void Hdf5Writer::dataset(const std::string& path, const std::vector<double>& dat
                          const std::vector<std::size_t>& shape, const std::string& units) {
   std::vector<hsize_t> dims(shape.begin(), shape.end());
   const hid_t space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace");
-  const hid_t set = checked(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  const ChecksummedLayout layout(dims, sizeof(double));
+  const hid_t set = checked(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, layout.id(), H5P_DEFAULT),
                             "create dataset " + path);
   if (!data.empty()) check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + path);
   H5Dclose(set);
@@ -70,7 +106,8 @@ void Hdf5Writer::dataset(const std::string& path, const std::vector<double>& dat
 void Hdf5Writer::dataset(const std::string& path, const std::vector<std::uint8_t>& data) {
   const hsize_t dims[1] = {data.size()};
   const hid_t space = checked(H5Screate_simple(1, dims, nullptr), "dataspace");
-  const hid_t set = checked(H5Dcreate2(file_, path.c_str(), H5T_STD_U8LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  const ChecksummedLayout layout({dims[0]}, 1);
+  const hid_t set = checked(H5Dcreate2(file_, path.c_str(), H5T_STD_U8LE, space, H5P_DEFAULT, layout.id(), H5P_DEFAULT),
                             "create dataset " + path);
   if (!data.empty()) check(H5Dwrite(set, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + path);
   H5Dclose(set);
@@ -81,8 +118,11 @@ void Hdf5Writer::dataset(const std::string& path, const std::vector<std::uint8_t
 void Hdf5Writer::string_dataset(const std::string& path, const std::string& text) {
   const hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, text.size() + 1);
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t set = checked(H5Dcreate2(file_, path.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  // One string in a one-element array: a scalar dataset cannot be chunked, so could not be checksummed.
+  const hsize_t dims[1] = {1};
+  const hid_t space = H5Screate_simple(1, dims, nullptr);
+  const ChecksummedLayout layout({1}, text.size() + 1);
+  const hid_t set = checked(H5Dcreate2(file_, path.c_str(), type, space, H5P_DEFAULT, layout.id(), H5P_DEFAULT),
                             "create dataset " + path);
   check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.c_str()), "write " + path);
   H5Dclose(set);

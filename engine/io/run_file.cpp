@@ -108,7 +108,7 @@ void write_microstructure(Hdf5Writer& h5, const System& system, const Microstruc
 void write_run_file(const std::string& path, const System& system, const RunResult& result) {
   write_atomically(path, [&](const std::string& temporary) {
     Hdf5Writer h5(temporary);
-    h5.attribute("/", "format", "vesph-run-2");
+    h5.attribute("/", "format", "vesph-run-3");
     h5.attribute("/", "vesph_version", VESPH_VERSION);
     h5.attribute("/", "units", "the scene's own: M, L, T are the mass, length and time units its file is written in");
     h5.group("/input");

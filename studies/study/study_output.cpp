@@ -131,7 +131,7 @@ nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directo
   // study.h5: a table over points per quantity, and the swept parameters as columns.
   write_atomically((root / "study.h5").string(), [&](const std::string& temporary) {
     Hdf5Writer h5(temporary);
-    h5.attribute("/", "format", "vesph-study-2");
+    h5.attribute("/", "format", "vesph-study-3");
     h5.attribute("/", "vesph_version", VESPH_VERSION);
     h5.attribute("/", "units", "the scene's own: M, L, T are the mass, length and time units its file is written in");
     h5.attribute("/", "study", plan.study.name);

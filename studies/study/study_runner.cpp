@@ -154,7 +154,7 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
     }
     if (problem.empty()) {
       try {
-        (void)read_hdf5_doubles((dir / "run.h5").string(), "/time_series/time");
+        verify_hdf5_file((dir / "run.h5").string());
       } catch (const std::exception& e) {
         problem = e.what();
       }

@@ -120,7 +120,7 @@ TEST(RunOutput, EveryDatasetHasUnitsAndTheFileItsVersion) {
   write_run_file((dir / "run.h5").string(), sim.system(), r);
   const hid_t file = H5Fopen((dir / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(file, 0);
-  EXPECT_EQ(string_attribute(file, "format"), "vesph-run-2");
+  EXPECT_EQ(string_attribute(file, "format"), "vesph-run-3");
   EXPECT_FALSE(string_attribute(file, "vesph_version").empty());
   std::vector<std::string> datasets;
   H5Ovisit(file, H5_INDEX_NAME, H5_ITER_NATIVE,

@@ -5,8 +5,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "engine/io/atomic_file.hpp"
+#include "engine/io/hdf5_reader.hpp"
 #include "studies/study/study_output.hpp"
 #include "studies/study/study_runner.hpp"
 
@@ -89,6 +91,22 @@ TEST(StudyFailure, AFinishedRunThatDoesNotReadBackIsRedone) {
   EXPECT_EQ(run_study(plan, dir.string(), {true, false}).completed, 1u);
   EXPECT_TRUE(fs::exists(run / "run.h5.damaged-2") || fs::exists(run / "run.h5.damaged"));
   EXPECT_EQ(run_study(plan, dir.string(), {true, false}).skipped, 1u);  // now intact
+  // One flipped bit in the data of a dataset (the file still opens, the data checksum fails).
+  {
+    const auto time = read_hdf5_doubles((run / "run.h5").string(), "/time_series/time");
+    const double value = time[time.size() / 2];
+    std::ifstream in(run / "run.h5", std::ios::binary);
+    std::string bytes{std::istreambuf_iterator<char>(in), {}};
+    const auto at = bytes.find(std::string(reinterpret_cast<const char*>(&value), sizeof value));
+    ASSERT_NE(at, std::string::npos);
+    bytes[at + 1] ^= 0x01;
+    std::ofstream(run / "run.h5", std::ios::binary | std::ios::trunc) << bytes;
+  }
+  fs::remove(run / "run.h5.damaged");
+  fs::remove(run / "run.h5.damaged-2");
+  EXPECT_EQ(run_study(plan, dir.string(), {true, false}).completed, 1u);
+  EXPECT_TRUE(fs::exists(run / "run.h5.damaged"));
+  EXPECT_EQ(run_study(plan, dir.string(), {true, false}).skipped, 1u);
   EXPECT_NO_THROW(aggregate_study(plan, dir.string()));
   fs::remove_all(dir);
 }
