@@ -11,6 +11,7 @@
 
 #include "app/cli_checks.hpp"
 #include "app/fit_commands.hpp"
+#include "app/schema_command.hpp"
 #include "app/stop_signals.hpp"
 #include "app/study_commands.hpp"
 #include "engine/scene/json_reader.hpp"
@@ -227,6 +228,11 @@ int main(int argc, char** argv) {
                    "relative discretisation error of eta_r, drawn as a band (from a convergence study)")
       ->check(CLI::Range(0.0, 1.0));
 
+  std::string schema_kind, schema_out;
+  auto* schema = app.add_subcommand("schema", "print the JSON Schema of scene or study files (for editors)");
+  schema->add_option("kind", schema_kind, "scene or study")->required()->check(CLI::IsMember({"scene", "study"}));
+  schema->add_option("--out", schema_out, "write it to this file instead of printing it");
+
   const auto run_fit = vesph::cli::add_fit_commands(app);
 
   // CLI11's own codes (105, 106, 109, …) are not the documented ones: --help is success,
@@ -244,6 +250,7 @@ int main(int argc, char** argv) {
   try {
     if (run_fit()) return 0;
     if (*plot) return vesph::cli::plot_directory(plot_dir, plot_options);
+    if (*schema) return vesph::cli::print_schema(schema_kind, schema_out);
     if (*stress) return vesph::cli::stress_test(stress_quick, stress_out, stress_case);
     const nlohmann::json document = vesph::read_json_file(scene_file);
     if (vesph::studies::is_study(document)) {

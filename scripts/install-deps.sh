@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libtbb-dev libhdf5-dev zlib1g-dev nlohmann-json3-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
-  python3 python3-h5py python3-matplotlib python3-numpy
+  python3 python3-h5py python3-matplotlib python3-numpy python3-jsonschema
 )
 missing=()
 for p in "${packages[@]}"; do

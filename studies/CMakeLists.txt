@@ -2,12 +2,14 @@
 # resume, ensemble statistics, study.json / study.h5.
 add_library(vesph_studies
   study/study_spec.cpp
+  study/study_keys.cpp
   study/study_plan.cpp
   study/study_runner.cpp
   study/ensemble_statistics.cpp
   study/study_output.cpp
   matrix/matrix_companion.cpp
   convergence/convergence_spec.cpp
+  convergence/convergence_keys.cpp
   convergence/richardson.cpp
   convergence/pareto.cpp
   convergence/convergence_analysis.cpp

@@ -102,6 +102,12 @@ vesph_test(matrix_companion_test studies/matrix_companion_test.cpp)
 target_link_libraries(matrix_companion_test PRIVATE vesph_studies)
 vesph_test(study_failure_test studies/study_failure_test.cpp)
 target_link_libraries(study_failure_test PRIVATE vesph_studies)
+vesph_test(key_table_test studies/key_table_test.cpp)
+target_link_libraries(key_table_test PRIVATE vesph_studies)
+# The generated JSON Schemas, checked by an independent validator (python3-jsonschema):
+# the committed files pass; bad documents are refused by the schema and by vesph alike.
+add_test(NAME schema.independent_validator
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/schema/schema_test.py $<TARGET_FILE:vesph> ${PROJECT_SOURCE_DIR})
 # The stability matrix's CI subset: every quick case stable and within its checks.
 add_test(NAME cli.stress_test_quick COMMAND $<TARGET_FILE:vesph> stress-test --quick --out stress_quick)
 vesph_test(convergence_study_test studies/convergence_study_test.cpp)

@@ -9,23 +9,6 @@
 
 namespace vesph {
 
-JsonReader::JsonReader(const nlohmann::json& object, std::string path)
-    : json_(object), path_(std::move(path)) {
-  if (!json_.is_object()) throw SceneError(path_, "expected a JSON object");
-}
-
-bool JsonReader::has(const std::string& key) const { return json_.contains(key); }
-
-std::string JsonReader::key_path(const std::string& key) const {
-  return path_.empty() ? key : path_ + "." + key;
-}
-
-const nlohmann::json& JsonReader::lookup(const std::string& key) {
-  if (!json_.contains(key)) throw SceneError(key_path(key), "required key is missing");
-  consumed_.insert(key);
-  return json_.at(key);
-}
-
 namespace {
 // Every scene quantity is computed with in double precision, with products of several of
 // them (c_s²ρ, η/h², …): a magnitude beyond 1e15 in the scene's own units overflows on the
@@ -33,11 +16,10 @@ namespace {
 // 1), and a scale (a positive quantity: dx, a viscosity, a time) below 1e-15 underflows; no
 // physical scene needs either, rescaling the units does. Signed values (coordinates,
 // velocities) may be as small as they like: 5.6e-17 for a computed 0 is fine.
-constexpr double kLargest = 1e15, kSmallest = 1e-15;
 void check_magnitude(const std::string& where, double x, bool scale = false) {
   if (!std::isfinite(x)) throw SceneError(where, "must be finite");
   const double m = std::abs(x);
-  if (m > kLargest || (scale && m > 0.0 && m < kSmallest)) {
+  if (m > kLargestMagnitude || (scale && m > 0.0 && m < kSmallestScale)) {
     char text[200];
     std::snprintf(text, sizeof text,
                   "%g is outside the range vesph computes in (1e-15 to 1e15 in magnitude, in the scene's units); "
@@ -46,14 +28,103 @@ void check_magnitude(const std::string& where, double x, bool scale = false) {
     throw SceneError(where, text);
   }
 }
+
+std::string quoted_list(const std::vector<std::string>& names, bool quote) {
+  std::string list;
+  for (const auto& a : names) list += (list.empty() ? "" : ", ") + (quote ? "\"" + a + "\"" : a);
+  return list;
+}
+
+const char* kind_name(KeyKind k) {
+  switch (k) {
+    case KeyKind::number: return "number";
+    case KeyKind::positive: return "positive number";
+    case KeyKind::non_negative: return "non-negative number";
+    case KeyKind::count: return "non-negative integer";
+    case KeyKind::boolean: return "boolean";
+    case KeyKind::string: return "string";
+    case KeyKind::choice: return "choice";
+    case KeyKind::vector3: return "[x, y, z]";
+    case KeyKind::rows3: return "[[x, y, z], ...]";
+    case KeyKind::object: return "object";
+    case KeyKind::path_lists: return "object of lists";
+    case KeyKind::string_list: return "list of strings";
+    case KeyKind::positive_list: return "list of positive numbers";
+    case KeyKind::scene_or_file: return "scene or file";
+  }
+  return "?";
+}
+}  // namespace
+
+JsonReader::JsonReader(const nlohmann::json& object, std::string path, const KeyTable& table)
+    : json_(object), path_(std::move(path)), table_(table) {
+  if (!json_.is_object()) throw SceneError(path_, "expected a JSON object, got " + json_.dump());
+  for (const auto& k : table_.required)
+    if (!json_.contains(k)) throw SceneError(key_path(k), "required key is missing");
+  for (const auto& group : table_.exactly_one_of) {
+    std::vector<std::string> present;
+    for (const auto& k : group)
+      if (json_.contains(k)) present.push_back(k);
+    if (present.size() == 1) continue;
+    throw SceneError(key_path(present.empty() ? group.front() : present[1]),
+                     present.empty() ? "required key is missing (give exactly one of " + quoted_list(group, false) + ")"
+                                     : "give exactly one of " + quoted_list(group, false) + ", not several");
+  }
+  for (const auto& group : table_.at_most_one_of) {
+    std::vector<std::string> present;
+    for (const auto& k : group)
+      if (json_.contains(k)) present.push_back(k);
+    if (present.size() > 1)
+      throw SceneError(key_path(present[1]), "give either " + quoted_list(group, false) + ", not several of them");
+  }
+}
+
+const Key& JsonReader::declared(const std::string& key) const {
+  const Key* k = table_.find(key);
+  if (!k) throw std::logic_error("the parser reads '" + key_path(key) + "', which its key table does not declare");
+  return *k;
+}
+
+bool JsonReader::has(const std::string& key) const {
+  (void)declared(key);
+  return json_.contains(key);
+}
+
+std::string JsonReader::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+const nlohmann::json& JsonReader::lookup(const std::string& key, KeyKind kind) {
+  const Key& k = declared(key);
+  if (k.kind != kind)
+    throw std::logic_error("the parser reads '" + key_path(key) + "' as a " + kind_name(kind) + ", its key table declares a " +
+                           kind_name(k.kind));
+  if (!json_.contains(key)) throw SceneError(key_path(key), "required key is missing");
+  consumed_.insert(key);
+  return json_.at(key);
+}
+
+double JsonReader::bounded(const std::string& key, const Key& k, double x) const {
+  if (!k.maximum) return x;
+  if (k.maximum_exclusive ? x >= *k.maximum : x > *k.maximum) {
+    char text[120];
+    std::snprintf(text, sizeof text, "must be %s %g, got %g", k.maximum_exclusive ? "below" : "at most", *k.maximum, x);
+    throw SceneError(key_path(key), text);
+  }
+  return x;
+}
+
+namespace {
+double finite_number(const nlohmann::json& v, const std::string& where) {
+  if (!v.is_number()) throw SceneError(where, "expected a number, got " + v.dump());
+  const double x = v.get<double>();
+  check_magnitude(where, x);
+  return x;
+}
 }  // namespace
 
 double JsonReader::number(const std::string& key) {
-  const auto& v = lookup(key);
-  if (!v.is_number()) throw SceneError(key_path(key), "expected a number, got " + v.dump());
-  const double x = v.get<double>();
-  check_magnitude(key_path(key), x);
-  return x;
+  return bounded(key, declared(key), finite_number(lookup(key, KeyKind::number), key_path(key)));
 }
 
 std::optional<double> JsonReader::optional_number(const std::string& key) {
@@ -62,17 +133,17 @@ std::optional<double> JsonReader::optional_number(const std::string& key) {
 }
 
 double JsonReader::positive(const std::string& key) {
-  const double x = number(key);
+  const double x = finite_number(lookup(key, KeyKind::positive), key_path(key));
   if (!(x > 0.0)) throw SceneError(key_path(key), "must be positive, got " + std::to_string(x));
   check_magnitude(key_path(key), x, true);
-  return x;
+  return bounded(key, declared(key), x);
 }
 
 double JsonReader::non_negative(const std::string& key) {
-  const double x = number(key);
+  const double x = finite_number(lookup(key, KeyKind::non_negative), key_path(key));
   if (x < 0.0) throw SceneError(key_path(key), "must not be negative, got " + std::to_string(x));
   check_magnitude(key_path(key), x, true);
-  return x;
+  return bounded(key, declared(key), x);
 }
 
 std::optional<double> JsonReader::optional_positive(const std::string& key) {
@@ -81,7 +152,7 @@ std::optional<double> JsonReader::optional_positive(const std::string& key) {
 }
 
 std::string JsonReader::string(const std::string& key) {
-  const auto& v = lookup(key);
+  const auto& v = lookup(key, KeyKind::string);
   if (!v.is_string()) throw SceneError(key_path(key), "expected a string, got " + v.dump());
   return v.get<std::string>();
 }
@@ -91,67 +162,86 @@ std::optional<std::string> JsonReader::optional_string(const std::string& key) {
   return string(key);
 }
 
-std::string JsonReader::choice(const std::string& key, const std::vector<std::string>& allowed,
-                               const std::string& fallback) {
+std::string JsonReader::choice(const std::string& key, const std::string& fallback) {
   if (!has(key)) return fallback;
-  const std::string s = string(key);
+  const auto& v = lookup(key, KeyKind::choice);
+  const auto& allowed = declared(key).choices;
+  if (!v.is_string()) throw SceneError(key_path(key), "expected one of " + quoted_list(allowed, true) + ", got " + v.dump());
+  const std::string s = v.get<std::string>();
   for (const auto& a : allowed)
     if (a == s) return s;
-  std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
-  throw SceneError(key_path(key), "unknown value \"" + s + "\"; expected one of " + list);
+  throw SceneError(key_path(key), "unknown value \"" + s + "\"; expected one of " + quoted_list(allowed, true));
 }
 
-std::vector<double> JsonReader::numbers(const std::string& key, std::size_t count) {
-  const auto& v = lookup(key);
-  if (!v.is_array() || v.size() != count)
-    throw SceneError(key_path(key),
-                     "expected an array of " + std::to_string(count) + " numbers, got " + v.dump());
+std::vector<double> JsonReader::vector3(const std::string& key) {
+  const auto& v = lookup(key, KeyKind::vector3);
+  if (!v.is_array() || v.size() != 3)
+    throw SceneError(key_path(key), "expected an array of 3 numbers, got " + v.dump());
   std::vector<double> out;
-  for (const auto& e : v) {
-    if (!e.is_number()) throw SceneError(key_path(key), "expected numbers, got " + e.dump());
-    check_magnitude(key_path(key), e.get<double>());
-    out.push_back(e.get<double>());
-  }
+  for (const auto& e : v) out.push_back(finite_number(e, key_path(key)));
   return out;
 }
 
-std::vector<std::vector<double>> JsonReader::number_rows(const std::string& key, std::size_t row_length) {
-  const auto& v = lookup(key);
+std::vector<std::vector<double>> JsonReader::rows3(const std::string& key) {
+  const auto& v = lookup(key, KeyKind::rows3);
   if (!v.is_array() || v.empty())
     throw SceneError(key_path(key), "expected a non-empty array of arrays, got " + v.dump());
   std::vector<std::vector<double>> rows;
   for (const auto& row : v) {
-    if (!row.is_array() || row.size() != row_length)
-      throw SceneError(key_path(key), "every entry must be an array of " + std::to_string(row_length) +
-                                          " numbers, got " + row.dump());
+    if (!row.is_array() || row.size() != 3)
+      throw SceneError(key_path(key), "every entry must be an array of 3 numbers, got " + row.dump());
     std::vector<double>& out = rows.emplace_back();
-    for (const auto& e : row) {
-      if (!e.is_number()) throw SceneError(key_path(key), "expected finite numbers, got " + e.dump());
-      check_magnitude(key_path(key), e.get<double>());
-      out.push_back(e.get<double>());
-    }
+    for (const auto& e : row) out.push_back(finite_number(e, key_path(key)));
   }
   return rows;
 }
 
+std::vector<std::string> JsonReader::strings(const std::string& key) {
+  const auto& v = lookup(key, KeyKind::string_list);
+  const std::size_t fewest = declared(key).min_items;
+  if (!v.is_array() || v.size() < fewest)
+    throw SceneError(key_path(key), "expected a list of at least " + std::to_string(fewest) + " strings, got " + v.dump());
+  std::vector<std::string> out;
+  for (const auto& e : v) {
+    if (!e.is_string()) throw SceneError(key_path(key), "expected strings, got " + e.dump());
+    out.push_back(e.get<std::string>());
+  }
+  return out;
+}
+
+std::vector<double> JsonReader::positive_numbers(const std::string& key) {
+  const auto& v = lookup(key, KeyKind::positive_list);
+  const std::size_t fewest = declared(key).min_items;
+  if (!v.is_array() || v.size() < fewest)
+    throw SceneError(key_path(key), "expected a list of at least " + std::to_string(fewest) + " positive numbers, got " +
+                                        v.dump());
+  std::vector<double> out;
+  for (const auto& e : v) {
+    const double x = finite_number(e, key_path(key));
+    if (!(x > 0.0)) throw SceneError(key_path(key), "expected positive numbers, got " + e.dump());
+    check_magnitude(key_path(key), x, true);
+    out.push_back(bounded(key, declared(key), x));
+  }
+  return out;
+}
+
 bool JsonReader::boolean(const std::string& key) {
-  const auto& v = lookup(key);
+  const auto& v = lookup(key, KeyKind::boolean);
   if (!v.is_boolean()) throw SceneError(key_path(key), "expected true or false, got " + v.dump());
   return v.get<bool>();
 }
 
 std::uint64_t JsonReader::unsigned_integer(const std::string& key) {
-  const auto& v = lookup(key);
+  const auto& v = lookup(key, KeyKind::count);
   if (!v.is_number_integer() || (v.is_number_integer() && v.get<std::int64_t>() < 0 && !v.is_number_unsigned()))
     throw SceneError(key_path(key), "expected a non-negative integer, got " + v.dump());
   return v.get<std::uint64_t>();
 }
 
 JsonReader JsonReader::object(const std::string& key) {
-  const auto& v = lookup(key);
+  const auto& v = lookup(key, KeyKind::object);
   if (!v.is_object()) throw SceneError(key_path(key), "expected an object, got " + v.dump());
-  return JsonReader(v, key_path(key));
+  return JsonReader(v, key_path(key), *declared(key).object_keys);
 }
 
 std::optional<JsonReader> JsonReader::optional_object(const std::string& key) {
@@ -159,9 +249,26 @@ std::optional<JsonReader> JsonReader::optional_object(const std::string& key) {
   return object(key);
 }
 
+const nlohmann::json& JsonReader::structured(const std::string& key) {
+  const Key& k = declared(key);
+  if (k.kind != KeyKind::path_lists && k.kind != KeyKind::scene_or_file)
+    throw std::logic_error("'" + key_path(key) + "' is not a structured key in its table");
+  const auto& v = lookup(key, k.kind);
+  if (k.kind == KeyKind::path_lists && (!v.is_object() || v.empty()))
+    throw SceneError(key_path(key), "expected a non-empty object of dotted scene paths to lists of values, got " + v.dump());
+  if (k.kind == KeyKind::scene_or_file && !v.is_object() && !v.is_string())
+    throw SceneError(key_path(key), "expected a scene object or the path of a scene file, got " + v.dump());
+  return v;
+}
+
 void JsonReader::finish() const {
-  for (auto it = json_.begin(); it != json_.end(); ++it)
-    if (!consumed_.count(it.key())) throw SceneError(key_path(it.key()), "unknown key");
+  for (auto it = json_.begin(); it != json_.end(); ++it) {
+    if (consumed_.count(it.key())) continue;
+    std::vector<std::string> known;
+    for (const Key& k : table_.keys) known.push_back(k.name);
+    throw SceneError(key_path(it.key()), table_.find(it.key()) ? "is not used here (see the rules for its neighbours)"
+                                                               : "unknown key; known here: " + quoted_list(known, false));
+  }
 }
 
 nlohmann::json parse_json_strictly(const std::string& text, const std::string& source) {

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "engine/scene/json_reader.hpp"
+#include "engine/scene/scene_keys.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/scene/sphere_parse.hpp"
 
@@ -34,32 +35,27 @@ double default_reference_density(const SceneSpec& spec) {
   return rho0 - kStressMultiple * stress / c2;
 }
 
-// Converts a run length given either as strain or as time into time.
-std::optional<double> run_time(JsonReader& run, const std::string& name, double shear_rate,
-                               bool required) {
+// Converts a run length given either as strain or as time into time (the key table
+// allows one of the two); a checkpoint or snapshot interval may be 0, meaning none.
+std::optional<double> run_time(JsonReader& run, const std::string& name, double shear_rate) {
   const std::string strain_key = name.empty() ? "strain" : name + "_strain";
   const std::string time_key = name.empty() ? "time" : name + "_time";
-  const bool by_strain = run.has(strain_key), by_time = run.has(time_key);
-  if (by_strain && by_time)
-    throw SceneError(run.key_path(strain_key), "give either " + strain_key + " or " + time_key +
-                                                   ", not both");
-  if (by_strain) {
-    if (shear_rate <= 0.0)
-      throw SceneError(run.key_path(strain_key),
-                       "a strain needs a positive shear_rate; give " + time_key + " instead");
-    const double s = name == "average_from" ? run.non_negative(strain_key) : run.positive(strain_key);
-    return s / shear_rate;
-  }
-  if (by_time) return name == "average_from" ? run.non_negative(time_key) : run.positive(time_key);
-  if (required) throw SceneError(run.key_path(strain_key), "required key is missing");
-  return std::nullopt;
+  const bool by_strain = run.has(strain_key);
+  if (!by_strain && !run.has(time_key)) return std::nullopt;
+  const std::string key = by_strain ? strain_key : time_key;
+  if (by_strain && shear_rate <= 0.0)
+    throw SceneError(run.key_path(strain_key), "a strain needs a positive shear_rate; give " + time_key + " instead");
+  const bool zero_allowed = name == "average_from" || name == "checkpoint_every" || name == "snapshot_every";
+  const double value = zero_allowed ? run.non_negative(key) : run.positive(key);
+  return by_strain ? value / shear_rate : value;
 }
 
 SceneSpec parse_scene_json(const nlohmann::json& root) {
-  JsonReader scene(root, "");
+  JsonReader scene(root, "", scene_keys());
   SceneSpec spec;
+  (void)scene.optional_string("$schema");
 
-  const auto box = scene.numbers("box", 3);
+  const auto box = scene.vector3("box");
   for (int d = 0; d < 3; ++d)
     if (!(box[d] > 0.0)) throw SceneError("box", "every box length must be positive");
   spec.box.length = Vec3(box[0], box[1], box[2]);
@@ -68,7 +64,7 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
   if (spec.cutoff < 2.0 * spec.dx)
     throw SceneError("cutoff", "must be at least 2 dx so that the kernel spans neighbours");
 
-  spec.boundaries = scene.choice("boundaries", {"walls", "periodic"}, "walls") == "walls"
+  spec.boundaries = scene.choice("boundaries", "walls") == "walls"
                         ? Boundaries::walls
                         : Boundaries::periodic;
   spec.box.periodic_z = spec.boundaries == Boundaries::periodic;
@@ -100,14 +96,10 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
     if (auto polymer = fluid.optional_object("polymer")) {
       PolymerSpec p;
       p.viscosity = polymer->positive("viscosity");
-      const bool has_lambda = polymer->has("relaxation_time"), has_de = polymer->has("deborah");
-      if (has_lambda == has_de)
-        throw SceneError("fluid.polymer", "give exactly one of relaxation_time or deborah");
-      if (has_lambda) {
+      if (polymer->has("relaxation_time")) {
         p.relaxation_time = polymer->positive("relaxation_time");
       } else {
-        const double de = polymer->number("deborah");
-        if (de < 0.0) throw SceneError("fluid.polymer.deborah", "De must not be negative");
+        const double de = polymer->non_negative("deborah");
         if (de == 0.0)
           throw SceneError("fluid.polymer.deborah",
                            "De = 0 is a Newtonian matrix: leave out 'polymer' (and add its viscosity to "
@@ -130,7 +122,7 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
   }
   if (!reference_density_given) spec.fluid.reference_density = default_reference_density(spec);
   spec.initial_velocity =
-      scene.choice("initial_velocity", {"rest", "couette"}, "rest") == "couette"
+      scene.choice("initial_velocity", "rest") == "couette"
           ? InitialVelocity::couette
           : InitialVelocity::rest;
   if (spec.initial_velocity == InitialVelocity::couette && spec.boundaries != Boundaries::walls)
@@ -138,49 +130,32 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
 
   {
     auto run = scene.object("run");
-    spec.run.duration = *run_time(run, "", spec.shear_rate, true);
-    spec.run.average_from = run_time(run, "average_from", spec.shear_rate, false)
-                                .value_or(0.5 * spec.run.duration);
+    spec.run.duration = *run_time(run, "", spec.shear_rate);
+    spec.run.average_from = run_time(run, "average_from", spec.shear_rate).value_or(0.5 * spec.run.duration);
     if (spec.run.average_from >= spec.run.duration)
       throw SceneError(run.key_path("average_from_strain"), "must be before the end of the run");
-    spec.run.sample_interval = run_time(run, "sample_every", spec.shear_rate, false)
-                                   .value_or(spec.run.duration / 200.0);
+    spec.run.sample_interval = run_time(run, "sample_every", spec.shear_rate).value_or(spec.run.duration / 200.0);
     if (spec.run.sample_interval > spec.run.duration - spec.run.average_from)
       throw SceneError(run.key_path("sample_every_strain"), "longer than the averaging window");
     // Checkpoints default to a tenth of the run; 0 switches them off.
-    const bool checkpoint_given = run.has("checkpoint_every_strain") || run.has("checkpoint_every_time");
-    if (checkpoint_given && (run.has("checkpoint_every_strain") ? run.number("checkpoint_every_strain")
-                                                                : run.number("checkpoint_every_time")) == 0.0)
-      spec.run.checkpoint_interval = 0.0;
-    else
-      spec.run.checkpoint_interval =
-          run_time(run, "checkpoint_every", spec.shear_rate, false).value_or(spec.run.duration / 10.0);
-    spec.run.snapshot_interval = run_time(run, "snapshot_every", spec.shear_rate, false).value_or(0.0);
+    spec.run.checkpoint_interval = run_time(run, "checkpoint_every", spec.shear_rate).value_or(spec.run.duration / 10.0);
+    spec.run.snapshot_interval = run_time(run, "snapshot_every", spec.shear_rate).value_or(0.0);
     if (spec.run.snapshot_interval > 0.0 && spec.run.snapshot_interval < spec.run.sample_interval)
       throw SceneError(run.key_path("snapshot_every_strain"), "shorter than the sampling interval");
     run.finish();
   }
 
   if (auto numerics = scene.optional_object("numerics")) {
-    numerics->choice("integrator", {"velocity-verlet"}, "velocity-verlet");
+    numerics->choice("integrator", "velocity-verlet");
     spec.numerics.conformation =
-        numerics->choice("conformation", {"direct", "log"}, "direct") == "log" ? ConformationScheme::log
+        numerics->choice("conformation", "direct") == "log" ? ConformationScheme::log
                                                                               : ConformationScheme::direct;
-    if (numerics->has("time_step_safety")) {
-      spec.numerics.time_step_safety = numerics->positive("time_step_safety");
-      if (spec.numerics.time_step_safety > 1.0)
-        throw SceneError("numerics.time_step_safety", "must not exceed 1 (it scales the stability limits)");
-    }
+    if (numerics->has("time_step_safety")) spec.numerics.time_step_safety = numerics->positive("time_step_safety");
     spec.numerics.time_step = numerics->optional_positive("time_step");
-    if (numerics->has("neighbour_skin")) {
-      spec.numerics.neighbour_skin = numerics->non_negative("neighbour_skin");
-      // cutoff + skin ≤ 2 cutoff ≤ every period: one image either way covers the reach.
-      if (spec.numerics.neighbour_skin > 1.0)
-        throw SceneError("numerics.neighbour_skin", "must not exceed 1 (it is a fraction of the cutoff)");
-    }
-    std::vector<std::string> forms;
-    for (const auto& f : kNoSlipFormNames) forms.emplace_back(f.name);
-    const std::string form = numerics->choice("no_slip", forms, no_slip_name(spec.numerics.no_slip));
+    // At most 1 (the table's bound): cutoff + skin ≤ 2 cutoff ≤ every period, so one image
+    // either way covers the reach.
+    if (numerics->has("neighbour_skin")) spec.numerics.neighbour_skin = numerics->non_negative("neighbour_skin");
+    const std::string form = numerics->choice("no_slip", no_slip_name(spec.numerics.no_slip));
     for (const auto& f : kNoSlipFormNames)
       if (form == f.name) spec.numerics.no_slip = f.form;
     if (numerics->has("no_slip_floor")) {

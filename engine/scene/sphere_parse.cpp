@@ -20,12 +20,11 @@ LubricationSpec parse_lubrication(JsonReader* r, double dx_over_a) {
   if (r->has("normal_cutoff")) l.normal_cutoff = r->positive("normal_cutoff");
   if (r->has("tangential_cutoff")) l.tangential_cutoff = r->positive("tangential_cutoff");
   if (r->has("min_gap")) l.min_gap = r->positive("min_gap");
-  l.viscosity = r->choice("viscosity", {"total", "solvent"}, "total") == "solvent" ? LubricationViscosity::solvent
+  l.viscosity = r->choice("viscosity", "total") == "solvent" ? LubricationViscosity::solvent
                                                                                     : LubricationViscosity::total;
   if (r->has("sweep_tolerance")) l.sweep_tolerance = r->positive("sweep_tolerance");
   if (l.min_gap >= l.normal_cutoff || l.min_gap >= l.tangential_cutoff)
     throw SceneError(r->key_path("min_gap"), "must be smaller than both lubrication cut-offs");
-  if (l.sweep_tolerance >= 1.0) throw SceneError(r->key_path("sweep_tolerance"), "must be below 1");
   r->finish();
   return l;
 }
@@ -36,8 +35,6 @@ LubricationSpec parse_lubrication(JsonReader* r, double dx_over_a) {
 RepulsionSpec parse_repulsion(JsonReader& r, const SceneSpec& scene, double radius) {
   RepulsionSpec p;
   if (r.has("enabled")) p.enabled = r.boolean("enabled");
-  if (r.has("magnitude") && r.has("shear_rate_star"))
-    throw SceneError(r.key_path("shear_rate_star"), "give either magnitude or shear_rate_star, not both");
   if (r.has("magnitude")) p.magnitude = r.non_negative("magnitude");
   if (r.has("shear_rate_star")) {
     const double star = r.positive("shear_rate_star");
@@ -63,7 +60,7 @@ SphereSpec parse_spheres(JsonReader& r, const SceneSpec& scene) {
   if (2.0 * a >= std::min(L.x(), L.y()) || (scene.box.periodic_z && 2.0 * a >= L.z()))
     throw SceneError(r.key_path("radius"), "a sphere would overlap its own periodic image: 2a >= a periodic box length");
 
-  const std::string placement = r.choice("placement", {"random", "lattice", "center", "explicit"}, "random");
+  const std::string placement = r.choice("placement", "random");
   s.placement = placement == "lattice"   ? Placement::lattice
                 : placement == "center"  ? Placement::center
                 : placement == "explicit" ? Placement::explicit_positions
@@ -76,13 +73,9 @@ SphereSpec parse_spheres(JsonReader& r, const SceneSpec& scene) {
     throw SceneError(r.key_path("radius"), "the gap between the walls is narrower than a sphere and its clearance");
 
   const bool has_phi = r.has("volume_fraction"), has_count = r.has("count");
-  if (has_phi && has_count) throw SceneError(r.key_path("count"), "give either count or volume_fraction, not both");
   std::optional<std::size_t> count;
   if (has_phi) {
-    const double phi = r.positive("volume_fraction");
-    if (phi > kRandomClosePacking)
-      throw SceneError(r.key_path("volume_fraction"), "phi = " + std::to_string(phi) +
-                                                         " is above random close packing (0.64)");
+    const double phi = r.positive("volume_fraction");  // at most random close packing (the table's bound)
     const double n = std::round(phi * scene.box.volume() / s.volume_each());
     if (n < 1.0)
       throw SceneError(r.key_path("volume_fraction"), "phi = " + std::to_string(phi) +
@@ -94,7 +87,7 @@ SphereSpec parse_spheres(JsonReader& r, const SceneSpec& scene) {
     count = n;
   }
   if (s.placement == Placement::explicit_positions) {
-    for (const auto& row : r.number_rows("positions", 3)) s.positions.emplace_back(row[0], row[1], row[2]);
+    for (const auto& row : r.rows3("positions")) s.positions.emplace_back(row[0], row[1], row[2]);
     if (count && *count != s.positions.size())
       throw SceneError(r.key_path("positions"), "holds " + std::to_string(s.positions.size()) +
                                                    " centres but count/volume_fraction asks for " +
@@ -109,19 +102,17 @@ SphereSpec parse_spheres(JsonReader& r, const SceneSpec& scene) {
     if (!count) throw SceneError(r.key_path("volume_fraction"), "required key is missing (or give count)");
     s.count = *count;
   }
-  std::vector<std::string> motions;
-  for (const auto& m : kSphereMotionNames) motions.emplace_back(m.name);
-  const std::string motion = r.choice("motion", motions, "free");
+  const std::string motion = r.choice("motion", "free");
   for (const auto& m : kSphereMotionNames)
     if (motion == m.name) s.motion = m.motion;
   if (s.motion == SphereMotion::spinning) {
-    const auto spin = r.numbers("spin", 3);
+    const auto spin = r.vector3("spin");
     s.spin = Vec3(spin[0], spin[1], spin[2]);
   } else if (r.has("spin")) {
     throw SceneError(r.key_path("spin"), "applies to motion \"spinning\" only");
   }
   if (s.motion == SphereMotion::translating) {
-    for (const auto& row : r.number_rows("velocities", 3)) s.velocities.emplace_back(row[0], row[1], row[2]);
+    for (const auto& row : r.rows3("velocities")) s.velocities.emplace_back(row[0], row[1], row[2]);
     if (s.velocities.size() != s.count)
       throw SceneError(r.key_path("velocities"), "holds " + std::to_string(s.velocities.size()) +
                                                     " velocities for " + std::to_string(s.count) + " spheres");

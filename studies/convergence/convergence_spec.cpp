@@ -37,17 +37,10 @@ nlohmann::json value_at_path(const nlohmann::json& scene, const std::string& pat
   }
 }
 
-ConvergenceSpec parse_convergence(const nlohmann::json& d, const nlohmann::json& base_scene) {
-  static const std::vector<std::string> known = {"vary", "reference", "refine", "order", "quantities", "thresholds"};
-  if (!d.is_object()) throw SceneError("convergence", "expected an object");
-  for (auto it = d.begin(); it != d.end(); ++it)
-    if (!contains(known, it.key())) throw SceneError("convergence." + it.key(), "unknown key");
+ConvergenceSpec parse_convergence(JsonReader& d, const nlohmann::json& base_scene) {
   ConvergenceSpec c;
-
-  if (!d.contains("vary") || !d["vary"].is_object() || d["vary"].empty())
-    throw SceneError("convergence.vary",
-                     "expected an object of dotted scene paths to lists of values, cheapest first");
-  for (auto it = d["vary"].begin(); it != d["vary"].end(); ++it) {
+  const nlohmann::json& vary = d.structured("vary");
+  for (auto it = vary.begin(); it != vary.end(); ++it) {
     const std::string where = "convergence.vary." + it.key();
     if (!it.value().is_array() || it.value().size() < 2)
       throw SceneError(where, "expected a list of at least two values, cheapest first");
@@ -62,18 +55,11 @@ ConvergenceSpec parse_convergence(const nlohmann::json& d, const nlohmann::json&
     c.vary.push_back(std::move(v));
   }
 
-  if (!d.contains("reference") || !d["reference"].is_string())
-    throw SceneError("convergence.reference", "expected \"exact\", \"startup_couette\" or \"richardson\"");
-  const std::string ref = d["reference"].get<std::string>();
-  if (ref == "exact") c.reference = ConvergenceReference::exact;
-  else if (ref == "startup_couette") c.reference = ConvergenceReference::startup_couette;
-  else if (ref == "richardson") c.reference = ConvergenceReference::richardson;
-  else throw SceneError("convergence.reference", "expected \"exact\", \"startup_couette\" or \"richardson\", got \"" + ref + "\"");
-
-  if (d.contains("refine")) {
-    if (!d["refine"].is_string()) throw SceneError("convergence.refine", "expected a dotted scene path");
-    c.refine = d["refine"].get<std::string>();
-  }
+  const std::string ref = d.choice("reference", "richardson");
+  c.reference = ref == "exact"             ? ConvergenceReference::exact
+                : ref == "startup_couette" ? ConvergenceReference::startup_couette
+                                           : ConvergenceReference::richardson;
+  if (d.has("refine")) c.refine = d.string("refine");
   if (c.reference == ConvergenceReference::richardson) {
     if (c.refine.empty())
       throw SceneError("convergence.refine", "a Richardson reference needs the path extrapolated to zero, e.g. \"dx\"");
@@ -85,19 +71,13 @@ ConvergenceSpec parse_convergence(const nlohmann::json& d, const nlohmann::json&
   } else if (!c.refine.empty()) {
     throw SceneError("convergence.refine", "only a Richardson reference extrapolates");
   }
-  if (d.contains("order")) {
-    if (!d["order"].is_number() || !(d["order"].get<double>() > 0.0))
-      throw SceneError("convergence.order", "expected a positive number");
+  if (d.has("order")) {
     if (c.reference != ConvergenceReference::richardson)
       throw SceneError("convergence.order", "only a Richardson reference uses an order");
-    c.order = d["order"].get<double>();
+    c.order = d.positive("order");
   }
 
-  if (!d.contains("quantities") || !d["quantities"].is_array() || d["quantities"].empty())
-    throw SceneError("convergence.quantities", "expected a non-empty list of summary quantities");
-  for (const auto& q : d["quantities"]) {
-    if (!q.is_string()) throw SceneError("convergence.quantities", "expected names, got " + q.dump());
-    const std::string name = q.get<std::string>();
+  for (const std::string& name : d.strings("quantities")) {
     if (c.reference == ConvergenceReference::exact && !contains(kExactQuantities, name))
       throw SceneError("convergence.quantities", "no exact value for '" + name + "'; exact ones: " + joined(kExactQuantities));
     if (c.reference == ConvergenceReference::startup_couette && !contains(kStartupQuantities, name))
@@ -105,17 +85,8 @@ ConvergenceSpec parse_convergence(const nlohmann::json& d, const nlohmann::json&
                        "the start-up reference gives '" + name + "' no history; it gives: " + joined(kStartupQuantities));
     c.quantities.push_back(name);
   }
-
-  if (d.contains("thresholds")) {
-    if (!d["thresholds"].is_array() || d["thresholds"].empty())
-      throw SceneError("convergence.thresholds", "expected a list of relative errors, e.g. [0.01, 0.02, 0.05]");
-    c.thresholds.clear();
-    for (const auto& t : d["thresholds"]) {
-      if (!t.is_number() || !(t.get<double>() > 0.0))
-        throw SceneError("convergence.thresholds", "expected positive relative errors, got " + t.dump());
-      c.thresholds.push_back(t.get<double>());
-    }
-  }
+  if (d.has("thresholds")) c.thresholds = d.positive_numbers("thresholds");
+  d.finish();
 
   // The references need the scene they apply to.
   const bool spheres = base_scene.contains("spheres");

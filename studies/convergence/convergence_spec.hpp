@@ -4,6 +4,8 @@
 // and the quantities of interest.
 #include <nlohmann/json.hpp>
 
+#include "engine/scene/json_reader.hpp"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,7 +34,7 @@ struct ConvergenceSpec {
 
 // Strict parse of the section (SceneError naming the key); `base_scene` supplies
 // the base value every variation must contain.
-ConvergenceSpec parse_convergence(const nlohmann::json& section, const nlohmann::json& base_scene);
+ConvergenceSpec parse_convergence(JsonReader& section, const nlohmann::json& base_scene);
 
 // The value at a dotted path of a scene, or null when absent.
 nlohmann::json value_at_path(const nlohmann::json& scene, const std::string& path);

@@ -5,6 +5,7 @@
 
 #include "engine/scene/json_reader.hpp"
 #include "engine/scene/scene_error.hpp"
+#include "studies/study/study_keys.hpp"
 
 namespace vesph::studies {
 namespace {
@@ -12,8 +13,6 @@ namespace {
 // A sweep's list may not repeat a value (the product would run a point twice); a zip's
 // lists may, as long as no two zipped tuples are equal (checked by the caller).
 std::vector<Sweep> read_sweeps(const nlohmann::json& object, const std::string& key, bool distinct_values) {
-  if (!object.is_object() || object.empty())
-    throw SceneError(key, "expected a non-empty object of dotted scene paths to lists of values");
   std::vector<Sweep> out;
   for (auto it = object.begin(); it != object.end(); ++it) {
     const std::string where = key + "." + it.key();
@@ -37,30 +36,24 @@ std::vector<Sweep> read_sweeps(const nlohmann::json& object, const std::string& 
 
 bool is_study(const nlohmann::json& d) { return d.is_object() && d.contains("study") && d.contains("scene"); }
 
-StudySpec parse_study(const nlohmann::json& d, const std::string& directory) {
-  static const std::vector<std::string> known = {"study", "scene",       "sweep",      "zip",
-                                                 "ensemble", "description", "kind", "convergence"};
-  if (!d.is_object()) throw SceneError("", "a study file must be a JSON object");
-  for (auto it = d.begin(); it != d.end(); ++it)
-    if (std::find(known.begin(), known.end(), it.key()) == known.end()) throw SceneError(it.key(), "unknown key");
+StudySpec parse_study(const nlohmann::json& root, const std::string& directory) {
+  if (!root.is_object()) throw SceneError("", "a study file must be a JSON object");
+  JsonReader d(root, "", study_keys());
+  (void)d.optional_string("$schema");
+  (void)d.optional_string("description");
   StudySpec s;
-  if (!d["study"].is_string() || d["study"].get<std::string>().empty())
-    throw SceneError("study", "expected the study's name (a non-empty string)");
-  s.name = d["study"].get<std::string>();
+  s.name = d.string("study");
+  if (s.name.empty()) throw SceneError("study", "expected the study's name (a non-empty string)");
   for (char c : s.name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
       throw SceneError("study", "the name may hold letters, digits, '_' and '-' only");
-  if (d["scene"].is_string()) {
-    const auto path = std::filesystem::path(directory) / d["scene"].get<std::string>();
-    s.scene = read_json_file(path.string());
-  } else if (d["scene"].is_object()) {
-    s.scene = d["scene"];
-  } else {
-    throw SceneError("scene", "expected a scene object or the path of a scene file");
-  }
-  if (d.contains("sweep")) s.sweeps = read_sweeps(d["sweep"], "sweep", true);
-  if (d.contains("zip")) {
-    s.zip = read_sweeps(d["zip"], "zip", false);
+  const nlohmann::json& scene = d.structured("scene");
+  s.scene = scene.is_string()
+                ? read_json_file((std::filesystem::path(directory) / scene.get<std::string>()).string())
+                : scene;
+  if (d.has("sweep")) s.sweeps = read_sweeps(d.structured("sweep"), "sweep", true);
+  if (d.has("zip")) {
+    s.zip = read_sweeps(d.structured("zip"), "zip", false);
     for (const auto& z : s.zip)
       if (z.values.size() != s.zip.front().values.size())
         throw SceneError("zip." + z.path, "zipped lists must have equal lengths (" +
@@ -76,20 +69,18 @@ StudySpec parse_study(const nlohmann::json& d, const std::string& directory) {
   for (const auto& a : s.sweeps)
     for (const auto& b : s.zip)
       if (a.path == b.path) throw SceneError("zip." + b.path, "also swept in 'sweep'");
-  if (d.contains("ensemble")) {
-    JsonReader e(d["ensemble"], "ensemble");
-    const std::uint64_t members = e.unsigned_integer("members");
+  if (auto e = d.optional_object("ensemble")) {
+    const std::uint64_t members = e->unsigned_integer("members");
     if (members < 1) throw SceneError("ensemble.members", "must be at least 1");
     s.members = members;
-    if (e.has("seed")) s.seed = e.unsigned_integer("seed");
-    e.finish();
+    if (e->has("seed")) s.seed = e->unsigned_integer("seed");
+    e->finish();
   }
-  const std::string kind = d.contains("kind") ? (d["kind"].is_string() ? d["kind"].get<std::string>() : "?") : "sweep";
-  if (kind != "sweep" && kind != "convergence")
-    throw SceneError("kind", "expected \"sweep\" (the default) or \"convergence\"");
-  if (kind == "convergence") {
-    if (!d.contains("convergence")) throw SceneError("convergence", "a convergence study needs this section");
-    s.convergence = parse_convergence(d["convergence"], s.scene);
+  const bool convergence = d.choice("kind", "sweep") == "convergence";
+  if (convergence) {
+    if (!d.has("convergence")) throw SceneError("convergence", "a convergence study needs this section");
+    auto section = d.object("convergence");
+    s.convergence = parse_convergence(section, s.scene);
     for (const auto& v : s.convergence->vary) {
       for (const auto& a : s.sweeps)
         if (a.path == v.path) throw SceneError("convergence.vary." + v.path, "also swept in 'sweep'");
@@ -97,9 +88,10 @@ StudySpec parse_study(const nlohmann::json& d, const std::string& directory) {
         if (z.path == v.path) throw SceneError("convergence.vary." + v.path, "also swept in 'zip'");
     }
     if (s.members > 1) throw SceneError("ensemble", "a convergence study runs one configuration per setting");
-  } else if (d.contains("convergence")) {
+  } else if (d.has("convergence")) {
     throw SceneError("convergence", "only a study with \"kind\": \"convergence\" takes this section");
   }
+  d.finish();
   return s;
 }
 

@@ -157,7 +157,7 @@ TEST(SceneValidation, RejectsBadInputNamingTheKey) {
          j["fluid"]["polymer"]["deborah"] = -0.1;
        },
        "fluid.polymer.deborah"},
-      {"both lambda and De", [](auto& j) { j["fluid"]["polymer"]["deborah"] = 1; }, "fluid.polymer"},
+      {"both lambda and De", [](auto& j) { j["fluid"]["polymer"]["deborah"] = 1; }, "fluid.polymer.deborah"},
       {"box thinner than two cutoffs", [](auto& j) { j["box"] = {0.7, 0.8, 2.0}; }, "box"},
       {"dx does not divide the box", [](auto& j) { j["dx"] = 0.15; }, "dx"},
       {"cutoff below 2 dx", [](auto& j) { j["cutoff"] = 0.15; }, "cutoff"},
@@ -166,7 +166,7 @@ TEST(SceneValidation, RejectsBadInputNamingTheKey) {
        "numerics.conformation"},
       {"negative shear rate", [](auto& j) { j["shear_rate"] = -1; }, "shear_rate"},
       {"averaging after the end", [](auto& j) { j["run"]["average_from_strain"] = 20; }, "run.average_from_strain"},
-      {"strain and time together", [](auto& j) { j["run"]["time"] = 3; }, "run.strain"},
+      {"strain and time together", [](auto& j) { j["run"]["time"] = 3; }, "run.time"},
       {"reference density above density", [](auto& j) { j["fluid"]["reference_density"] = 1.2; },
        "fluid.reference_density"},
       {"safety factor above one", [](auto& j) { j["numerics"]["time_step_safety"] = 2; }, "numerics.time_step_safety"},

@@ -1,0 +1,27 @@
+#include "app/schema_command.hpp"
+
+#include <cstdio>
+
+#include "engine/io/atomic_file.hpp"
+#include "engine/scene/json_schema.hpp"
+#include "engine/scene/scene_keys.hpp"
+#include "studies/study/study_keys.hpp"
+
+namespace vesph::cli {
+
+int print_schema(const std::string& which, const std::string& out) {
+  const nlohmann::json schema =
+      which == "scene" ? document_schema(scene_keys(), "https://vesph.invalid/schema/scene.json", "vesph scene file")
+                       : document_schema(studies::study_keys(), "https://vesph.invalid/schema/study.json",
+                                         "vesph study file", &scene_keys());
+  const std::string text = schema.dump(2) + "\n";
+  if (out.empty()) {
+    std::fputs(text.c_str(), stdout);
+    return 0;
+  }
+  write_text_atomically(out, text);
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
+
+}  // namespace vesph::cli

@@ -1,0 +1,147 @@
+#include "engine/scene/scene_keys.hpp"
+
+#include "engine/scene/scene_spec.hpp"
+
+namespace vesph {
+namespace {
+
+template <typename Names>
+std::vector<std::string> names_of(const Names& table) {
+  std::vector<std::string> out;
+  for (const auto& entry : table) out.emplace_back(entry.name);
+  return out;
+}
+
+const KeyTable& polymer_keys() {
+  static const KeyTable t{
+      "The Oldroyd-B polymer (MODEL.md §2); leave it out for a Newtonian matrix.",
+      {{"viscosity", KeyKind::positive, "η_p, the polymer viscosity"},
+       {"relaxation_time", KeyKind::positive, "λ, the relaxation time"},
+       {"deborah", KeyKind::non_negative, "De = λγ̇, giving λ through the shear rate (De 0 is refused: leave out the polymer)"}},
+      {"viscosity"},
+      {{"relaxation_time", "deborah"}}};
+  return t;
+}
+
+const KeyTable& fluid_keys() {
+  static const KeyTable t{
+      "The matrix fluid.",
+      {{"density", KeyKind::positive, "ρ0, the rest density"},
+       {"solvent_viscosity", KeyKind::positive, "η_s, the solvent (Newtonian) viscosity"},
+       {"sound_speed", KeyKind::positive, "c_s, the artificial sound speed of P = c_s²(ρ − ρ_ref); V_w/c_s is the Mach number"},
+       {"reference_density", KeyKind::positive,
+        "ρ_ref ≤ ρ0; default: 0.9ρ0, or nearer ρ0 where ten times the flow's stresses are less than 0.1ρ0c_s²"},
+       {"polymer", KeyKind::object, "the Oldroyd-B polymer; absent: a Newtonian matrix", {}, &polymer_keys()}},
+      {"density", "solvent_viscosity", "sound_speed"}};
+  return t;
+}
+
+const KeyTable& run_keys() {
+  static const KeyTable t{
+      "How long to run, and when to sample, average, checkpoint and snapshot; each by strain or by time.",
+      {{"strain", KeyKind::positive, "run length as strain γ̇t"},
+       {"time", KeyKind::positive, "run length as time"},
+       {"average_from_strain", KeyKind::non_negative, "start of the steady-state averaging window (default: half the run)"},
+       {"average_from_time", KeyKind::non_negative, "start of the averaging window as time"},
+       {"sample_every_strain", KeyKind::positive, "sampling interval (default: the run / 200)"},
+       {"sample_every_time", KeyKind::positive, "sampling interval as time"},
+       {"checkpoint_every_strain", KeyKind::non_negative, "checkpoint interval (default: the run / 10; 0: none)"},
+       {"checkpoint_every_time", KeyKind::non_negative, "checkpoint interval as time (0: none)"},
+       {"snapshot_every_strain", KeyKind::non_negative, "particle snapshot interval (default 0: none)"},
+       {"snapshot_every_time", KeyKind::non_negative, "particle snapshot interval as time (0: none)"}},
+      {},
+      {{"strain", "time"}},
+      {{"average_from_strain", "average_from_time"},
+       {"sample_every_strain", "sample_every_time"},
+       {"checkpoint_every_strain", "checkpoint_every_time"},
+       {"snapshot_every_strain", "snapshot_every_time"}}};
+  return t;
+}
+
+const KeyTable& numerics_keys() {
+  static const KeyTable t{
+      "Numerical choices; every one has a default.",
+      {{"integrator", KeyKind::choice, "the time integrator (MODEL.md §6)", {"velocity-verlet"}},
+       {"conformation", KeyKind::choice, "the conformation update: \"direct\" (default) or \"log\" (log-conformation)",
+        {"direct", "log"}},
+       {"time_step_safety", KeyKind::positive, "multiplies every automatic Δt limit (default 1)", {}, nullptr, 1.0},
+       {"time_step", KeyKind::positive, "a fixed Δt overriding the automatic choice"},
+       {"neighbour_skin", KeyKind::non_negative, "Verlet-list skin as a fraction of the cutoff (default 0.1)", {}, nullptr,
+        1.0},
+       {"no_slip", KeyKind::choice, "how boundary particles extrapolate the fluid velocity (default \"floored\")",
+        names_of(kNoSlipFormNames)},
+       {"no_slip_floor", KeyKind::positive, "floored: the smallest fluid distance extrapolated from, / dx (default 0.25)"}}};
+  return t;
+}
+
+const KeyTable& lubrication_keys() {
+  static const KeyTable t{
+      "Lubrication corrections between close spheres (MODEL.md §5); lengths / a.",
+      {{"enabled", KeyKind::boolean, "default true"},
+       {"normal_cutoff", KeyKind::positive, "s_c^n / a (default dx/a)"},
+       {"tangential_cutoff", KeyKind::positive, "s_c^t / a (default 0.1)"},
+       {"min_gap", KeyKind::positive, "s_min / a, the floor of the gap (default 1e-5)"},
+       {"viscosity", KeyKind::choice, "η in the resistance functions (default \"total\")", {"total", "solvent"}},
+       {"sweep_tolerance", KeyKind::positive, "relative change that ends the splitting sweeps (default 0.01)", {}, nullptr,
+        1.0, true}}};
+  return t;
+}
+
+const KeyTable& repulsion_keys() {
+  static const KeyTable t{
+      "The short-range repulsion F_rep e^{-τs} (MODEL.md §5).",
+      {{"enabled", KeyKind::boolean, "default true"},
+       {"magnitude", KeyKind::non_negative, "F_rep (default 2.115)"},
+       {"shear_rate_star", KeyKind::positive, "γ̇* = 6η_t a γ̇ / F_rep, giving F_rep (the paper's 1.27)"},
+       {"range", KeyKind::positive, "τ⁻¹ / a (default 1e-3)"}},
+      {},
+      {},
+      {{"magnitude", "shear_rate_star"}}};
+  return t;
+}
+
+const KeyTable& sphere_keys() {
+  static const KeyTable t{
+      "Suspended rigid spheres of boundary particles; lengths other than the radius and positions are / a.",
+      {{"radius", KeyKind::positive, "a, at least 2 dx"},
+       {"placement", KeyKind::choice, "how the centres are chosen (default \"random\")",
+        {"random", "lattice", "center", "explicit"}},
+       {"volume_fraction", KeyKind::positive, "φ, giving the count; at most 0.64 (random close packing)", {}, nullptr, kRandomClosePacking},
+       {"count", KeyKind::count, "the number of spheres"},
+       {"positions", KeyKind::rows3, "placement \"explicit\": the centres"},
+       {"seed", KeyKind::count, "random placement's seed (default 1)"},
+       {"placement_gap", KeyKind::non_negative, "smallest sphere–sphere gap a placement leaves, / a (default 0.05)"},
+       {"wall_clearance", KeyKind::non_negative, "smallest sphere–wall gap a placement leaves, / a (default 0.05)"},
+       {"motion", KeyKind::choice, "free (default) or prescribed", names_of(kSphereMotionNames)},
+       {"spin", KeyKind::vector3, "motion \"spinning\": Ω of every sphere"},
+       {"velocities", KeyKind::rows3, "motion \"translating\": V of each sphere"},
+       {"body_pairs", KeyKind::boolean, "SPH pairs between different bodies' boundary particles (default true)"},
+       {"lubrication", KeyKind::object, "lubrication corrections", {}, &lubrication_keys()},
+       {"repulsion", KeyKind::object, "short-range repulsion", {}, &repulsion_keys()}},
+      {"radius"},
+      {},
+      {{"volume_fraction", "count"}}};
+  return t;
+}
+
+}  // namespace
+
+const KeyTable& scene_keys() {
+  static const KeyTable t{
+      "A vesph scene: one simulation of a sheared (or periodic) box, with an optional polymer and spheres.",
+      {{"$schema", KeyKind::string, "the JSON Schema this file follows, for editors (vesph schema scene); not used"},
+       {"box", KeyKind::vector3, "[L_x, L_y, L_z]; x the flow, y the vorticity, z the gradient direction"},
+       {"dx", KeyKind::positive, "the lattice spacing; it must divide every box length"},
+       {"cutoff", KeyKind::positive, "the kernel's reach r_cut = 3h (default 4 dx)"},
+       {"boundaries", KeyKind::choice, "walls at z = 0 and L_z (default), or periodic in z", {"walls", "periodic"}},
+       {"fluid", KeyKind::object, "the matrix fluid", {}, &fluid_keys()},
+       {"shear_rate", KeyKind::non_negative, "γ̇ = 2V_w/L_z (default 0)"},
+       {"initial_velocity", KeyKind::choice, "rest (default) or the Couette profile", {"rest", "couette"}},
+       {"run", KeyKind::object, "run length and output intervals", {}, &run_keys()},
+       {"numerics", KeyKind::object, "numerical choices", {}, &numerics_keys()},
+       {"spheres", KeyKind::object, "suspended rigid spheres; absent: the pure fluid", {}, &sphere_keys()}},
+      {"box", "dx", "fluid", "run"}};
+  return t;
+}
+
+}  // namespace vesph
