@@ -29,6 +29,13 @@ void check_magnitude(const std::string& where, double x, bool scale = false) {
   }
 }
 
+// "a or b", "a, b or c": the keys of an exclusive group.
+std::string alternatives(const std::vector<std::string>& group) {
+  std::string s;
+  for (std::size_t i = 0; i < group.size(); ++i) s += (i == 0 ? "" : i + 1 == group.size() ? " or " : ", ") + group[i];
+  return s;
+}
+
 std::string quoted_list(const std::vector<std::string>& names, bool quote) {
   std::string list;
   for (const auto& a : names) list += (list.empty() ? "" : ", ") + (quote ? "\"" + a + "\"" : a);
@@ -67,15 +74,15 @@ JsonReader::JsonReader(const nlohmann::json& object, std::string path, const Key
       if (json_.contains(k)) present.push_back(k);
     if (present.size() == 1) continue;
     throw SceneError(key_path(present.empty() ? group.front() : present[1]),
-                     present.empty() ? "required key is missing (give exactly one of " + quoted_list(group, false) + ")"
-                                     : "give exactly one of " + quoted_list(group, false) + ", not several");
+                     present.empty() ? "required key is missing (give " + alternatives(group) + ")"
+                                     : "give either " + alternatives(group) + ", not " + (group.size() == 2 ? "both" : "several"));
   }
   for (const auto& group : table_.at_most_one_of) {
     std::vector<std::string> present;
     for (const auto& k : group)
       if (json_.contains(k)) present.push_back(k);
     if (present.size() > 1)
-      throw SceneError(key_path(present[1]), "give either " + quoted_list(group, false) + ", not several of them");
+      throw SceneError(key_path(present[1]), "give either " + alternatives(group) + ", not " + (group.size() == 2 ? "both" : "several"));
   }
 }
 
@@ -109,7 +116,7 @@ double JsonReader::bounded(const std::string& key, const Key& k, double x) const
   if (k.maximum_exclusive ? x >= *k.maximum : x > *k.maximum) {
     char text[120];
     std::snprintf(text, sizeof text, "must be %s %g, got %g", k.maximum_exclusive ? "below" : "at most", *k.maximum, x);
-    throw SceneError(key_path(key), text);
+    throw SceneError(key_path(key), text + (k.why_maximum.empty() ? "" : " (" + k.why_maximum + ")"));
   }
   return x;
 }

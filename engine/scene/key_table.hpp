@@ -41,6 +41,7 @@ struct Key {
   const KeyTable* object_keys = nullptr;  // KeyKind::object: the nested object's table
   std::optional<double> maximum = {};     // an upper bound, inclusive
   bool maximum_exclusive = false;         // the bound itself excluded
+  std::string why_maximum = {};           // the bound's reason, for the error message
   std::size_t min_items = 1;              // list kinds: the fewest entries
 };
 

@@ -64,10 +64,18 @@ const KeyTable& numerics_keys() {
       {{"integrator", KeyKind::choice, "the time integrator (MODEL.md §6)", {"velocity-verlet"}},
        {"conformation", KeyKind::choice, "the conformation update: \"direct\" (default) or \"log\" (log-conformation)",
         {"direct", "log"}},
-       {"time_step_safety", KeyKind::positive, "multiplies every automatic Δt limit (default 1)", {}, nullptr, 1.0},
+       {.name = "time_step_safety",
+        .kind = KeyKind::positive,
+        .description = "multiplies every automatic Δt limit (default 1)",
+        .maximum = 1.0,
+        .why_maximum = "it scales the stability limits"},
        {"time_step", KeyKind::positive, "a fixed Δt overriding the automatic choice"},
-       {"neighbour_skin", KeyKind::non_negative, "Verlet-list skin as a fraction of the cutoff (default 0.1)", {}, nullptr,
-        1.0},
+       // cutoff + skin ≤ 2 cutoff ≤ every period, so one image either way covers the reach.
+       {.name = "neighbour_skin",
+        .kind = KeyKind::non_negative,
+        .description = "Verlet-list skin as a fraction of the cutoff (default 0.1)",
+        .maximum = 1.0,
+        .why_maximum = "a fraction of the cutoff"},
        {"no_slip", KeyKind::choice, "how boundary particles extrapolate the fluid velocity (default \"floored\")",
         names_of(kNoSlipFormNames)},
        {"no_slip_floor", KeyKind::positive, "floored: the smallest fluid distance extrapolated from, / dx (default 0.25)"}}};
@@ -82,8 +90,12 @@ const KeyTable& lubrication_keys() {
        {"tangential_cutoff", KeyKind::positive, "s_c^t / a (default 0.1)"},
        {"min_gap", KeyKind::positive, "s_min / a, the floor of the gap (default 1e-5)"},
        {"viscosity", KeyKind::choice, "η in the resistance functions (default \"total\")", {"total", "solvent"}},
-       {"sweep_tolerance", KeyKind::positive, "relative change that ends the splitting sweeps (default 0.01)", {}, nullptr,
-        1.0, true}}};
+       {.name = "sweep_tolerance",
+        .kind = KeyKind::positive,
+        .description = "relative change that ends the splitting sweeps (default 0.01)",
+        .maximum = 1.0,
+        .maximum_exclusive = true,
+        .why_maximum = "a relative change"}}};
   return t;
 }
 
@@ -106,7 +118,11 @@ const KeyTable& sphere_keys() {
       {{"radius", KeyKind::positive, "a, at least 2 dx"},
        {"placement", KeyKind::choice, "how the centres are chosen (default \"random\")",
         {"random", "lattice", "center", "explicit"}},
-       {"volume_fraction", KeyKind::positive, "φ, giving the count; at most 0.64 (random close packing)", {}, nullptr, kRandomClosePacking},
+       {.name = "volume_fraction",
+        .kind = KeyKind::positive,
+        .description = "φ, giving the count; at most 0.64",
+        .maximum = kRandomClosePacking,
+        .why_maximum = "random close packing"},
        {"count", KeyKind::count, "the number of spheres"},
        {"positions", KeyKind::rows3, "placement \"explicit\": the centres"},
        {"seed", KeyKind::count, "random placement's seed (default 1)"},

@@ -152,8 +152,6 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
                                                                               : ConformationScheme::direct;
     if (numerics->has("time_step_safety")) spec.numerics.time_step_safety = numerics->positive("time_step_safety");
     spec.numerics.time_step = numerics->optional_positive("time_step");
-    // At most 1 (the table's bound): cutoff + skin ≤ 2 cutoff ≤ every period, so one image
-    // either way covers the reach.
     if (numerics->has("neighbour_skin")) spec.numerics.neighbour_skin = numerics->non_negative("neighbour_skin");
     const std::string form = numerics->choice("no_slip", no_slip_name(spec.numerics.no_slip));
     for (const auto& f : kNoSlipFormNames)

@@ -6,8 +6,10 @@ const KeyTable& convergence_keys() {
   static const KeyTable t{
       "Numerical parameters varied one at a time around the base scene, the reference the errors are measured "
       "against, and the quantities of interest.",
-      {{"vary", KeyKind::path_lists, "dotted scene paths to at least two values each, cheapest first, holding the base "
-                                     "scene's value", {}, nullptr, {}, false, 2},
+      {{.name = "vary",
+        .kind = KeyKind::path_lists,
+        .description = "dotted scene paths to at least two values each, cheapest first, holding the base scene's value",
+        .min_items = 2},
        {"reference", KeyKind::choice,
         "exact: steady simple shear of the pure fluid; startup_couette: the 1-D start-up solution; richardson: the "
         "refine → 0 limit of the runs",
