@@ -14,6 +14,7 @@
 #include "app/schema_command.hpp"
 #include "app/stop_signals.hpp"
 #include "app/study_commands.hpp"
+#include "engine/fluid/steady_shear.hpp"
 #include "engine/scene/json_reader.hpp"
 #include "studies/study/study_spec.hpp"
 #include "engine/io/run_file.hpp"
@@ -173,11 +174,13 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
   print_value(result, "elastic_relative_viscosity", "elastic part eta_r^elast (3.4)", 0.0, false);
   print_value(result, "mean_spin_over_shear_rate", "<omega_y>/shear rate", 0.5, false);
   if (spec.fluid.polymer) {
-    const double lambda = spec.fluid.polymer->relaxation_time, de = spec.deborah();
-    const double n1 = 2.0 * spec.fluid.polymer->viscosity * lambda * spec.shear_rate * spec.shear_rate;
+    const double n1 =
+        vesph::oldroyd_b_first_normal_stress(spec.fluid.polymer->viscosity, spec.fluid.polymer->relaxation_time,
+                                             spec.shear_rate);
+    const double de = spec.deborah();
     print_value(result, "first_normal_stress_difference", "N1", n1, spec.shear_rate > 0 && pure_fluid);
     print_value(result, "second_normal_stress_difference", "N2 (exact 0)", 0.0, false);
-    print_value(result, "mean_trace_c", "<Tr c>", 3.0 + 2.0 * de * de, pure_fluid);
+    print_value(result, "mean_trace_c", "<Tr c>", vesph::oldroyd_b_trace_c(de), pure_fluid);
   }
   if (const auto& s = sim.system().spheres; s && s->count() > 1)
     std::printf("  smallest sphere gap seen %.4g, most contact sub-steps in one step %zu\n", s->smallest_gap_seen,

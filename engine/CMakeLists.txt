@@ -33,6 +33,7 @@ add_library(vesph_engine
   observe/energy_budget.cpp
   observe/flow_fields.cpp
   observe/plane_map.cpp
+  observe/elastic_dissipation_maps.cpp
   observe/microstructure.cpp
   run/simulation.cpp
   io/atomic_file.cpp

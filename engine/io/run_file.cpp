@@ -1,3 +1,4 @@
+#include "engine/observe/elastic_dissipation_maps.hpp"
 #include "engine/io/run_file.hpp"
 
 #include <nlohmann/json.hpp>
@@ -56,31 +57,10 @@ void write_microstructure(Hdf5Writer& h5, const System& system, const Microstruc
     h5.dataset("/maps/x_edges", xe, {xe.size()});
     h5.dataset("/maps/z_edges", ze, {ze.size()});
     const std::vector<std::size_t> shape = {maps.nz(), maps.nx()};
-    std::vector<std::vector<double>> mean(maps.fields().size());
-    for (std::size_t k = 0; k < mean.size(); ++k) {
-      mean[k] = maps.mean(k);
-      h5.dataset("/maps/" + maps.fields()[k], mean[k], shape);
-    }
-    if (system.polymer && system.spec.shear_rate > 0.0) {
-      // θ^elast/De_loc², made dimensionless with η_p/λ² (= 4 in simple shear), and
-      // θ^elast/(η_p γ̇²) (= 1 in simple shear of the pure fluid).
-      const OldroydB& law = *system.polymer;
-      const double lambda = law.relaxation_time, g = system.spec.shear_rate;
-      auto index = [&](const std::string& name) {
-        for (std::size_t k = 0; k < maps.fields().size(); ++k)
-          if (maps.fields()[k] == name) return k;
-        return std::size_t{0};
-      };
-      const auto& theta = mean[index("elastic_dissipation")];
-      const auto& ext2 = mean[index("extension_rate_squared")];
-      std::vector<double> over_de_loc(theta.size()), over_macro(theta.size());
-      for (std::size_t b = 0; b < theta.size(); ++b) {
-        over_de_loc[b] = theta[b] / (law.viscosity / (lambda * lambda) * lambda * lambda * ext2[b]);
-        over_macro[b] = theta[b] / (law.viscosity * g * g);
-      }
-      h5.dataset("/maps/elastic_dissipation_over_de_loc2", over_de_loc, shape);
-      h5.dataset("/maps/elastic_dissipation_over_macro", over_macro, shape);
-    }
+    for (std::size_t k = 0; k < maps.fields().size(); ++k) h5.dataset("/maps/" + maps.fields()[k], maps.mean(k), shape);
+    if (system.polymer)
+      for (const NamedMap& derived : elastic_dissipation_maps(maps, *system.polymer, system.spec.shear_rate))
+        h5.dataset("/maps/" + derived.name, derived.values, shape);
   }
 
   if (const auto& r = m.spheres()) {

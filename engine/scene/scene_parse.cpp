@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/fluid/steady_shear.hpp"
 #include "engine/scene/json_reader.hpp"
 #include "engine/scene/scene_keys.hpp"
 #include "engine/scene/scene_spec.hpp"
@@ -30,7 +31,8 @@ double default_reference_density(const SceneSpec& spec) {
   if (spec.boundaries != Boundaries::walls || spec.shear_rate <= 0.0) return (1.0 - kBackgroundFraction) * rho0;
   const double v_wall = spec.wall_speed(), gamma = spec.shear_rate;
   double stress = std::max(rho0 * v_wall * v_wall, spec.fluid.total_viscosity() * gamma);
-  if (const auto& p = spec.fluid.polymer) stress = std::max(stress, 2.0 * p->viscosity * p->relaxation_time * gamma * gamma);
+  if (const auto& p = spec.fluid.polymer)
+    stress = std::max(stress, oldroyd_b_first_normal_stress(p->viscosity, p->relaxation_time, gamma));
   if (kStressMultiple * stress >= kBackgroundFraction * rho0 * c2) return (1.0 - kBackgroundFraction) * rho0;
   return rho0 - kStressMultiple * stress / c2;
 }

@@ -2,13 +2,15 @@
 
 #include <cstdio>
 
+#include "engine/fluid/steady_shear.hpp"
+
 namespace vesph {
 
 std::vector<std::string> scene_warnings(const SceneSpec& spec) {
   std::vector<std::string> out;
   if (spec.fluid.polymer && spec.shear_rate > 0.0) {
-    const double n1 = 2.0 * spec.fluid.polymer->viscosity * spec.fluid.polymer->relaxation_time * spec.shear_rate *
-                      spec.shear_rate;
+    const double n1 =
+        oldroyd_b_first_normal_stress(spec.fluid.polymer->viscosity, spec.fluid.polymer->relaxation_time, spec.shear_rate);
     const double stiffness = spec.fluid.density * spec.fluid.sound_speed * spec.fluid.sound_speed;
     if (stiffness < 10.0 * n1) {
       char b[400];

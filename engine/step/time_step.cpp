@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/fluid/steady_shear.hpp"
+
 namespace vesph {
 
 TimeStepLimits automatic_time_step(const SceneSpec& spec) {
@@ -17,7 +19,7 @@ TimeStepLimits automatic_time_step(const SceneSpec& spec) {
     // A polymer that relaxes within the viscous time τ_s carries no elastic wave
     // but adds viscosity; one that relaxes slowly carries the wave: weight by λ/(λ + τ_s).
     const double elastic_weight = p->relaxation_time / (p->relaxation_time + tau_s);
-    wave2 += elastic_weight * p->modulus() * (1.0 + 2.0 * de * de) / rho;
+    wave2 += elastic_weight * p->modulus() * oldroyd_b_conformation_xx(de) / rho;
     eta += (1.0 - elastic_weight) * p->viscosity;
   }
   TimeStepLimits t;

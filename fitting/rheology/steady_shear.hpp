@@ -4,13 +4,12 @@
 // Wi = λγ̇; η_p is the polymer viscosity, η_s the solvent's.
 #include <cmath>
 
+#include "engine/fluid/steady_shear.hpp"
+
 namespace vesph::fitting {
 
-// Oldroyd-B: η = η_s + η_p, N1 = 2η_pλγ̇², N2 = 0.
-template <class T>
-T oldroyd_b_first_normal_stress(const T& polymer_viscosity, const T& relaxation_time, const T& rate) {
-  return T(2.0) * polymer_viscosity * relaxation_time * rate * rate;
-}
+// Oldroyd-B: η = η_s + η_p, N1 = 2η_pλγ̇², N2 = 0 (engine/fluid/steady_shear.hpp).
+using vesph::oldroyd_b_first_normal_stress;
 
 // Giesekus (Bird, Armstrong & Hassager 1987, closed form for steady shear), 0 < α < 1:
 //   χ² = [√(1 + 16α(1−α)Wi²) − 1] / [8α(1−α)Wi²],  f = (1 − χ)/(1 + (1 − 2α)χ),

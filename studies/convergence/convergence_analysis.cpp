@@ -1,3 +1,4 @@
+#include "engine/fluid/steady_shear.hpp"
 #include "studies/convergence/convergence_analysis.hpp"
 
 #include <algorithm>
@@ -41,12 +42,13 @@ std::pair<double, double> exact_value(const SceneSpec& s, const std::string& q) 
   const double eta_t = s.fluid.total_viscosity();
   const double eta_p = s.fluid.polymer ? s.fluid.polymer->viscosity : 0.0;
   const double de = s.fluid.polymer ? s.deborah() : 0.0;
-  const double n1 = s.fluid.polymer ? 2.0 * eta_p * s.fluid.polymer->relaxation_time * s.shear_rate * s.shear_rate : 0.0;
+  const double n1 =
+      s.fluid.polymer ? oldroyd_b_first_normal_stress(eta_p, s.fluid.polymer->relaxation_time, s.shear_rate) : 0.0;
   if (q == "relative_viscosity" || q == "dissipation_relative_viscosity") return {1.0, 1.0};
   if (q == "viscosity") return {eta_t, eta_t};
   if (q == "first_normal_stress_difference") return {n1, n1};
   if (q == "second_normal_stress_difference") return {0.0, n1};
-  if (q == "mean_trace_c") return {3.0 + 2.0 * de * de, 3.0 + 2.0 * de * de};
+  if (q == "mean_trace_c") return {oldroyd_b_trace_c(de), oldroyd_b_trace_c(de)};
   if (q == "elastic_relative_viscosity") return {eta_p / eta_t, eta_p / eta_t};
   return {kNaN, kNaN};
 }
@@ -63,7 +65,7 @@ Measured startup_error(const SceneSpec& s, const std::string& run_h5, const std:
   reference::CouetteStartup1D ref(s.box.length.z(), s.wall_speed(), s.fluid.density, eta_s, eta_p, lambda, 400);
   const double g = s.shear_rate;
   const bool shear = q == "shear_stress";
-  const double scale = shear ? s.fluid.total_viscosity() * g : 2.0 * eta_p * lambda * g * g;
+  const double scale = shear ? s.fluid.total_viscosity() * g : oldroyd_b_first_normal_stress(eta_p, lambda, g);
   Measured m;
   m.error = 0.0;
   double previous = 0.0;

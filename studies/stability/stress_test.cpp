@@ -1,3 +1,4 @@
+#include "engine/fluid/steady_shear.hpp"
 #include "studies/stability/stress_test.hpp"
 
 #include <algorithm>
@@ -127,7 +128,9 @@ StressOutcome run_stress_case(const StressCase& c) {
       ok = ok && std::abs(o.viscosity_error) <= eps + 3 * r.steady.at("relative_viscosity").stderr_;
       if (spec.fluid.polymer && spec.deborah() > 0.05) {
         const double de = spec.deborah();
-        o.trace_error = (r.steady.at("mean_trace_c").mean - 3.0) / (2 * de * de) - 1.0;
+        // Relative to the polymer's part of Tr c, 2De², which is what a scheme can get wrong.
+        const double exact = oldroyd_b_trace_c(de);
+        o.trace_error = (r.steady.at("mean_trace_c").mean - exact) / (exact - 3.0);
         ok = ok && std::abs(o.trace_error) <= 2 * eps + 0.01;
       }
     }
