@@ -13,6 +13,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
+# Hours of running: from a copy of the binary, which a rebuild of the tree leaves alone.
+mkdir -p out/bin
+cp build/vesph out/bin/vesph.new && mv out/bin/vesph.new out/bin/vesph
+export VESPH=out/bin/vesph
 names=("$@")
 if [ ${#names[@]} -eq 0 ]; then
   for f in studies/paper/*.json; do names+=("$(basename "$f" .json)"); done
@@ -31,6 +35,6 @@ for name in "${names[@]}"; do
     n=$(basename "$f" .json)
     [ "$n" != "$name" ] && [ -f "results/paper/$n/study.json" ] && others+=("--with" "out/studies/paper/$n")
   done
-  ./build/vesph plot "$out" --with results/studies/single_sphere_de_sweep --discretisation-error "$band" "${others[@]}"
+  "$VESPH" plot "$out" --with results/studies/single_sphere_de_sweep --discretisation-error "$band" "${others[@]}"
   rm -rf "results/paper/$name/figures" && cp -r "$out/figures" "results/paper/$name/figures"
 done
