@@ -12,6 +12,10 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # The pair passes use the build machine's vector instructions (engine/CMakeLists.txt);
 # turn off for a binary that must run on other CPUs than the one that built it.
 option(VESPH_NATIVE "Vectorise the pair passes for the build machine (-march=native)" ON)
+# Optional components: a cluster or install build may leave out the tests (GoogleTest)
+# and the benchmarks (Google Benchmark); the engine, studies, fitting and CLI are the product.
+option(VESPH_BUILD_TESTS "Build the GoogleTest suite and register it with CTest" ON)
+option(VESPH_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
 # Eigen's alignment of fixed-size types (a quaternion crosses between files) must be
 # the same in every file, whatever instruction set a file is compiled for, and the
 # same as in Debian's Ceres: the SSE2 baseline's 16 bytes.
@@ -27,8 +31,12 @@ find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Ceres REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+if(VESPH_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(VESPH_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
 
 # The commit the build was configured at, written into every run.h5 and study.h5 (only
 # the two writers see it, so that a new commit does not recompile everything).
@@ -43,6 +51,15 @@ add_subdirectory(fitting)
 add_subdirectory(studies)
 add_subdirectory(app)
 
-enable_testing()
-add_subdirectory(tests)
+if(VESPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
 add_subdirectory(bench)
+
+# `cmake --install build --prefix P` gives P/bin/vesph and its figure scripts in
+# P/share/vesph/scripts/figures, where the installed binary looks first (app/figure_scripts.hpp).
+include(GNUInstallDirs)
+install(TARGETS vesph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scripts/figures DESTINATION ${CMAKE_INSTALL_DATADIR}/vesph/scripts
+        FILES_MATCHING PATTERN "*.py")

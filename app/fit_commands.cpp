@@ -1,3 +1,4 @@
+#include "app/figure_scripts.hpp"
 #include "app/fit_commands.hpp"
 
 #include "app/cli_checks.hpp"
@@ -50,6 +51,15 @@ void emit(const nlohmann::json& j, const std::string& out) {
     write_text_atomically(out, j.dump(2) + "\n");  // names the file and errno when it cannot
     std::printf("wrote %s\n", out.c_str());
   }
+}
+
+// The fit's curves go to PNG.json beside the figure, then plot_fit.py draws them; a
+// figure that cannot be drawn is an error that says where the data are.
+void draw_plot(const std::vector<fitting::PlotPanel>& panels, const std::string& png_path) {
+  const std::string data = png_path + ".json";
+  write_text_atomically(data, fitting::plot_data(panels).dump(1) + "\n");
+  if (run_figure_script("plot_fit.py", {data, png_path}) != 0)
+    throw std::runtime_error("drawing " + png_path + " failed; the data are in " + data);
 }
 
 nlohmann::json scene_for(const fitting::FitResult& fit, const CalibrateArgs& a, nlohmann::json& mapping) {
@@ -119,7 +129,7 @@ int run_calibrate(const CalibrateArgs& a) {
       eta.series.push_back({a.model + " fit", rates, fitting::model_viscosity(fit, rates), {}, false});
       panels.push_back(eta);
     }
-    fitting::render_plot(panels, a.plot);
+    draw_plot(panels, a.plot);
     j["plot"] = a.plot;
   }
   emit(j, a.out);
@@ -159,7 +169,7 @@ int run_viscosity_law(const LawArgs& a) {
   }
   j["references"] = {{"batchelor_quadratic_coefficient", 7.6}, {"pasquino_quadratic_coefficient", 20.9}};
   if (!a.plot.empty()) {
-    fitting::render_plot({panel}, a.plot);
+    draw_plot({panel}, a.plot);
     j["plot"] = a.plot;
   }
   emit(j, a.out);
@@ -212,7 +222,7 @@ int run_scaling(const ScalingArgs& a) {
     local.series.push_back({tag, mid, alpha, g.stderr_.empty() ? std::vector<double>{} : alpha_err, true});
   }
   if (!a.plot.empty()) {
-    fitting::render_plot({scaled, local}, a.plot);
+    draw_plot({scaled, local}, a.plot);
     j["plot"] = a.plot;
   }
   emit(j, a.out);

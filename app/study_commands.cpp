@@ -1,3 +1,4 @@
+#include "app/figure_scripts.hpp"
 #include "engine/scene/resource_estimate.hpp"
 #include "engine/io/directory_lock.hpp"
 #include "app/study_commands.hpp"
@@ -107,11 +108,6 @@ studies::StudyPlan plan_for(const nlohmann::json& document, const std::string& f
   return plan;
 }
 
-std::string scripts_dir() {
-  const char* env = std::getenv("VESPH_SCRIPTS_DIR");
-  return env ? env : VESPH_DEFAULT_SCRIPTS_DIR;
-}
-
 }  // namespace
 
 int validate_study_file(const nlohmann::json& document, const std::string& file, bool allow_large) {
@@ -178,14 +174,6 @@ int run_study_file(const nlohmann::json& document, const std::string& file, cons
   return report.failed > 0 ? 3 : 0;
 }
 
-namespace {
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-}  // namespace
-
 int plot_directory(const std::string& dir, const PlotOptions& options) {
   std::string script;
   if (fs::exists(fs::path(dir) / "study.h5"))
@@ -195,26 +183,21 @@ int plot_directory(const std::string& dir, const PlotOptions& options) {
                  : "plot_study.py";
   else if (fs::exists(fs::path(dir) / "run.h5")) script = "plot_run.py";
   else throw SceneError("", "'" + dir + "' holds neither study.h5 nor run.h5");
-  std::string command = "/usr/bin/python3 " + quoted(scripts_dir() + "/figures/" + script) + " " + quoted(dir);
+  std::vector<std::string> args = {dir};
   if (script == "plot_study.py") {
     for (const std::string& other : options.with) {
       if (!fs::exists(fs::path(other) / "study.json")) throw SceneError("--with", "'" + other + "' holds no study.json");
-      command += " --with " + quoted(other);
+      args.insert(args.end(), {"--with", other});
     }
     if (options.discretisation_error > 0.0)
-      command += " --discretisation-error " + std::to_string(options.discretisation_error);
+      args.insert(args.end(), {"--discretisation-error", std::to_string(options.discretisation_error)});
     std::error_code ec;
     const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) command += " --vesph " + quoted(self.string());
+    if (!ec) args.insert(args.end(), {"--vesph", self.string()});
   } else if (!options.with.empty() || options.discretisation_error > 0.0) {
     throw SceneError("--with", "only a study's figures draw other studies or a discretisation band");
   }
-  const int rc = std::system(command.c_str());
-  if (rc != 0) {
-    std::fprintf(stderr, "vesph plot: '%s' failed\n", command.c_str());
-    return 1;
-  }
-  return 0;
+  return run_figure_script(script, args);
 }
 
 int stress_test(bool quick, const std::string& out_dir, const std::string& only) {

@@ -1,12 +1,15 @@
-add_executable(step_benchmark step_benchmark.cpp)
-target_link_libraries(step_benchmark PRIVATE vesph_engine benchmark::benchmark TBB::tbb)
+# The Google Benchmark programs (VESPH_BUILD_BENCHMARKS) and two measurement tools that
+# need no benchmark library: the start-up Couette convergence and the held-sphere torque.
+if(VESPH_BUILD_BENCHMARKS)
+  add_executable(step_benchmark step_benchmark.cpp)
+  target_link_libraries(step_benchmark PRIVATE vesph_engine benchmark::benchmark TBB::tbb)
+  add_executable(sphere_step_benchmark sphere_step_benchmark.cpp)
+  target_link_libraries(sphere_step_benchmark PRIVATE vesph_engine benchmark::benchmark TBB::tbb)
+endif()
 
 add_executable(startup_couette_convergence startup_couette_convergence.cpp)
 target_link_libraries(startup_couette_convergence PRIVATE vesph_engine CLI11::CLI11)
 target_include_directories(startup_couette_convergence PRIVATE ${PROJECT_SOURCE_DIR} ${HDF5_C_INCLUDE_DIRS})
-
-add_executable(sphere_step_benchmark sphere_step_benchmark.cpp)
-target_link_libraries(sphere_step_benchmark PRIVATE vesph_engine benchmark::benchmark TBB::tbb)
 
 add_executable(held_sphere_torque held_sphere_torque.cpp)
 target_link_libraries(held_sphere_torque PRIVATE vesph_engine)

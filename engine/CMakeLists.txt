@@ -21,8 +21,6 @@ add_library(vesph_engine
   system/system.cpp
   neighbour/neighbour_list.cpp
   fluid/oldroyd_b.cpp
-  step/density_phase.cpp
-  step/force_phase.cpp
   step/time_step.cpp
   step/stability_check.cpp
   step/velocity_verlet.cpp
@@ -30,8 +28,6 @@ add_library(vesph_engine
   step/body_pair_phase.cpp
   observe/state_averages.cpp
   observe/block_average.cpp
-  observe/energy_budget.cpp
-  observe/flow_fields.cpp
   observe/plane_map.cpp
   observe/elastic_dissipation_maps.cpp
   observe/microstructure.cpp
@@ -49,13 +45,22 @@ target_link_libraries(vesph_engine
   PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB)
 target_include_directories(vesph_engine PRIVATE ${HDF5_C_INCLUDE_DIRS})
-# The two pair passes (and the flow-field observer) run their pair arithmetic on vectors
-# of eight doubles (std::experimental::simd, engine/core/lanes.hpp); only these files get
-# the machine's instruction set, so that the vectors are AVX-512 registers where the
-# build machine has them (Eigen's alignment is pinned project-wide in the top-level
-# CMakeLists.txt so that it does not change with it).
-# GCC 12 warns "'__Y' may be used uninitialized" inside its own _mm512_sqrt_pd (the
-# intrinsic's deliberately undefined pass-through operand), hence the -Wno.
-set_source_files_properties(step/density_phase.cpp step/force_phase.cpp observe/flow_fields.cpp observe/energy_budget.cpp PROPERTIES
-  COMPILE_OPTIONS "-Wno-maybe-uninitialized;$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>")
+# The two pair passes and the observers that share their pair loops run their pair
+# arithmetic on vectors of eight doubles (std::experimental::simd, engine/core/lanes.hpp).
+# They are an object library of their own, the only files given the machine's instruction
+# set, so that the vectors are AVX-512 registers where the build machine has them (Eigen's
+# alignment is pinned project-wide in the top-level CMakeLists.txt so that it does not
+# change with it). GCC 12 warns "'__Y' may be used uninitialized" inside its own
+# _mm512_sqrt_pd (the intrinsic's deliberately undefined pass-through operand), hence the -Wno.
+add_library(vesph_engine_vectorised OBJECT
+  step/density_phase.cpp
+  step/force_phase.cpp
+  observe/flow_fields.cpp
+  observe/energy_budget.cpp
+)
+target_include_directories(vesph_engine_vectorised PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(vesph_engine_vectorised PRIVATE Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json)
+target_compile_options(vesph_engine_vectorised PRIVATE
+  -Wno-maybe-uninitialized "$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>")
+target_sources(vesph_engine PRIVATE $<TARGET_OBJECTS:vesph_engine_vectorised>)
 set_property(SOURCE io/run_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS VESPH_VERSION="${VESPH_VERSION}")

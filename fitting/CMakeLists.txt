@@ -12,4 +12,3 @@ add_library(vesph_fitting
 )
 target_include_directories(vesph_fitting PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vesph_fitting PUBLIC nlohmann_json::nlohmann_json PRIVATE Ceres::ceres)
-target_compile_definitions(vesph_fitting PRIVATE VESPH_DEFAULT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

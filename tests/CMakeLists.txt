@@ -78,6 +78,11 @@ add_test(NAME cli.single_run_snapshots_and_progress
 # its clear error, warning or named write failure.
 add_test(NAME cli.reliability_battery
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/reliability/bad_inputs.py $<TARGET_FILE:vesph> reliability.md)
+# An installed vesph draws its figures with the scripts installed beside it
+# (<prefix>/share/vesph/scripts), not with the source tree's: once the installed script is
+# removed, the installed binary says so instead of falling back.
+add_test(NAME cli.installed_binary_uses_installed_scripts
+         COMMAND sh -c "rm -rf prefix && ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix prefix > /dev/null && env -u VESPH_SCRIPTS_DIR prefix/bin/vesph calibrate ${PROJECT_SOURCE_DIR}/fitting/examples/boger_giesekus_synthetic.csv --polymer-fraction 0.32 --out installed_fit.json --plot installed_fit.png > /dev/null && test -s installed_fit.png && rm prefix/share/vesph/scripts/figures/plot_fit.py && ! env -u VESPH_SCRIPTS_DIR prefix/bin/vesph calibrate ${PROJECT_SOURCE_DIR}/fitting/examples/boger_giesekus_synthetic.csv --polymer-fraction 0.32 --plot installed_fit2.png 2> installed.err > /dev/null && grep -q 'prefix/share/vesph/scripts/figures/plot_fit.py is missing' installed.err")
 add_test(NAME cli.bad_data_exits_2
          COMMAND sh -c "printf 'rate,N1\\n1,2\\n' > bad.csv; $<TARGET_FILE:vesph> calibrate bad.csv --polymer-fraction 0.3 --total-viscosity 2; test $? -eq 2")
 

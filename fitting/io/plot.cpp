@@ -19,7 +19,7 @@ std::vector<double> spaced(double lo, double hi, std::size_t n, bool log) {
   return x;
 }
 
-void render_plot(const std::vector<PlotPanel>& panels, const std::string& png_path) {
+nlohmann::json plot_data(const std::vector<PlotPanel>& panels) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& p : panels) {
     nlohmann::json panel = {{"title", p.title}, {"x_label", p.x_label}, {"y_label", p.y_label},
@@ -29,14 +29,7 @@ void render_plot(const std::vector<PlotPanel>& panels, const std::string& png_pa
                                  {"markers", s.markers}});
     j.push_back(panel);
   }
-  const std::string spec = png_path + ".json";
-  std::ofstream(spec) << j.dump(1) << "\n";
-  // The script lives in the source tree; VESPH_SCRIPTS_DIR overrides where.
-  const char* env = std::getenv("VESPH_SCRIPTS_DIR");
-  const std::string scripts = env ? env : VESPH_DEFAULT_SCRIPTS_DIR;
-  const std::string command = "/usr/bin/python3 '" + scripts + "/figures/plot_fit.py' '" + spec + "' '" + png_path + "'";
-  if (std::system(command.c_str()) != 0)
-    throw DataError("drawing " + png_path + " failed (command: " + command + "); the data are in " + spec);
+  return j;
 }
 
 }  // namespace vesph::fitting

@@ -1,7 +1,9 @@
 #pragma once
-// Figures of fits: the data and model curves go to a JSON file beside the PNG,
-// and Debian's /usr/bin/python3 draws it with matplotlib
-// (scripts/figures/plot_fit.py), so the figure can be redrawn or restyled.
+// Figures of fits: the data and model curves go to a JSON file beside the PNG, which the
+// command line draws with scripts/figures/plot_fit.py (matplotlib), so the figure can be
+// redrawn or restyled. The fitting itself starts no process.
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
 
@@ -19,8 +21,8 @@ struct PlotPanel {
   std::vector<PlotSeries> series;
 };
 
-// Writes PNG_PATH.json and runs the plot script; DataError (naming what is missing) on failure.
-void render_plot(const std::vector<PlotPanel>& panels, const std::string& png_path);
+// The panels as the plot script reads them.
+nlohmann::json plot_data(const std::vector<PlotPanel>& panels);
 
 // n points spaced logarithmically (log = true) or evenly from lo to hi.
 std::vector<double> spaced(double lo, double hi, std::size_t n, bool log);
