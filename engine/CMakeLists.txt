@@ -62,5 +62,6 @@ target_include_directories(vesph_engine_vectorised PRIVATE ${PROJECT_SOURCE_DIR}
 target_link_libraries(vesph_engine_vectorised PRIVATE Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json)
 target_compile_options(vesph_engine_vectorised PRIVATE
   -Wno-maybe-uninitialized "$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>")
+set_target_properties(vesph_engine_vectorised PROPERTIES POSITION_INDEPENDENT_CODE "${BUILD_SHARED_LIBS}")
 target_sources(vesph_engine PRIVATE $<TARGET_OBJECTS:vesph_engine_vectorised>)
 set_property(SOURCE io/run_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS VESPH_VERSION="${VESPH_VERSION}")

@@ -36,7 +36,14 @@ struct Verification {
   std::string failed;  // the first dataset that did not read back
 };
 
-herr_t read_dataset(hid_t file, const char* name, const H5O_info_t* info, void* data) {
+// The visiting API changed in HDF5 1.12 (H5Ovisit3, H5O_info2_t); Debian 12 ships 1.10.
+#if H5_VERSION_GE(1, 12, 0)
+using ObjectInfo = H5O_info2_t;
+#else
+using ObjectInfo = H5O_info_t;
+#endif
+
+herr_t read_dataset(hid_t file, const char* name, const ObjectInfo* info, void* data) {
   if (info->type != H5O_TYPE_DATASET) return 0;
   auto& v = *static_cast<Verification*>(data);
   bool ok = false;
@@ -65,7 +72,11 @@ void verify_hdf5_file(const std::string& file) {
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) throw std::runtime_error("cannot open " + file + " as HDF5 (missing, truncated or damaged)");
   Verification v;
+#if H5_VERSION_GE(1, 12, 0)
+  const herr_t visited = H5Ovisit3(f, H5_INDEX_NAME, H5_ITER_NATIVE, read_dataset, &v, H5O_INFO_BASIC);
+#else
   const herr_t visited = H5Ovisit2(f, H5_INDEX_NAME, H5_ITER_NATIVE, read_dataset, &v, H5O_INFO_BASIC);
+#endif
   H5Fclose(f);
   if (!v.failed.empty())
     throw std::runtime_error(file + ": dataset /" + v.failed + " does not read back (its checksum fails, or it is truncated)");

@@ -49,12 +49,15 @@ class ChecksummedLayout {
       elements *= dims[d];
       if (d > 0) row *= dims[d];
     }
+    if (list_ < 0) throw WriteError(current_file, errno, "HDF5 could not create a dataset property list");
     if (elements == 0 || dims.empty()) return;
     constexpr hsize_t kChunkBytes = 1 << 20;
     std::vector<hsize_t> chunk = dims;
     chunk[0] = std::clamp<hsize_t>(kChunkBytes / std::max<hsize_t>(1, row * element_bytes), 1, dims[0]);
-    check(H5Pset_chunk(list_, static_cast<int>(chunk.size()), chunk.data()), "set the chunk layout");
-    check(H5Pset_fletcher32(list_), "set the Fletcher-32 checksum");
+    if (H5Pset_chunk(list_, static_cast<int>(chunk.size()), chunk.data()) < 0 || H5Pset_fletcher32(list_) < 0) {
+      H5Pclose(list_);  // the destructor does not run for a constructor that throws
+      throw WriteError(current_file, errno, "HDF5 could not set a chunked, Fletcher-32 checksummed layout");
+    }
   }
   ~ChecksummedLayout() { H5Pclose(list_); }
   ChecksummedLayout(const ChecksummedLayout&) = delete;

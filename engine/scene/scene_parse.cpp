@@ -45,10 +45,11 @@ std::optional<double> run_time(JsonReader& run, const std::string& name, double 
   const bool by_strain = run.has(strain_key);
   if (!by_strain && !run.has(time_key)) return std::nullopt;
   const std::string key = by_strain ? strain_key : time_key;
-  if (by_strain && shear_rate <= 0.0)
-    throw SceneError(run.key_path(strain_key), "a strain needs a positive shear_rate; give " + time_key + " instead");
   const bool zero_allowed = name == "average_from" || name == "checkpoint_every" || name == "snapshot_every";
   const double value = zero_allowed ? run.non_negative(key) : run.positive(key);
+  if (value == 0.0) return 0.0;  // "from the start" or "none": the same as time, with or without shear
+  if (by_strain && shear_rate <= 0.0)
+    throw SceneError(run.key_path(strain_key), "a strain needs a positive shear_rate; give " + time_key + " instead");
   return by_strain ? value / shear_rate : value;
 }
 

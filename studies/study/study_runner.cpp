@@ -154,7 +154,8 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
     }
     if (problem.empty()) {
       try {
-        verify_hdf5_file((dir / "run.h5").string());
+        verify_hdf5_file((dir / "run.h5").string());  // format 2 files have no data checksums to verify
+        (void)read_hdf5_doubles((dir / "run.h5").string(), "/time_series/time");  // what aggregation reads first
       } catch (const std::exception& e) {
         problem = e.what();
       }
