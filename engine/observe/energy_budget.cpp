@@ -9,6 +9,7 @@
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
 #include "engine/step/pair_loop.hpp"
+#include "engine/step/stress_term.hpp"
 #include "engine/step/velocity_gradient_term.hpp"
 #include "engine/step/sphere_phase.hpp"
 
@@ -80,10 +81,6 @@ template <bool Polymer, bool Spheres>
   }
   ClusterBudgetSums s;
   for (Lanes& k : s.kappa) k = 0.0;
-  // S·e for a symmetric S stored as (xx, yy, zz, xy, xz, yz), per lane.
-  auto times = [](const std::array<Lanes, 6>& t, const Lanes& ex, const Lanes& ey, const Lanes& ez) -> Lanes3 {
-    return {t[0] * ex + t[3] * ey + t[4] * ez, t[3] * ex + t[1] * ey + t[5] * ez, t[4] * ex + t[5] * ey + t[2] * ez};
-  };
 
   for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.boundary_begin(c),
                          [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
@@ -96,7 +93,7 @@ template <bool Polymer, bool Spheres>
     const Lanes ev = ex * vx + ey * vy + ez * vz;
     std::array<Lanes, 6> both;  // Π_i/d_i² + Π_j/d_j²
     for (int k = 0; k < 6; ++k) both[k] = pi_i[k] + in.pi_over_d2[j][k];
-    const Lanes3 pe = times(both, ex, ey, ez);
+    const Lanes3 pe = symmetric_times(both, ex, ey, ez);
     const Lanes viscous_part = ev * inv_r * dw * in.viscous * inv_di * inv_dj;
     s.fx += viscous_part * ex - dw * pe.x;
     s.fy += viscous_part * ey - dw * pe.y;
@@ -104,7 +101,7 @@ template <bool Polymer, bool Spheres>
     s.density_rate_fluid += dw * ev;
     if constexpr (Polymer) {
       add_velocity_gradient_term(s.kappa, dw * inv_dj, vx, vy, vz, ex, ey, ez);
-      const Lanes3 te = times(tau_i, ex, ey, ez);
+      const Lanes3 te = symmetric_times(tau_i, ex, ey, ez);
       s.polymer_fluid += dw * (vx * te.x + vy * te.y + vz * te.z);
     }
   });
@@ -118,7 +115,7 @@ template <bool Polymer, bool Spheres>
     const Lanes vx = vi.x - no_slip.velocity.x, vy = vi.y - no_slip.velocity.y, vz = vi.z - no_slip.velocity.z;
     const Vec3& sb = no_slip.rigid;
     const Lanes ux = vi.x - sb.x(), uy = vi.y - sb.y(), uz = vi.z - sb.z();  // v_i − S_b
-    const Lanes3 pe = times(pi_i, ex, ey, ez);
+    const Lanes3 pe = symmetric_times(pi_i, ex, ey, ez);
     const Lanes viscous_part = (ex * vx + ey * vy + ez * vz) * inv_r * dw * in.viscous * inv_di * inv_di;
     const Lanes fx = viscous_part * ex - 2.0 * dw * pe.x;
     const Lanes fy = viscous_part * ey - 2.0 * dw * pe.y;
@@ -129,7 +126,7 @@ template <bool Polymer, bool Spheres>
     s.density_rate_boundary += dw * (ex * ux + ey * uy + ez * uz);
     if constexpr (Polymer) {
       add_velocity_gradient_term(s.kappa, dw * inv_di, vx, vy, vz, ex, ey, ez);
-      const Lanes3 te = times(tau_i, ex, ey, ez);
+      const Lanes3 te = symmetric_times(tau_i, ex, ey, ez);
       s.polymer_boundary += 2.0 * dw * (ux * te.x + uy * te.y + uz * te.z);
     }
     const Lanes on_boundary = fx * sb.x() + fy * sb.y() + fz * sb.z();

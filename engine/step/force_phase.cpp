@@ -5,6 +5,8 @@
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
 #include "engine/step/pair_loop.hpp"
+#include "engine/step/stress_term.hpp"
+#include "engine/step/velocity_gradient_term.hpp"
 
 namespace vesph {
 namespace {
@@ -41,7 +43,7 @@ struct FluidPairData {
 struct FluidPairSums {
   Lanes fx = 0.0, fy = 0.0, fz = 0.0;
   Lanes ax = 0.0, ay = 0.0, az = 0.0;
-  Lanes k00 = 0.0, k01 = 0.0, k02 = 0.0, k10 = 0.0, k11 = 0.0, k12 = 0.0, k20 = 0.0, k21 = 0.0, k22 = 0.0;
+  std::array<Lanes, 9> kappa{};  // κ_i row-major (value-initialised lanes are zero)
   // −∂f/∂v_i of the boundary pairs' viscous terms, Σ |c|(1 + ratio) e eᵀ (xx, yy, zz, xy, xz, yz).
   std::array<Lanes, 6> drag{};
 };
@@ -73,19 +75,14 @@ template <bool Polymer>
     const Lanes vx = vix - vd[3 * j], vy = viy - vd[3 * j + 1], vz = viz - vd[3 * j + 2];
     const Lanes viscous_part = (ex * vx + ey * vy + ez * vz) * inv_r * dw * viscous_inv_di * inv_dj;
     if constexpr (Polymer) {
-      const double* sj = stress + 6 * j;  // Π_j/d_j²
-      const double sxx = sj[0], syy = sj[1], szz = sj[2], sxy = sj[3], sxz = sj[4], syz = sj[5];
-      s.fx += viscous_part * ex - dw * (sxx * ex + sxy * ey + sxz * ez);
-      s.fy += viscous_part * ey - dw * (sxy * ex + syy * ey + syz * ez);
-      s.fz += viscous_part * ez - dw * (sxz * ex + syz * ey + szz * ez);
+      const Lanes3 se = symmetric_times(stress + 6 * j, ex, ey, ez);  // (Π_j/d_j²)·e
+      s.fx += viscous_part * ex - dw * se.x;
+      s.fy += viscous_part * ey - dw * se.y;
+      s.fz += viscous_part * ez - dw * se.z;
       s.ax -= dw * ex;
       s.ay -= dw * ey;
       s.az -= dw * ez;
-      const Lanes w = dw * inv_dj;
-      const Lanes wx = w * vx, wy = w * vy, wz = w * vz;
-      s.k00 -= wx * ex; s.k01 -= wx * ey; s.k02 -= wx * ez;
-      s.k10 -= wy * ex; s.k11 -= wy * ey; s.k12 -= wy * ez;
-      s.k20 -= wz * ex; s.k21 -= wz * ey; s.k22 -= wz * ez;
+      add_velocity_gradient_term(s.kappa, dw * inv_dj, vx, vy, vz, ex, ey, ez);
     } else {
       const Lanes along = viscous_part - dw * (pi_scalar + p_over_d2[j]);
       s.fx += along * ex;
@@ -164,22 +161,14 @@ template <bool Polymer, bool Spheres, bool Drag>
     }
     const Lanes3 f = [&]() -> Lanes3 {
       if constexpr (Polymer) {
-        const auto& [sxx, syy, szz, sxy, sxz, syz] = two_stress;
-        return {viscous_part * ex - dw * (sxx * ex + sxy * ey + sxz * ez),
-                viscous_part * ey - dw * (sxy * ex + syy * ey + syz * ez),
-                viscous_part * ez - dw * (sxz * ex + syz * ey + szz * ez)};
+        const Lanes3 se = symmetric_times(two_stress, ex, ey, ez);  // 2(Π_i/d_i²)·e
+        return {viscous_part * ex - dw * se.x, viscous_part * ey - dw * se.y, viscous_part * ez - dw * se.z};
       } else {
         const Lanes along = viscous_part - dw * two_stress[0];
         return {along * ex, along * ey, along * ez};
       }
     }();
-    if constexpr (Polymer) {
-      const Lanes w = dw * inv_di;
-      const Lanes wx = w * vx, wy = w * vy, wz = w * vz;
-      s.k00 -= wx * ex; s.k01 -= wx * ey; s.k02 -= wx * ez;
-      s.k10 -= wy * ex; s.k11 -= wy * ey; s.k12 -= wy * ez;
-      s.k20 -= wz * ex; s.k21 -= wz * ey; s.k22 -= wz * ez;
-    }
+    if constexpr (Polymer) add_velocity_gradient_term(s.kappa, dw * inv_di, vx, vy, vz, ex, ey, ez);
     s.fx += f.x;
     s.fy += f.y;
     s.fz += f.z;
@@ -241,8 +230,9 @@ WallForces forces(System& system) {
         Mat3 pi_over_d2;  // Π_i/d_i²
         pi_over_d2 << m[0], m[3], m[4], m[3], m[1], m[5], m[4], m[5], m[2];
         force += pi_over_d2 * Vec3(sums.ax[lane], sums.ay[lane], sums.az[lane]);
-        p.velocity_gradient[i] << sums.k00[lane], sums.k01[lane], sums.k02[lane], sums.k10[lane], sums.k11[lane],
-            sums.k12[lane], sums.k20[lane], sums.k21[lane], sums.k22[lane];
+        const auto& k = sums.kappa;
+        p.velocity_gradient[i] << k[0][lane], k[1][lane], k[2][lane], k[3][lane], k[4][lane], k[5][lane], k[6][lane],
+            k[7][lane], k[8][lane];
       }
       p.acceleration[i] = force * inv_mass;
       if (store_drag)

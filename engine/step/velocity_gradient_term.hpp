@@ -1,7 +1,7 @@
 #pragma once
 // One partner's term of the SPH velocity gradient κ_i = −Σ_j (W'/d) v_ij eᵀ for the lanes
 // of a cluster (d = d_j for a fluid partner, d_i for a boundary one), row-major into nine
-// lanes. The force pass forms the same terms in its own fused sums; the observers call this.
+// lanes. The force pass, the flow-field observer and the energy budget all call it.
 #include <array>
 
 #include "engine/core/lanes.hpp"
