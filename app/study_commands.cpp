@@ -1,15 +1,17 @@
-#include "app/figure_scripts.hpp"
-#include "engine/scene/resource_estimate.hpp"
-#include "engine/io/directory_lock.hpp"
 #include "app/study_commands.hpp"
-#include "app/stop_signals.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
+#include "app/figure_scripts.hpp"
+#include "app/stop_signals.hpp"
 #include "engine/io/atomic_file.hpp"
+#include "engine/io/directory_lock.hpp"
+#include "engine/scene/resource_estimate.hpp"
 #include "engine/scene/json_reader.hpp"
 #include "engine/scene/scene_error.hpp"
 #include "engine/scene/scene_warnings.hpp"
@@ -128,6 +130,69 @@ int validate_study_file(const nlohmann::json& document, const std::string& file,
   }
   std::printf("valid\n");
   return 0;
+}
+
+int run_one_of_study(const nlohmann::json& document, const std::string& file, const std::string& out_dir,
+                     const std::string& which, bool quiet, bool retry_failed, bool allow_large) {
+  const auto plan = plan_for(document, file, allow_large);
+  std::optional<std::size_t> index;
+  for (std::size_t k = 0; k < plan.runs.size(); ++k)
+    if (plan.runs[k].id == which) index = k;
+  if (!index && !which.empty() && std::all_of(which.begin(), which.end(), [](unsigned char c) { return std::isdigit(c); }) &&
+      which.size() < 10 && std::stoul(which) < plan.runs.size())
+    index = std::stoul(which);
+  if (!index)
+    throw SceneError("--only-run", "'" + which + "' is neither a run id of this study (" + plan.runs.front().id + " … " +
+                                       plan.runs.back().id + ") nor an index from 0 to " +
+                                       std::to_string(plan.runs.size() - 1));
+  const studies::PlannedRun& run = plan.runs[*index];
+  const DirectoryLock study_lock(out_dir, LockMode::shared);  // beside other single runs, never a whole study
+  const DirectoryLock run_lock((fs::path(out_dir) / "runs" / run.id).string());  // one process per run
+  if (!quiet) std::printf("study '%s': run %s (index %zu of %zu), output %s/runs/%s\n", plan.study.name.c_str(),
+                          run.id.c_str(), *index, plan.runs.size(), out_dir.c_str(), run.id.c_str());
+  studies::RunnerOptions options{quiet, retry_failed, stop_signal};
+  options.only_run = *index;
+  const auto report = studies::run_study(plan, out_dir, options);
+  if (!report.write_error.empty()) {
+    std::fprintf(stderr, "vesph: %s; free space and give the same command to continue\n", report.write_error.c_str());
+    return 1;
+  }
+  if (report.interrupted > 0) {
+    std::fprintf(stderr, "vesph: stopped by signal %d: run %s left at its checkpoint; give the same command to resume\n",
+                 stop_signal(), run.id.c_str());
+    return kExitInterrupted;
+  }
+  if (report.failed > 0) {
+    std::fprintf(stderr, "vesph: run %s failed (its error.json says why)\n", run.id.c_str());
+    return 3;
+  }
+  if (!quiet) std::printf("run %s %s\n", run.id.c_str(), report.skipped > 0 ? "was already done" : "done");
+  return 0;
+}
+
+int aggregate_study_file(const nlohmann::json& document, const std::string& file, const std::string& out_dir) {
+  const auto plan = plan_for(document, file, true);
+  if (!fs::exists(fs::path(out_dir) / "runs"))
+    throw SceneError("--out", "'" + out_dir + "' holds no runs of a study (no runs/ folder)");
+  // Beside single runs still going (shared), never beside a whole study; one aggregation at a time.
+  const DirectoryLock study_lock(out_dir, LockMode::shared);
+  const DirectoryLock output_lock(out_dir, LockMode::exclusive, ".vesph.aggregate.lock");
+  const nlohmann::json study = studies::aggregate_study(plan, out_dir);
+  if (study.contains("convergence")) print_convergence(study["convergence"]);
+  else print_table(study);
+  std::size_t failed = 0, missing = 0;
+  for (const auto& p : study["points"])
+    for (const auto& m : p["members"]) {
+      const std::string status = m["status"].get<std::string>();
+      if (status == "done") continue;
+      (status == "failed" ? failed : missing) += 1;
+      std::printf("%s %s%s\n", status.c_str(), m["id"].get<std::string>().c_str(),
+                  m.contains("error") ? (": " + m["error"].get<std::string>()).c_str() : "");
+    }
+  std::printf("%zu of %zu runs finished, %zu failed, %zu missing; wrote %s/study.json and %s/study.h5\n",
+              plan.runs.size() - failed - missing, plan.runs.size(), failed, missing, out_dir.c_str(), out_dir.c_str());
+  if (plot_directory(out_dir) != 0) std::fprintf(stderr, "vesph: the figures could not be drawn (see above)\n");
+  return failed + missing > 0 ? 3 : 0;
 }
 
 int run_study_file(const nlohmann::json& document, const std::string& file, const std::string& out_dir, bool quiet,

@@ -10,6 +10,14 @@ namespace vesph::cli {
 // allow_large: plan runs estimated to need more than 3/4 of the machine's memory.
 int run_study_file(const nlohmann::json& document, const std::string& file, const std::string& out_dir, bool quiet,
                    bool retry_failed, bool allow_large);
+// Exactly one run of the study (`--only-run`: its id, e.g. p003-m01, or its index in the
+// plan, from 0), into DIR/runs/<id>/ as the whole study would, without aggregating. Exit
+// codes as for a single run.
+int run_one_of_study(const nlohmann::json& document, const std::string& file, const std::string& out_dir,
+                     const std::string& which, bool quiet, bool retry_failed, bool allow_large);
+// `vesph aggregate`: study.json, study.h5 and the figures from the finished runs; lists the
+// runs missing or failed. 0 when every run finished, 3 when some failed or are missing.
+int aggregate_study_file(const nlohmann::json& document, const std::string& file, const std::string& out_dir);
 int validate_study_file(const nlohmann::json& document, const std::string& file, bool allow_large);
 // What `vesph plot` draws beside a study's own data.
 struct PlotOptions {

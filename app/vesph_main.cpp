@@ -208,6 +208,10 @@ int main(int argc, char** argv) {
   bool retry_failed = false, allow_large = false;
   run->add_flag("--retry-failed", retry_failed, "study: run again the runs recorded as failed");
   run->add_flag("--allow-large", allow_large, "run a scene estimated to need more than 3/4 of this machine's memory");
+  std::string only_run;
+  run->add_option("--only-run", only_run,
+                  "study: run only this run (its id, e.g. p003-m01, or its index from 0), as a Slurm array task "
+                  "would; no aggregation (vesph aggregate does it)");
   run->description("run a scene (writes DIR/summary.json, DIR/run.h5) or a study (DIR/study.json, DIR/study.h5, DIR/runs/); "
                    "an interrupted run or study resumes when the same command is given again");
 
@@ -230,6 +234,11 @@ int main(int argc, char** argv) {
   plot->add_option("--discretisation-error", plot_options.discretisation_error,
                    "relative discretisation error of eta_r, drawn as a band (from a convergence study)")
       ->check(CLI::Range(0.0, 1.0));
+
+  std::string aggregate_out;
+  auto* aggregate = app.add_subcommand("aggregate", "write study.json, study.h5 and the figures from a study's finished runs");
+  aggregate->add_option("study", scene_file, "study JSON file")->required();
+  aggregate->add_option("--out", aggregate_out, "the study's output directory")->required();
 
   std::string schema_kind, schema_out;
   auto* schema = app.add_subcommand("schema", "print the JSON Schema of scene or study files (for editors)");
@@ -256,8 +265,15 @@ int main(int argc, char** argv) {
     if (*schema) return vesph::cli::print_schema(schema_kind, schema_out);
     if (*stress) return vesph::cli::stress_test(stress_quick, stress_out, stress_case);
     const nlohmann::json document = vesph::read_json_file(scene_file);
+    if (*aggregate && !vesph::studies::is_study(document))
+      throw vesph::SceneError("", "'" + scene_file + "' is a scene, not a study: there is nothing to aggregate");
+    if (!only_run.empty() && !vesph::studies::is_study(document))
+      throw vesph::SceneError("--only-run", "applies to a study file; '" + scene_file + "' is a scene");
     if (vesph::studies::is_study(document)) {
+      if (*aggregate) return vesph::cli::aggregate_study_file(document, scene_file, aggregate_out);
       if (*validate) return vesph::cli::validate_study_file(document, scene_file, allow_large);
+      if (!only_run.empty())
+        return vesph::cli::run_one_of_study(document, scene_file, out_dir, only_run, quiet, retry_failed, allow_large);
       return vesph::cli::run_study_file(document, scene_file, out_dir, quiet, retry_failed, allow_large);
     }
     if (*validate) {

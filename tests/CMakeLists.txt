@@ -109,6 +109,10 @@ vesph_test(matrix_companion_test studies/matrix_companion_test.cpp)
 target_link_libraries(matrix_companion_test PRIVATE vesph_studies)
 vesph_test(study_failure_test studies/study_failure_test.cpp)
 target_link_libraries(study_failure_test PRIVATE vesph_studies)
+# A study run task by task (--only-run, as Slurm array tasks) and aggregated equals the
+# plain study to 1e-12; duplicate tasks and a whole-study process beside tasks are refused.
+add_test(NAME cli.only_run_tasks_then_aggregate
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/studies/only_run_test.py $<TARGET_FILE:vesph>)
 vesph_test(key_table_test studies/key_table_test.cpp)
 target_link_libraries(key_table_test PRIVATE vesph_studies)
 # The generated JSON Schemas, checked by an independent validator (python3-jsonschema):

@@ -15,6 +15,7 @@
 #include <optional>
 #include <thread>
 
+#include "engine/io/directory_lock.hpp"
 #include "engine/io/write_error.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/checkpoint.hpp"
@@ -124,9 +125,18 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
   const auto start = std::chrono::steady_clock::now();
   const fs::path root(directory);
   fs::create_directories(root / "runs");
+  // The runs this invocation touches: all, or the one it was given.
+  std::vector<std::size_t> selected;
+  if (options.only_run) {
+    if (*options.only_run >= plan.runs.size()) throw std::logic_error("only_run is not a run of the plan");
+    selected.push_back(*options.only_run);
+  } else {
+    for (std::size_t k = 0; k < plan.runs.size(); ++k) selected.push_back(k);
+  }
   // Resuming is only safe into the same study: a run directory whose scene differs
   // from the planned one belongs to another study (or an edited one).
-  for (const PlannedRun& run : plan.runs) {
+  for (const std::size_t k : selected) {
+    const PlannedRun& run = plan.runs[k];
     const fs::path scene = root / "runs" / run.id / "scene.json";
     if (!fs::exists(scene)) continue;
     std::ifstream in(scene);
@@ -143,7 +153,8 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
   }
   // A finished run whose summary.json or run.h5 does not read back is redone, and that is
   // said: both files are set aside (renamed, kept) so the run counts as unfinished.
-  for (const PlannedRun& run : plan.runs) {
+  for (const std::size_t k : selected) {
+    const PlannedRun& run = plan.runs[k];
     const fs::path dir = root / "runs" / run.id;
     if (!fs::exists(dir / "summary.json")) continue;
     std::string problem;
@@ -176,7 +187,7 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
   // (DIR/matrix/<key>/), before the runs that divide by them.
   std::vector<std::string> companion_of(plan.runs.size());
   std::map<std::string, SceneSpec> companions;
-  for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+  for (const std::size_t k : selected) {
     const auto c = matrix_companion(plan.runs[k].spec);
     if (!c) continue;
     const fs::path dir = root / "runs" / plan.runs[k].id;
@@ -220,7 +231,18 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
       tbb::this_task_arena::isolate([&] {
         try {
           if (stop()) throw RunInterrupted(stop(), 0, "");
-          done[i].summary = run_matrix_companion(todo[i].second, root / "matrix" / todo[i].first, stop);
+          const fs::path dir = root / "matrix" / todo[i].first;
+          // Runs started one by one may share a companion: one computes it, the others wait.
+          std::optional<DirectoryLock> lock;
+          if (options.only_run) {
+            try {
+              lock.emplace(dir.string(), LockMode::exclusive, ".vesph.lock", [&] { return !stop(); });
+            } catch (const std::runtime_error&) {
+              if (stop()) throw RunInterrupted(stop(), 0, "");  // stopped while waiting for it
+              throw;
+            }
+          }
+          done[i].summary = run_matrix_companion(todo[i].second, dir, stop);
         } catch (const RunInterrupted&) {
           done[i].stopped = true;
         } catch (const WriteError& e) {
@@ -332,8 +354,8 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
     };
     // A convergence study reports each run's wall time against its error, so
     // its runs go one after another, each with every thread, and the time is the run's own.
-    if (plan.study.convergence)
-      for (std::size_t k = 0; k < plan.runs.size(); ++k) execute(k);
+    if (plan.study.convergence || options.only_run)
+      for (const std::size_t k : selected) execute(k);
     else
       tbb::parallel_for(std::size_t{0}, plan.runs.size(), execute, tbb::simple_partitioner());
   }

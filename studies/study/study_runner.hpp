@@ -5,6 +5,7 @@
 // is the run's own), resuming where a previous invocation stopped: finished runs are
 // skipped, unfinished ones continue from their checkpoint.
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "studies/study/study_plan.hpp"
@@ -17,6 +18,10 @@ struct RunnerOptions {
   // Polled by every run after each step: non-zero stops the running runs at a checkpoint
   // and starts no more (RunnerReport::interrupted counts the ones stopped).
   std::function<int()> stop_requested;
+  // Run only plan.runs[*only_run] (and its matrix companion, waiting for another process
+  // that is computing the same one): a Slurm array task or a farm rank. The caller holds the
+  // study directory's lock shared and the run directory's exclusively (directory_lock.hpp).
+  std::optional<std::size_t> only_run;
 };
 
 struct RunnerReport {

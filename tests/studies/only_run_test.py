@@ -1,0 +1,98 @@
+"""A study run one run at a time, as Slurm array tasks would (`vesph run STUDY --only-run`),
+then `vesph aggregate`, gives the study.json of the plain `vesph run STUDY` to 1e-12; a
+duplicate task refuses its run (the run directory's lock), a whole-study process refuses a
+directory that single runs hold, an unknown run is exit 2, and aggregating an unfinished
+study lists what is missing (exit 3).
+
+Usage: /usr/bin/python3 tests/studies/only_run_test.py VESPH
+"""
+import fcntl
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+vesph = sys.argv[1]
+failures = []
+
+
+def check(condition, what):
+    if not condition:
+        failures.append(what)
+
+
+def run(*args, threads="1"):
+    return subprocess.run([vesph, "--threads", threads, *args], capture_output=True, text=True)
+
+
+def statistics(path):
+    d = json.load(open(path))
+    return {(m["id"], q): v for p in d["points"] for m in p["members"] for q, v in m.get("steady", {}).items()} | {
+        (str(i), q): s["mean"] for i, p in enumerate(d["points"]) for q, s in p["statistics"].items()}
+
+
+study = {
+    "study": "only_run_test",
+    "scene": {"box": [0.8, 0.8, 1.0], "dx": 0.1,
+              "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10,
+                        "polymer": {"viscosity": 0.5, "deborah": 0.5}},
+              "shear_rate": 1.0, "initial_velocity": "couette", "run": {"strain": 0.3, "sample_every_strain": 0.01}},
+    "sweep": {"fluid.sound_speed": [10, 12, 14]},
+}
+
+with tempfile.TemporaryDirectory() as tmp:
+    f = os.path.join(tmp, "study.json")
+    json.dump(study, open(f, "w"))
+    a, b, c = (os.path.join(tmp, n) for n in "abc")
+
+    r = run("run", f, "--out", a, "--quiet", threads="2")
+    check(r.returncode == 0, "plain study: exit %d %s" % (r.returncode, r.stderr))
+
+    r = run("run", f, "--out", b, "--only-run", "7")
+    check(r.returncode == 2 and "index from 0 to 2" in r.stderr, "unknown run: exit %d %s" % (r.returncode, r.stderr))
+
+    # A duplicate task: the run directory's lock is held (here by this test), so it refuses.
+    os.makedirs(os.path.join(b, "runs", "p000-m00"))
+    with open(os.path.join(b, "runs", "p000-m00", ".vesph.lock"), "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX)
+        r = run("run", f, "--out", b, "--only-run", "0")
+        check(r.returncode == 1 and "another vesph process" in r.stderr, "duplicate task: exit %d %s" % (r.returncode, r.stderr))
+    # Single runs hold the study directory shared: a whole-study process is refused meanwhile.
+    with open(os.path.join(b, ".vesph.lock"), "w") as held:
+        fcntl.flock(held, fcntl.LOCK_SH)
+        r = run("run", f, "--out", b)
+        check(r.returncode == 1 and "another vesph process" in r.stderr, "whole study beside tasks: exit %d %s" % (r.returncode, r.stderr))
+
+    # Two tasks side by side (by index and by id), then the third, then the third again.
+    procs = [subprocess.Popen([vesph, "--threads", "1", "run", f, "--out", b, "--only-run", w, "--quiet"],
+                              stderr=subprocess.PIPE, text=True) for w in ("0", "p001-m00")]
+    for p in procs:
+        p.wait()
+        check(p.returncode == 0, "concurrent task: exit %d %s" % (p.returncode, p.stderr.read()))
+    r = run("run", f, "--out", b, "--only-run", "2")
+    check(r.returncode == 0 and "done" in r.stdout, "third task: exit %d %s" % (r.returncode, r.stderr))
+    r = run("run", f, "--out", b, "--only-run", "2")
+    check(r.returncode == 0 and "already done" in r.stdout, "repeated task: %s" % r.stdout)
+    check(not os.path.exists(os.path.join(b, "study.json")), "a single run aggregated")
+
+    r = run("aggregate", f, "--out", b)
+    check(r.returncode == 0 and "3 of 3 runs finished" in r.stdout, "aggregate: exit %d %s %s" % (r.returncode, r.stdout[-300:], r.stderr[-300:]))
+    if not os.path.exists(os.path.join(b, "study.json")):
+        sys.exit("FAIL aggregate wrote no study.json: %s %s; earlier: %s" % (r.stdout[-500:], r.stderr[-500:], failures))
+    sa, sb = statistics(os.path.join(a, "study.json")), statistics(os.path.join(b, "study.json"))
+    check(sa.keys() == sb.keys() and len(sa) > 10, "statistics differ in their keys")
+    worst = max((abs(sa[k] - sb[k]) / max(abs(sa[k]), 1e-300) for k in sa
+                 if isinstance(sa[k], float) and isinstance(sb.get(k), float) and math.isfinite(sa[k])), default=math.inf)
+    check(worst <= 1e-12, "task-by-task study differs from the plain one by %.3g relative" % worst)
+    print("%d statistics compared, largest relative difference %.3g" % (len(sa), worst))
+
+    r = run("run", f, "--out", c, "--only-run", "1")
+    r = run("aggregate", f, "--out", c)
+    check(r.returncode == 3 and "1 of 3 runs finished" in r.stdout and "pending p000-m00" in r.stdout,
+          "aggregate of an unfinished study: exit %d %s" % (r.returncode, r.stdout[-400:]))
+
+for x in failures:
+    print("FAIL", x)
+sys.exit(1 if failures else 0)
