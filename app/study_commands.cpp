@@ -97,7 +97,8 @@ void print_convergence(const nlohmann::json& c) {
   }
 }
 
-// The plan, every run's resources checked before any is built.
+}  // namespace
+
 studies::StudyPlan plan_for(const nlohmann::json& document, const std::string& file, bool allow_large) {
   studies::StudyPlan plan = studies::plan_study(studies::parse_study(document, fs::path(file).parent_path().string()));
   for (const auto& run : plan.runs) {
@@ -109,8 +110,6 @@ studies::StudyPlan plan_for(const nlohmann::json& document, const std::string& f
   }
   return plan;
 }
-
-}  // namespace
 
 int validate_study_file(const nlohmann::json& document, const std::string& file, bool allow_large) {
   const auto plan = plan_for(document, file, allow_large);

@@ -2,10 +2,16 @@
 // Studies and figures on the command line: running / validating a study file, and `vesph plot`.
 #include <nlohmann/json.hpp>
 
+#include "studies/study/study_plan.hpp"
+
 #include <string>
 #include <vector>
 
 namespace vesph::cli {
+
+// The study file's plan, every run's resources checked before any is built (SceneError
+// naming the run beyond the limit unless allow_large).
+studies::StudyPlan plan_for(const nlohmann::json& document, const std::string& file, bool allow_large);
 
 // allow_large: plan runs estimated to need more than 3/4 of the machine's memory.
 int run_study_file(const nlohmann::json& document, const std::string& file, const std::string& out_dir, bool quiet,

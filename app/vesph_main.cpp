@@ -12,6 +12,7 @@
 #include "app/cli_checks.hpp"
 #include "app/fit_commands.hpp"
 #include "app/schema_command.hpp"
+#include "app/submit_command.hpp"
 #include "app/stop_signals.hpp"
 #include "app/study_commands.hpp"
 #include "engine/fluid/steady_shear.hpp"
@@ -240,6 +241,23 @@ int main(int argc, char** argv) {
   aggregate->add_option("study", scene_file, "study JSON file")->required();
   aggregate->add_option("--out", aggregate_out, "the study's output directory")->required();
 
+  std::string submit_out;
+  vesph::cli::SubmitOptions submit_options;
+  auto* submit = app.add_subcommand("submit", "submit a study's unfinished runs as a Slurm job array, then its aggregation");
+  submit->add_option("study", scene_file, "study JSON file")->required();
+  submit->add_option("--out", submit_out, "the study's output directory (DIR/slurm/ gets the scripts)")->required();
+  submit->add_option("--scheduler", submit_options.scheduler, "the batch system")->check(CLI::IsMember({"slurm"}));
+  submit->add_option("--max-parallel", submit_options.max_parallel, "array tasks at once (%K)")->check(vesph::cli::kPositive);
+  submit->add_option("--time", submit_options.time, "wall-time limit per task, as Slurm takes it (default 24:00:00)");
+  submit->add_option("--cpus-per-task", submit_options.cpus_per_task, "threads per run")->check(vesph::cli::kPositive);
+  submit->add_option("--account", submit_options.account, "Slurm account");
+  submit->add_option("--partition", submit_options.partition, "Slurm partition");
+  submit->add_option("--signal-seconds", submit_options.signal_seconds,
+                     "SIGTERM this long before the limit, so that the run checkpoints (default 120)")
+      ->check(vesph::cli::kPositive);
+  submit->add_flag("--retry-failed", submit_options.retry_failed, "submit the runs recorded as failed too");
+  submit->add_flag("--dry-run", submit_options.dry_run, "write and print the scripts, submit nothing");
+
   std::string schema_kind, schema_out;
   auto* schema = app.add_subcommand("schema", "print the JSON Schema of scene or study files (for editors)");
   schema->add_option("kind", schema_kind, "scene or study")->required()->check(CLI::IsMember({"scene", "study"}));
@@ -265,12 +283,15 @@ int main(int argc, char** argv) {
     if (*schema) return vesph::cli::print_schema(schema_kind, schema_out);
     if (*stress) return vesph::cli::stress_test(stress_quick, stress_out, stress_case);
     const nlohmann::json document = vesph::read_json_file(scene_file);
+    if (*submit && !vesph::studies::is_study(document))
+      throw vesph::SceneError("", "'" + scene_file + "' is a scene, not a study: submit runs a study's runs as array tasks");
     if (*aggregate && !vesph::studies::is_study(document))
       throw vesph::SceneError("", "'" + scene_file + "' is a scene, not a study: there is nothing to aggregate");
     if (!only_run.empty() && !vesph::studies::is_study(document))
       throw vesph::SceneError("--only-run", "applies to a study file; '" + scene_file + "' is a scene");
     if (vesph::studies::is_study(document)) {
       if (*aggregate) return vesph::cli::aggregate_study_file(document, scene_file, aggregate_out);
+      if (*submit) return vesph::cli::submit_study(document, scene_file, submit_out, submit_options);
       if (*validate) return vesph::cli::validate_study_file(document, scene_file, allow_large);
       if (!only_run.empty())
         return vesph::cli::run_one_of_study(document, scene_file, out_dir, only_run, quiet, retry_failed, allow_large);

@@ -113,6 +113,9 @@ target_link_libraries(study_failure_test PRIVATE vesph_studies)
 # plain study to 1e-12; duplicate tasks and a whole-study process beside tasks are refused.
 add_test(NAME cli.only_run_tasks_then_aggregate
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/studies/only_run_test.py $<TARGET_FILE:vesph>)
+# vesph submit's Slurm scripts against a golden file, without Slurm (a stand-in sbatch).
+add_test(NAME cli.submit_slurm_scripts
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/studies/submit_test.py $<TARGET_FILE:vesph> ${PROJECT_SOURCE_DIR})
 vesph_test(key_table_test studies/key_table_test.cpp)
 target_link_libraries(key_table_test PRIVATE vesph_studies)
 # The generated JSON Schemas, checked by an independent validator (python3-jsonschema):
