@@ -1,19 +1,13 @@
 #include "app/figure_scripts.hpp"
 
+#include "app/shell_quote.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
 namespace vesph::cli {
 namespace fs = std::filesystem;
-
-namespace {
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-}  // namespace
 
 std::string figure_scripts_dir() {
   if (const char* env = std::getenv("VESPH_SCRIPTS_DIR")) return env;
@@ -39,8 +33,8 @@ int run_figure_script(const std::string& script, const std::vector<std::string>&
                          "figures/, or install with cmake --install)\n", path.c_str());
     return 1;
   }
-  std::string command = quoted(python.string()) + " " + quoted(path.string());
-  for (const auto& a : args) command += " " + quoted(a);
+  std::string command = shell_quoted(python.string()) + " " + shell_quoted(path.string());
+  for (const auto& a : args) command += " " + shell_quoted(a);
   const int rc = std::system(command.c_str());
   if (rc != 0) std::fprintf(stderr, "vesph: '%s' failed\n", command.c_str());
   return rc == 0 ? 0 : 1;

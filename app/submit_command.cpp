@@ -1,5 +1,7 @@
 #include "app/submit_command.hpp"
 
+#include "app/shell_quote.hpp"
+
 #include <zlib.h>
 
 #include <unistd.h>
@@ -20,11 +22,6 @@ namespace vesph::cli {
 namespace {
 namespace fs = std::filesystem;
 
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 // "0-4,7,9-19": the array indices as Slurm ranges.
 std::string index_ranges(const std::vector<std::size_t>& indices) {
@@ -106,8 +103,8 @@ int submit_study(const nlohmann::json& document, const std::string& file, const 
        << "#SBATCH --output=" << (slurm / "run-%A_%a.out").string() << "\n";
   if (!options.account.empty()) runs << "#SBATCH --account=" << options.account << "\n";
   if (!options.partition.empty()) runs << "#SBATCH --partition=" << options.partition << "\n";
-  runs << "exec " << quoted(vesph) << " --threads \"${SLURM_CPUS_PER_TASK:-1}\" run " << quoted(study_file.string())
-       << " --out " << quoted(dir.string()) << " --only-run \"$SLURM_ARRAY_TASK_ID\" --quiet"
+  runs << "exec " << shell_quoted(vesph) << " --threads \"${SLURM_CPUS_PER_TASK:-1}\" run " << shell_quoted(study_file.string())
+       << " --out " << shell_quoted(dir.string()) << " --only-run \"$SLURM_ARRAY_TASK_ID\" --quiet"
        << (options.retry_failed ? " --retry-failed" : "") << "\n";
 
   std::ostringstream aggregate;
@@ -120,33 +117,33 @@ int submit_study(const nlohmann::json& document, const std::string& file, const 
             << "#SBATCH --output=" << (slurm / "aggregate-%j.out").string() << "\n";
   if (!options.account.empty()) aggregate << "#SBATCH --account=" << options.account << "\n";
   if (!options.partition.empty()) aggregate << "#SBATCH --partition=" << options.partition << "\n";
-  aggregate << "exec " << quoted(vesph) << " aggregate " << quoted(study_file.string()) << " --out "
-            << quoted(dir.string()) << "\n";
+  aggregate << "exec " << shell_quoted(vesph) << " aggregate " << shell_quoted(study_file.string()) << " --out "
+            << shell_quoted(dir.string()) << "\n";
 
   fs::create_directories(slurm);
   const fs::path runs_file = slurm / "runs.sbatch", aggregate_file = slurm / "aggregate.sbatch";
   if (!todo.empty()) write_text_atomically(runs_file.string(), runs.str());
   else fs::remove(runs_file);
   write_text_atomically(aggregate_file.string(), aggregate.str());
-  const std::string submit_runs = "sbatch --parsable " + quoted(runs_file.string());
-  const std::string submit_aggregate = "sbatch --parsable --dependency=afterany:$RUNS " + quoted(aggregate_file.string());
+  const std::string submit_runs = "sbatch --parsable " + shell_quoted(runs_file.string());
+  const std::string submit_aggregate = "sbatch --parsable --dependency=afterany:$RUNS " + shell_quoted(aggregate_file.string());
   if (options.dry_run) {
     if (!todo.empty()) std::printf("==> %s\n%s\n", runs_file.c_str(), runs.str().c_str());
     std::printf("==> %s\n%s\n", aggregate_file.c_str(), aggregate.str().c_str());
     std::printf("==> would run\n%s%s\n", todo.empty() ? "" : ("RUNS=$(" + submit_runs + ")\n").c_str(),
-                todo.empty() ? ("sbatch --parsable " + quoted(aggregate_file.string())).c_str() : submit_aggregate.c_str());
+                todo.empty() ? ("sbatch --parsable " + shell_quoted(aggregate_file.string())).c_str() : submit_aggregate.c_str());
     return 0;
   }
   if (!on_path("sbatch"))
     throw std::runtime_error("sbatch is not on PATH (no Slurm here): the scripts are in " + slurm.string() +
                              "; submit them where Slurm is, or see them with --dry-run");
   if (todo.empty()) {
-    const std::string job = output_of("sbatch --parsable " + quoted(aggregate_file.string()));
+    const std::string job = output_of("sbatch --parsable " + shell_quoted(aggregate_file.string()));
     std::printf("all %zu runs are finished; submitted the aggregation as job %s\n", plan.runs.size(), job.c_str());
     return 0;
   }
   const std::string array = output_of(submit_runs);
-  const std::string job = output_of("sbatch --parsable --dependency=afterany:" + array + " " + quoted(aggregate_file.string()));
+  const std::string job = output_of("sbatch --parsable --dependency=afterany:" + array + " " + shell_quoted(aggregate_file.string()));
   std::printf("submitted %zu runs as array job %s and the aggregation as job %s (after it); output in %s\n", todo.size(),
               array.c_str(), job.c_str(), slurm.c_str());
   return 0;
