@@ -9,6 +9,7 @@
 
 #include "app/figure_scripts.hpp"
 #include "app/stop_signals.hpp"
+#include "app/study_file_record.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/directory_lock.hpp"
 #include "engine/scene/resource_estimate.hpp"
@@ -147,6 +148,7 @@ int run_one_of_study(const nlohmann::json& document, const std::string& file, co
   const studies::PlannedRun& run = plan.runs[*index];
   const DirectoryLock study_lock(out_dir, LockMode::shared);  // beside other single runs, never a whole study
   const DirectoryLock run_lock((fs::path(out_dir) / "runs" / run.id).string());  // one process per run
+  note_study_file(out_dir, file);
   if (!quiet) std::printf("study '%s': run %s (index %zu of %zu), output %s/runs/%s\n", plan.study.name.c_str(),
                           run.id.c_str(), *index, plan.runs.size(), out_dir.c_str(), run.id.c_str());
   studies::RunnerOptions options{quiet, retry_failed, stop_signal};
@@ -202,6 +204,7 @@ int run_study_file(const nlohmann::json& document, const std::string& file, cons
                 plan.study.name.c_str(), plan.runs.size(), plan.points.size(), plan.study.members, plan.cost(),
                 out_dir.c_str());
   const DirectoryLock lock(out_dir);  // one writer per study directory
+  note_study_file(out_dir, file);
   const auto report = studies::run_study(plan, out_dir, {quiet, retry_failed, stop_signal});
   if (!report.write_error.empty()) {
     std::fprintf(stderr,

@@ -2,19 +2,17 @@
 
 #include "app/shell_quote.hpp"
 
-#include <zlib.h>
-
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <vector>
 
 #include "app/study_commands.hpp"
+#include "app/study_file_record.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/scene/scene_error.hpp"
 
@@ -33,15 +31,6 @@ std::string index_ranges(const std::vector<std::size_t>& indices) {
     a = b + 1;
   }
   return out;
-}
-
-std::string file_crc32(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string bytes{std::istreambuf_iterator<char>(in), {}};
-  const uLong crc = crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size()));
-  char text[16];
-  std::snprintf(text, sizeof text, "%08lx", static_cast<unsigned long>(crc));
-  return text;
 }
 
 std::string self_path() {
@@ -120,6 +109,7 @@ int submit_study(const nlohmann::json& document, const std::string& file, const 
   aggregate << "exec " << shell_quoted(vesph) << " aggregate " << shell_quoted(study_file.string()) << " --out "
             << shell_quoted(dir.string()) << "\n";
 
+  note_study_file(dir.string(), study_file.string());
   fs::create_directories(slurm);
   const fs::path runs_file = slurm / "runs.sbatch", aggregate_file = slurm / "aggregate.sbatch";
   if (!todo.empty()) write_text_atomically(runs_file.string(), runs.str());

@@ -88,6 +88,18 @@ with tempfile.TemporaryDirectory() as tmp:
     check(worst <= 1e-12, "task-by-task study differs from the plain one by %.3g relative" % worst)
     print("%d statistics compared, largest relative difference %.3g" % (len(sa), worst))
 
+    # The study file is recorded with its CRC-32; an edited one (a sweep value added) is said.
+    record = json.load(open(os.path.join(b, "study_file.json")))
+    check(len(record["crc32"]) == 8 and record["earlier_crc32"] == [], "study_file.json: %s" % record)
+    study["sweep"]["fluid.sound_speed"].append(16)
+    json.dump(study, open(f, "w"))
+    r = run("run", f, "--out", b, "--only-run", "3")
+    edited = json.load(open(os.path.join(b, "study_file.json")))
+    check(r.returncode == 0 and "was started from a study file with CRC-32 " + record["crc32"] in r.stderr
+          and edited["earlier_crc32"] == [record["crc32"]], "edited study: exit %d %s %s" % (r.returncode, r.stderr, edited))
+    study["sweep"]["fluid.sound_speed"].pop()
+    json.dump(study, open(f, "w"))
+
     r = run("run", f, "--out", c, "--only-run", "1")
     r = run("aggregate", f, "--out", c)
     check(r.returncode == 3 and "1 of 3 runs finished" in r.stdout and "pending p000-m00" in r.stdout,
