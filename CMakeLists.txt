@@ -16,6 +16,9 @@ option(VESPH_NATIVE "Vectorise the pair passes for the build machine (-march=nat
 # and the benchmarks (Google Benchmark); the engine, studies, fitting and CLI are the product.
 option(VESPH_BUILD_TESTS "Build the GoogleTest suite and register it with CTest" ON)
 option(VESPH_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
+# A cluster build: `mpirun -np P vesph run STUDY` runs the study's runs as a task farm over
+# the ranks (Open MPI from Debian). Off, vesph has no MPI dependency at all.
+option(VESPH_MPI "Build the MPI task farm of study runs into vesph" OFF)
 # Eigen's alignment of fixed-size types (a quaternion crosses between files) must be
 # the same in every file, whatever instruction set a file is compiled for, and the
 # same as in Debian's Ceres: the SSE2 baseline's 16 bytes.
@@ -31,6 +34,9 @@ find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Ceres REQUIRED)
+if(VESPH_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+endif()
 if(VESPH_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <optional>
 #include <cstdio>
 #include <cstdlib>
@@ -147,28 +148,62 @@ int run_one_of_study(const nlohmann::json& document, const std::string& file, co
                                        std::to_string(plan.runs.size() - 1));
   const studies::PlannedRun& run = plan.runs[*index];
   const DirectoryLock study_lock(out_dir, LockMode::shared);  // beside other single runs, never a whole study
-  const DirectoryLock run_lock((fs::path(out_dir) / "runs" / run.id).string());  // one process per run
   note_study_file(out_dir, file);
   if (!quiet) std::printf("study '%s': run %s (index %zu of %zu), output %s/runs/%s\n", plan.study.name.c_str(),
                           run.id.c_str(), *index, plan.runs.size(), out_dir.c_str(), run.id.c_str());
-  studies::RunnerOptions options{quiet, retry_failed, stop_signal};
-  options.only_run = *index;
-  const auto report = studies::run_study(plan, out_dir, options);
-  if (!report.write_error.empty()) {
-    std::fprintf(stderr, "vesph: %s; free space and give the same command to continue\n", report.write_error.c_str());
-    return 1;
+  const SingleRunResult result = run_single_of_plan(plan, *index, out_dir, retry_failed);
+  switch (result.outcome) {
+    case SingleRunOutcome::not_written:
+      std::fprintf(stderr, "vesph: %s; free space and give the same command to continue\n", result.message.c_str());
+      return 1;
+    case SingleRunOutcome::refused:
+      std::fprintf(stderr, "vesph: error: %s\n", result.message.c_str());
+      return 1;
+    case SingleRunOutcome::interrupted:
+      std::fprintf(stderr, "vesph: stopped by signal %d: run %s left at its checkpoint; give the same command to resume\n",
+                   stop_signal(), run.id.c_str());
+      return kExitInterrupted;
+    case SingleRunOutcome::failed:
+      std::fprintf(stderr, "vesph: run %s failed (its error.json says why)\n", run.id.c_str());
+      return 3;
+    case SingleRunOutcome::done:
+    case SingleRunOutcome::already_done:
+      break;
   }
-  if (report.interrupted > 0) {
-    std::fprintf(stderr, "vesph: stopped by signal %d: run %s left at its checkpoint; give the same command to resume\n",
-                 stop_signal(), run.id.c_str());
-    return kExitInterrupted;
-  }
-  if (report.failed > 0) {
-    std::fprintf(stderr, "vesph: run %s failed (its error.json says why)\n", run.id.c_str());
-    return 3;
-  }
-  if (!quiet) std::printf("run %s %s\n", run.id.c_str(), report.skipped > 0 ? "was already done" : "done");
+  if (!quiet)
+    std::printf("run %s %s\n", run.id.c_str(), result.outcome == SingleRunOutcome::already_done ? "was already done" : "done");
   return 0;
+}
+
+SingleRunResult run_single_of_plan(const studies::StudyPlan& plan, std::size_t index, const std::string& out_dir,
+                                   bool retry_failed) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path dir = fs::path(out_dir) / "runs" / plan.runs.at(index).id;
+  SingleRunResult result;
+  try {
+    const DirectoryLock run_lock(dir.string());  // one process per run
+    studies::RunnerOptions options{true, retry_failed, stop_signal};
+    options.only_run = index;
+    const auto report = studies::run_study(plan, out_dir, options);
+    if (!report.write_error.empty()) {
+      result = {SingleRunOutcome::not_written, report.write_error};
+    } else if (report.interrupted > 0) {
+      result.outcome = SingleRunOutcome::interrupted;
+    } else if (report.failed > 0) {
+      result.outcome = SingleRunOutcome::failed;
+      try {
+        result.message = read_json_file((dir / "error.json").string()).at("error").get<std::string>();
+      } catch (const std::exception& e) {
+        result.message = std::string("its error.json does not read back: ") + e.what();
+      }
+    } else if (report.skipped > 0) {
+      result.outcome = SingleRunOutcome::already_done;
+    }
+  } catch (const std::exception& e) {  // the run's lock is held, or DIR holds another study's run
+    result = {SingleRunOutcome::refused, e.what()};
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
 }
 
 int aggregate_study_file(const nlohmann::json& document, const std::string& file, const std::string& out_dir) {
@@ -205,7 +240,11 @@ int run_study_file(const nlohmann::json& document, const std::string& file, cons
                 out_dir.c_str());
   const DirectoryLock lock(out_dir);  // one writer per study directory
   note_study_file(out_dir, file);
-  const auto report = studies::run_study(plan, out_dir, {quiet, retry_failed, stop_signal});
+  return finish_study(plan, out_dir, quiet, studies::run_study(plan, out_dir, {quiet, retry_failed, stop_signal}));
+}
+
+int finish_study(const studies::StudyPlan& plan, const std::string& out_dir, bool quiet,
+                 const studies::RunnerReport& report) {
   if (!report.write_error.empty()) {
     std::fprintf(stderr,
                  "vesph: %s\n  %zu run(s) finished and are kept; %zu stopped at their last checkpoint or not started; "

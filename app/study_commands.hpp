@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "studies/study/study_plan.hpp"
+#include "studies/study/study_runner.hpp"
 
 #include <string>
 #include <vector>
@@ -14,8 +15,31 @@ namespace vesph::cli {
 studies::StudyPlan plan_for(const nlohmann::json& document, const std::string& file, bool allow_large);
 
 // allow_large: plan runs estimated to need more than 3/4 of the machine's memory.
+// After the runs: study.json and study.h5 from what finished (also after a full disk), the
+// table unless quiet, and the exit code (0 done, 1 not written, 3 failures, 4 interrupted).
+int finish_study(const studies::StudyPlan& plan, const std::string& out_dir, bool quiet,
+                 const studies::RunnerReport& report);
 int run_study_file(const nlohmann::json& document, const std::string& file, const std::string& out_dir, bool quiet,
                    bool retry_failed, bool allow_large);
+// How one run of a study, run on its own (an array task, a farm rank's run), ended.
+enum class SingleRunOutcome {
+  done,
+  already_done,  // finished earlier (or failed earlier, without retry_failed)
+  failed,        // its error.json says why
+  interrupted,   // stopped by a signal at its checkpoint
+  not_written,   // a file could not be written (a full disk); stopped at its checkpoint
+  refused,       // its directory is held by another process, or holds another study's run
+};
+struct SingleRunResult {
+  SingleRunOutcome outcome = SingleRunOutcome::done;
+  std::string message;  // why it failed, was refused or not written
+  double seconds = 0.0;
+};
+// plan.runs[index] into DIR/runs/<id>/, as the whole study would run it, holding that run
+// directory's lock exclusively; the caller holds DIR's lock shared. Never throws for the run's
+// own sake: every way it can end is an outcome.
+SingleRunResult run_single_of_plan(const studies::StudyPlan& plan, std::size_t index, const std::string& out_dir,
+                                   bool retry_failed);
 // Exactly one run of the study (`--only-run`: its id, e.g. p003-m01, or its index in the
 // plan, from 0), into DIR/runs/<id>/ as the whole study would, without aggregating. Exit
 // codes as for a single run.

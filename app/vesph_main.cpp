@@ -11,6 +11,9 @@
 
 #include "app/cli_checks.hpp"
 #include "app/fit_commands.hpp"
+#ifdef VESPH_MPI
+#include "app/mpi_farm.hpp"
+#endif
 #include "app/schema_command.hpp"
 #include "app/submit_command.hpp"
 #include "app/stop_signals.hpp"
@@ -295,6 +298,10 @@ int main(int argc, char** argv) {
       if (*validate) return vesph::cli::validate_study_file(document, scene_file, allow_large);
       if (!only_run.empty())
         return vesph::cli::run_one_of_study(document, scene_file, out_dir, only_run, quiet, retry_failed, allow_large);
+#ifdef VESPH_MPI
+      if (vesph::cli::started_by_mpi_launcher())
+        return vesph::cli::run_study_farm(document, scene_file, out_dir, quiet, retry_failed, allow_large, threads);
+#endif
       return vesph::cli::run_study_file(document, scene_file, out_dir, quiet, retry_failed, allow_large);
     }
     if (*validate) {

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs every system package vesph needs (Debian). Safe to run repeatedly.
+# --mpi: also Open MPI, for the task-farm build (VESPH_MPI=ON bash scripts/build.sh).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
@@ -7,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   python3 python3-h5py python3-matplotlib python3-numpy python3-jsonschema
 )
+if [ "${1:-}" = "--mpi" ]; then packages+=(libopenmpi-dev openmpi-bin); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

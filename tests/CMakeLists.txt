@@ -113,6 +113,12 @@ target_link_libraries(study_failure_test PRIVATE vesph_studies)
 # plain study to 1e-12; duplicate tasks and a whole-study process beside tasks are refused.
 add_test(NAME cli.only_run_tasks_then_aggregate
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/studies/only_run_test.py $<TARGET_FILE:vesph>)
+# The MPI task farm (configured with VESPH_MPI, as scripts/test.sh does): mpirun -np 3 equals
+# the TBB path to 1e-12; held, unstable, killed and signalled runs.
+if(VESPH_MPI)
+  add_test(NAME cli.mpi_task_farm
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/studies/mpi_farm_test.py $<TARGET_FILE:vesph> ${MPIEXEC_EXECUTABLE})
+endif()
 # vesph submit's Slurm scripts against a golden file, without Slurm (a stand-in sbatch).
 add_test(NAME cli.submit_slurm_scripts
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/studies/submit_test.py $<TARGET_FILE:vesph> ${PROJECT_SOURCE_DIR})

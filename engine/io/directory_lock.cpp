@@ -29,7 +29,7 @@ DirectoryLock::DirectoryLock(const std::string& directory, LockMode mode, const 
     ::close(fd_);
     fd_ = -1;
     if (error == EWOULDBLOCK)
-      throw std::runtime_error("another vesph process is writing to " + directory + " (it holds " + file +
+      throw DirectoryHeld("another vesph process is writing to " + directory + " (it holds " + file +
                                "); wait for it to finish, or use another --out");
     throw std::runtime_error("cannot lock " + file + ": " + std::strerror(error));
   }

@@ -8,15 +8,22 @@
 // may run side by side but never beside a whole-study process, and each holds its own run
 // directory's lock exclusively, so that a duplicate task refuses that run.
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 namespace vesph {
+
+// Another process (or another lock in this one) holds the lock in a conflicting mode.
+class DirectoryHeld : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 enum class LockMode { exclusive, shared };
 
 class DirectoryLock {
  public:
-  // Creates the directory if needed; throws std::runtime_error naming it when another
+  // Creates the directory if needed; throws DirectoryHeld naming it when another
   // process (or another lock in this one) holds the lock in a conflicting mode. With
   // `keep_waiting`, waits instead (polling twice a second) for as long as it returns true,
   // and throws only when it stops waiting.

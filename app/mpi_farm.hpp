@@ -1,0 +1,28 @@
+#pragma once
+// `mpirun -np P vesph run STUDY --out DIR` (a build configured with -DVESPH_MPI=ON): the
+// study's runs as a task farm over the ranks. Rank 0 hands the runs out longest first (the
+// plan's cost estimate), one at a time, to whichever rank asks next, itself included (a
+// thread of its own runs rank 0's share while its main thread answers the others); each rank
+// runs its run with its TBB threads into DIR/runs/<id>/ exactly as `--only-run` would, holding
+// that run directory's lock, and DIR's shared. A run that fails is recorded (its error.json)
+// and the rank takes the next; a stop signal (mpirun forwards SIGTERM, SIGUSR1) stops every
+// run at its checkpoint and hands out no more. At the end rank 0 writes DIR/farm.json (which
+// rank ran what, how long it took and waited for it) and aggregates the finished runs into
+// study.json and study.h5, as the TBB path does. Exit codes as for the TBB path.
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace vesph::cli {
+
+// Whether an MPI launcher started this process (Open MPI's mpirun, a PMIx or PMI launcher
+// such as srun --mpi=pmix): only then does vesph initialise MPI, so that the MPI build run
+// on its own behaves as the single-machine build.
+bool started_by_mpi_launcher();
+
+// threads: the --threads cap given (0: none; then each rank takes the cores its launcher
+// bound it to, or, unbound, its node's cores divided by the ranks on that node).
+int run_study_farm(const nlohmann::json& document, const std::string& file, const std::string& out_dir, bool quiet,
+                   bool retry_failed, bool allow_large, int threads);
+
+}  // namespace vesph::cli
