@@ -1,6 +1,7 @@
 #include "app/figure_scripts.hpp"
 
 #include "app/shell_quote.hpp"
+#include "app/this_executable.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -11,10 +12,8 @@ namespace fs = std::filesystem;
 
 std::string figure_scripts_dir() {
   if (const char* env = std::getenv("VESPH_SCRIPTS_DIR")) return env;
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = self.parent_path().parent_path() / "share" / "vesph" / "scripts";
+  if (const auto self = this_executable()) {
+    const fs::path installed = self->parent_path().parent_path() / "share" / "vesph" / "scripts";
     if (fs::exists(installed / "figures")) return installed.string();
   }
   return VESPH_DEFAULT_SCRIPTS_DIR;

@@ -12,6 +12,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "app/study_file_record.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/directory_lock.hpp"
+#include "studies/matrix/matrix_companion.hpp"
 #include "studies/study/study_plan.hpp"
 #include "studies/study/study_runner.hpp"
 
@@ -77,6 +79,7 @@ std::deque<std::size_t> longest_first(const studies::StudyPlan& plan) {
 }
 
 // Rank 0's book: the queue of runs not yet handed out, and what became of each handed out.
+// The runs go longest first by the plan's cost estimate.
 // Asked from its main thread (for the other ranks) and from its own worker thread.
 class Dispatcher {
  public:
@@ -86,7 +89,11 @@ class Dispatcher {
     std::optional<Finished> finished;
   };
 
-  explicit Dispatcher(const studies::StudyPlan& plan) : queue_(longest_first(plan)), records_(plan.runs.size()) {}
+  explicit Dispatcher(const studies::StudyPlan& plan) : queue_(longest_first(plan)), records_(plan.runs.size()) {
+    companion_.resize(plan.runs.size());
+    for (std::size_t k = 0; k < plan.runs.size(); ++k)
+      if (const auto c = studies::matrix_companion(plan.runs[k].spec)) companion_[k] = studies::companion_key(*c);
+  }
 
   // Records `previous` (from `rank`) and returns the next run for it, or nothing: the queue
   // is empty, or a stop signal or an unwritable file stops the farm at its checkpoints.
@@ -94,13 +101,26 @@ class Dispatcher {
     const std::lock_guard lock(mutex_);
     if (previous.index >= 0) {
       records_.at(previous.index).finished = previous;
+      const std::string& key = companion_[previous.index];
+      if (!key.empty()) {
+        running_companions_.erase(running_companions_.find(key));
+        if (previous.outcome != SingleRunOutcome::interrupted) companions_done_.insert(key);
+      }
       if (previous.outcome == SingleRunOutcome::interrupted || previous.outcome == SingleRunOutcome::not_written)
         stopping_ = true;
     }
     if (stop_signal() != 0) stopping_ = true;
     if (stopping_ || queue_.empty()) return std::nullopt;
-    const std::size_t k = queue_.front();
-    queue_.pop_front();
+    // The longest run that would not wait for a matrix companion another rank is computing
+    // (the members of one point share theirs); failing that, the longest.
+    auto pick = std::find_if(queue_.begin(), queue_.end(), [&](std::size_t k) {
+      const std::string& key = companion_[k];
+      return key.empty() || companions_done_.count(key) > 0 || running_companions_.count(key) == 0;
+    });
+    if (pick == queue_.end()) pick = queue_.begin();
+    const std::size_t k = *pick;
+    queue_.erase(pick);
+    if (!companion_[k].empty()) running_companions_.insert(companion_[k]);
     records_[k] = {rank, handed_out_++, std::nullopt};
     return k;
   }
@@ -153,6 +173,9 @@ class Dispatcher {
   std::mutex mutex_;
   std::deque<std::size_t> queue_;
   std::vector<Record> records_;
+  std::vector<std::string> companion_;                    // per run: its matrix companion's key, or empty
+  std::multiset<std::string> running_companions_;         // those of the runs out on a rank
+  std::set<std::string> companions_done_;                 // those a finished run has left behind
   std::size_t handed_out_ = 0;
   bool stopping_ = false;
 };

@@ -1,7 +1,8 @@
 #pragma once
 // `mpirun -np P vesph run STUDY --out DIR` (a build configured with -DVESPH_MPI=ON): the
 // study's runs as a task farm over the ranks. Rank 0 hands the runs out longest first (the
-// plan's cost estimate), one at a time, to whichever rank asks next, itself included (a
+// plan's cost estimate; a run whose matrix companion another rank is computing yields to the
+// next), one at a time, to whichever rank asks next, itself included (a
 // thread of its own runs rank 0's share while its main thread answers the others); each rank
 // runs its run with its TBB threads into DIR/runs/<id>/ exactly as `--only-run` would, holding
 // that run directory's lock, and DIR's shared. A run that fails is recorded (its error.json)

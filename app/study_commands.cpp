@@ -11,6 +11,7 @@
 #include "app/figure_scripts.hpp"
 #include "app/stop_signals.hpp"
 #include "app/study_file_record.hpp"
+#include "app/this_executable.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/directory_lock.hpp"
 #include "engine/scene/resource_estimate.hpp"
@@ -297,9 +298,7 @@ int plot_directory(const std::string& dir, const PlotOptions& options) {
     }
     if (options.discretisation_error > 0.0)
       args.insert(args.end(), {"--discretisation-error", std::to_string(options.discretisation_error)});
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) args.insert(args.end(), {"--vesph", self.string()});
+    if (const auto self = this_executable()) args.insert(args.end(), {"--vesph", self->string()});
   } else if (!options.with.empty() || options.discretisation_error > 0.0) {
     throw SceneError("--with", "only a study's figures draw other studies or a discretisation band");
   }

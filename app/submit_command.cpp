@@ -1,6 +1,7 @@
 #include "app/submit_command.hpp"
 
 #include "app/shell_quote.hpp"
+#include "app/this_executable.hpp"
 
 #include <unistd.h>
 
@@ -34,9 +35,8 @@ std::string index_ranges(const std::vector<std::size_t>& indices) {
 }
 
 std::string self_path() {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? "vesph" : self.string();
+  const auto self = this_executable();
+  return self ? self->string() : "vesph";
 }
 
 bool on_path(const std::string& program) {

@@ -17,6 +17,12 @@ for name in "$@"; do
   start=$(date +%s)
   rc=0
   "$vesph" run studies/$name.json --out "$out" --quiet || rc=$?  # 3: some runs failed, recorded in study.json
+  # Stopped (4: a signal, at the checkpoints) or not written (1): nothing is copied and no
+  # later study starts; the same command resumes.
+  if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then
+    echo "$name: stopped (exit $rc) before it finished; give the same command to resume" >&2
+    exit "$rc"
+  fi
   "$vesph" plot "$out"
   dest=$dest_root/$(basename "$name")
   mkdir -p "$dest"
