@@ -49,6 +49,10 @@ for ((r = 0; r < rounds; r++)); do
   done
 done
 
+# Not timed: the farm with its ranks unbound, to tell the binding from the farm in the comparison.
+rm -rf "$out/farm_unbound"
+"${mpi_env[@]}" mpirun --bind-to none -np 2 build/vesph --threads 1 run "$study" --out "$out/farm_unbound" --quiet
+
 mkdir -p results/cluster
 /usr/bin/python3 - "$out" "$runs" "$rounds" "$(git describe --always --dirty)" "$(nproc)" \
   "$(lscpu | sed -n 's/^Model name: *//p')" "${total[tbb]}" "${total[farm]}" "${total[only_run]}" <<'EOF' > results/cluster/farm_timing.md
@@ -63,7 +67,7 @@ def stats(path):
 
 ref = stats(out + "/tbb/study.json")
 worst = {}
-for m in ("farm", "only_run"):
+for m in ("farm", "only_run", "farm_unbound"):
     other = stats(out + "/" + m + "/study.json")
     assert other.keys() == ref.keys(), m + ": different statistics"
     worst[m] = max(abs(ref[k] - other[k]) / max(abs(ref[k]), 1e-300) for k in ref
@@ -92,7 +96,8 @@ print("\nThe TBB path and the farm aggregate as part of their runs column; `vesp
       "to one core; the other two run unbound. A non-zero difference at round-off is that binding: a "
       "run with the log-conformation scheme and a sphere gives results that differ in the last bits "
       "between an affinity mask of one core and of two, whatever --threads says (a known defect, not "
-      "the farm's: `taskset -c 0 vesph --threads 1 run` shows it too).\n")
+      "the farm's: `taskset -c 0 vesph --threads 1 run` shows it too). The farm run with `mpirun --bind-to "
+      "none` differs from the TBB path by %.3g relative.\n" % worst["farm_unbound"])
 print("Farm overhead, from the last round's DIR/farm.json: a rank waited %.1f ms on average (at most "
       "%.1f ms) between asking for a run and getting it; the runs' own wall times sum to %.1f s over "
       "%d ranks, against the farm's %.1f s (MPI start-up, the companions a rank waited for, and the "
