@@ -44,8 +44,9 @@ if(VESPH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
-# The commit the build was configured at, written into every run.h5 and study.h5 (only
-# the two writers see it, so that a new commit does not recompile everything).
+# The commit the build was configured at, written into every run.h5 and study.h5; only a
+# generated file holds it (engine/io/version.hpp), so that a new commit recompiles that one
+# file (a per-file define would change the target's flags.make, which recompiles them all).
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty --abbrev=12
                 OUTPUT_VARIABLE VESPH_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT VESPH_VERSION)

@@ -64,4 +64,6 @@ target_compile_options(vesph_engine_vectorised PRIVATE
   -Wno-maybe-uninitialized "$<$<BOOL:${VESPH_NATIVE}>:-march=native;-mprefer-vector-width=512>")
 set_target_properties(vesph_engine_vectorised PROPERTIES POSITION_INDEPENDENT_CODE "${BUILD_SHARED_LIBS}")
 target_sources(vesph_engine PRIVATE $<TARGET_OBJECTS:vesph_engine_vectorised>)
-set_property(SOURCE io/run_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS VESPH_VERSION="${VESPH_VERSION}")
+# configure_file rewrites the file only when the commit changed: one file recompiles.
+configure_file(io/version.cpp.in ${PROJECT_BINARY_DIR}/generated/vesph_version.cpp @ONLY)
+target_sources(vesph_engine PRIVATE ${PROJECT_BINARY_DIR}/generated/vesph_version.cpp)

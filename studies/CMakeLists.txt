@@ -17,4 +17,3 @@ add_library(vesph_studies
 )
 target_include_directories(vesph_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vesph_studies PUBLIC vesph_engine TBB::tbb)
-set_property(SOURCE study/study_output.cpp APPEND PROPERTY COMPILE_DEFINITIONS VESPH_VERSION="${VESPH_VERSION}")

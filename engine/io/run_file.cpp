@@ -5,6 +5,7 @@
 
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/hdf5_writer.hpp"
+#include "engine/io/version.hpp"
 #include "engine/io/quantity_units.hpp"
 #include "engine/scene/scene_json.hpp"
 #include "engine/fluid/oldroyd_b.hpp"
@@ -89,7 +90,7 @@ void write_run_file(const std::string& path, const System& system, const RunResu
   write_atomically(path, [&](const std::string& temporary) {
     Hdf5Writer h5(temporary);
     h5.attribute("/", "format", "vesph-run-3");
-    h5.attribute("/", "vesph_version", VESPH_VERSION);
+    h5.attribute("/", "vesph_version", vesph_version());
     h5.attribute("/", "units", "the scene's own: M, L, T are the mass, length and time units its file is written in");
     h5.group("/input");
     h5.string_dataset("/input/scene", resolved_scene_json(system.spec));

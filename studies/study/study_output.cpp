@@ -9,6 +9,7 @@
 #include "engine/io/quantity_units.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/hdf5_writer.hpp"
+#include "engine/io/version.hpp"
 #include "studies/convergence/convergence_analysis.hpp"
 #include "studies/study/ensemble_statistics.hpp"
 
@@ -132,7 +133,7 @@ nlohmann::json aggregate_study(const StudyPlan& plan, const std::string& directo
   write_atomically((root / "study.h5").string(), [&](const std::string& temporary) {
     Hdf5Writer h5(temporary);
     h5.attribute("/", "format", "vesph-study-3");
-    h5.attribute("/", "vesph_version", VESPH_VERSION);
+    h5.attribute("/", "vesph_version", vesph_version());
     h5.attribute("/", "units", "the scene's own: M, L, T are the mass, length and time units its file is written in");
     h5.attribute("/", "study", plan.study.name);
     h5.attribute("/", "points", static_cast<double>(plan.points.size()));
