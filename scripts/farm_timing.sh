@@ -93,11 +93,9 @@ for m in ("tbb", "farm", "only_run"):
                                            ", ".join("%.1f" % x for x in agg_s), tot, same))
 print("\nThe TBB path and the farm aggregate as part of their runs column; `vesph aggregate` also "
       "draws the figures, which the other two leave to `vesph plot`. mpirun binds each of its 2 ranks "
-      "to one core; the other two run unbound. A non-zero difference at round-off is that binding: a "
-      "run with the log-conformation scheme and a sphere gives results that differ in the last bits "
-      "between an affinity mask of one core and of two, whatever --threads says (a known defect, not "
-      "the farm's: `taskset -c 0 vesph --threads 1 run` shows it too). The farm run with `mpirun --bind-to "
-      "none` differs from the TBB path by %.3g relative.\n" % worst["farm_unbound"])
+      "to one core; the other two run unbound (the results do not depend on it: "
+      "ctest cli.results_independent_of_affinity). The farm run with `mpirun --bind-to none` differs "
+      "from the TBB path by %.3g relative.\n" % worst["farm_unbound"])
 print("Farm overhead, from the last round's DIR/farm.json: a rank waited %.1f ms on average (at most "
       "%.1f ms) between asking for a run and getting it; the runs' own wall times sum to %.1f s over "
       "%d ranks, against the farm's %.1f s (MPI start-up, the companions a rank waited for, and the "

@@ -60,11 +60,20 @@ inline Sum parallel_sum_over(std::size_t n, PerParticle&& per_particle) {
   return parallel_accumulate_over<Sum>(n, [&](std::size_t i, Sum& acc) { acc += per_particle(i); });
 }
 
+// Calls per_particle(i) for every item of [0, n) in parallel. The split is fixed too
+// (simple_partitioner: halves down to the grain, whatever the arena's concurrency). The
+// compiler may run a loop's items through more than one code version (an unrolled or
+// vectorised body and its remainder, whose contracted multiply-adds can round differently),
+// so which items land together decides their last bits: a split that followed the
+// concurrency (auto_partitioner) made a run's results depend on the CPUs it may use.
 template <class PerParticle>
 inline void parallel_over(std::size_t n, PerParticle&& per_particle, std::size_t grain = kParticleGrain) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const auto& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) per_particle(i);
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, n, grain),
+      [&](const auto& r) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) per_particle(i);
+      },
+      tbb::simple_partitioner());
 }
 
 }  // namespace vesph
