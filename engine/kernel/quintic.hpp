@@ -8,9 +8,13 @@ namespace vesph {
 
 class QuinticKernel {
  public:
+  // h for a cutoff: the kernel's support is 3h. For what needs h before the kernel is built
+  // (the time step limits of a scene spec, its cost estimate).
+  [[nodiscard]] static constexpr double smoothing_length_of(double cutoff) { return cutoff / 3.0; }
+
   explicit QuinticKernel(double cutoff)
       : cutoff_(cutoff),
-        h_(cutoff / 3.0),
+        h_(smoothing_length_of(cutoff)),
         inv_h_(3.0 / cutoff),
         sigma_(1.0 / (120.0 * std::numbers::pi * h_ * h_ * h_)) {}
 

@@ -84,10 +84,7 @@ template <bool Polymer, bool Spheres>
 
   for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.boundary_begin(c),
                          [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
-    const Lanes rij = stdx::sqrt(r2);
-    const Lanes inv_r = pair_inverse_distance(rij);
-    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
-    const Lanes dw = in.kernel.derivative(rij);
+    const auto [inv_r, ex, ey, ez, dw] = pair_geometry(in.kernel, rx, ry, rz, r2);
     const double inv_dj = in.inv_d[j];
     const Lanes vx = vi.x - v[3 * j], vy = vi.y - v[3 * j + 1], vz = vi.z - v[3 * j + 2];
     const Lanes ev = ex * vx + ey * vy + ez * vz;
@@ -107,10 +104,7 @@ template <bool Polymer, bool Spheres>
   });
   for_each_cluster_entry(list, x, c, list.boundary_begin(c), list.cluster_end(c),
                          [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
-    const Lanes rij = stdx::sqrt(r2);
-    const Lanes inv_r = pair_inverse_distance(rij);
-    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
-    const Lanes dw = in.kernel.derivative(rij);
+    const auto [inv_r, ex, ey, ez, dw] = pair_geometry(in.kernel, rx, ry, rz, r2);
     const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz);
     const Lanes vx = vi.x - no_slip.velocity.x, vy = vi.y - no_slip.velocity.y, vz = vi.z - no_slip.velocity.z;
     const Vec3& sb = no_slip.rigid;

@@ -45,20 +45,16 @@ template <bool Spheres>
 
   for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.boundary_begin(c),
                          [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
-    const Lanes rij = stdx::sqrt(r2);
-    const Lanes inv_r = pair_inverse_distance(rij);
-    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
-    const Lanes w = kernel.derivative(rij) * inv_d[j];
+    const auto [inv_r, ex, ey, ez, dw] = pair_geometry(kernel, rx, ry, rz, r2);
+    const Lanes w = dw * inv_d[j];
     const Lanes vx = vi.x - v[3 * j], vy = vi.y - v[3 * j + 1], vz = vi.z - v[3 * j + 2];
     s.theta += fluid_pair_viscous_power(w, ex * vx + ey * vy + ez * vz, inv_r);
     add_velocity_gradient_term(s.kappa, w, vx, vy, vz, ex, ey, ez);
   });
   for_each_cluster_entry(list, x, c, list.boundary_begin(c), list.cluster_end(c),
                          [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
-    const Lanes rij = stdx::sqrt(r2);
-    const Lanes inv_r = pair_inverse_distance(rij);
-    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
-    const Lanes w = kernel.derivative(rij) * inv_di;
+    const auto [inv_r, ex, ey, ez, dw] = pair_geometry(kernel, rx, ry, rz, r2);
+    const Lanes w = dw * inv_di;
     const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz);
     const Lanes vx = vi.x - no_slip.velocity.x, vy = vi.y - no_slip.velocity.y, vz = vi.z - no_slip.velocity.z;
     const Lanes e_rigid = ex * (vi.x - no_slip.rigid.x()) + ey * (vi.y - no_slip.rigid.y()) +

@@ -4,6 +4,7 @@
 // pair arithmetic runs on contiguous registers instead of gathered loads. Included
 // only by sources compiled for the build machine's vector width (core/lanes.hpp).
 #include "engine/core/lanes.hpp"
+#include "engine/kernel/quintic.hpp"
 #include "engine/neighbour/neighbour_list.hpp"
 
 namespace vesph {
@@ -13,6 +14,17 @@ static_assert(Lanes::size() == NeighbourList::cluster_width, "one lane per clust
 // 1/r for the pair force: a member listed against itself (r = 0) gets a finite value,
 // which multiplies the exact zeros of e and W'(0) there.
 [[nodiscard]] inline Lanes pair_inverse_distance(const Lanes& r) { return 1.0 / stdx::max(r, Lanes(1e-150)); }
+
+// The geometry every pair term starts from: 1/r, the unit vector e = r/|r| and W'(|r|).
+struct PairGeometry {
+  Lanes inv_r, ex, ey, ez, dw;
+};
+[[nodiscard]] inline PairGeometry pair_geometry(const QuinticKernel& kernel, const Lanes& rx, const Lanes& ry,
+                                                const Lanes& rz, const Lanes& r2) {
+  const Lanes rij = stdx::sqrt(r2);
+  const Lanes inv_r = pair_inverse_distance(rij);  // the pair's one division
+  return {inv_r, rx * inv_r, ry * inv_r, rz * inv_r, kernel.derivative(rij)};
+}
 
 // Calls body(j, rx, ry, rz, r2) for listed entries [k_begin, k_end) of cluster c, with
 // r = x_member − x_j through the entry's image in the lanes. Entries beyond the

@@ -67,10 +67,7 @@ template <bool Polymer>
   FluidPairSums s;
   for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.boundary_begin(c), [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
                                          const Lanes& r2) {
-    const Lanes rij = stdx::sqrt(r2);
-    const Lanes inv_r = pair_inverse_distance(rij);  // the pair's one division
-    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
-    const Lanes dw = kernel.derivative(rij);
+    const auto [inv_r, ex, ey, ez, dw] = pair_geometry(kernel, rx, ry, rz, r2);
     const double inv_dj = inv_d[j];
     const Lanes vx = vix - vd[3 * j], vy = viy - vd[3 * j + 1], vz = viz - vd[3 * j + 2];
     const Lanes viscous_part = (ex * vx + ey * vy + ez * vz) * inv_r * dw * viscous_inv_di * inv_dj;
@@ -139,10 +136,7 @@ template <bool Polymer, bool Spheres, bool Drag>
   };
   for_each_cluster_entry(list, x, c, begin, end, [&](std::uint32_t j, const Lanes& rx, const Lanes& ry,
                                                     const Lanes& rz, const Lanes& r2) {
-    const Lanes rij = stdx::sqrt(r2);
-    const Lanes inv_r = pair_inverse_distance(rij);
-    const Lanes ex = rx * inv_r, ey = ry * inv_r, ez = rz * inv_r;
-    const Lanes dw = kernel.derivative(rij);
+    const auto [inv_r, ex, ey, ez, dw] = pair_geometry(kernel, rx, ry, rz, r2);
     const bool sphere = Spheres && boundary.is_sphere(j);
     const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz);
     const Lanes3& vj = no_slip.velocity;

@@ -8,7 +8,7 @@
 namespace vesph {
 
 TimeStepLimits automatic_time_step(const SceneSpec& spec) {
-  const double h = spec.cutoff / 3.0;
+  const double h = QuinticKernel::smoothing_length_of(spec.cutoff);
   const double rho = spec.fluid.density;
   const double safety = spec.numerics.time_step_safety;
   double wave2 = spec.fluid.sound_speed * spec.fluid.sound_speed;
@@ -38,9 +38,9 @@ TimeStepLimits automatic_time_step(const SceneSpec& spec) {
   return t;
 }
 
-double force_time_step_limit(const SceneSpec& spec, double max_acceleration) {
+double force_time_step_limit(const QuinticKernel& kernel, double safety, double max_acceleration) {
   if (!(max_acceleration > 0.0)) return std::numeric_limits<double>::infinity();
-  return spec.numerics.time_step_safety * 0.25 * std::sqrt(spec.cutoff / 3.0 / max_acceleration);
+  return safety * 0.25 * std::sqrt(kernel.smoothing_length() / max_acceleration);
 }
 
 }  // namespace vesph

@@ -12,6 +12,7 @@
 // implicitly (OldroydB::advance).
 #include <string>
 
+#include "engine/kernel/quintic.hpp"
 #include "engine/scene/scene_spec.hpp"
 
 namespace vesph {
@@ -26,6 +27,6 @@ struct TimeStepLimits {
 TimeStepLimits automatic_time_step(const SceneSpec& spec);
 
 // 0.25 √(h/|a|max) times the safety factor; infinity when nothing accelerates.
-double force_time_step_limit(const SceneSpec& spec, double max_acceleration);
+double force_time_step_limit(const QuinticKernel& kernel, double safety, double max_acceleration);
 
 }  // namespace vesph
