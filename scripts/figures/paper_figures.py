@@ -120,13 +120,22 @@ def viscosity_vs_de(study, plt, out, quantity="relative_viscosity", discretisati
             hi = np.array(ys) * (1 + discretisation)
             ax.fill_between(xs, lo, hi, color=color, alpha=0.12, lw=0)
             data.setdefault("discretisation_band", []).append({"phi": phi, "relative": discretisation})
+    # Each other study as one dashed curve per (phi, placement): its ensemble means over De.
+    styles = iter([("k", "^"), ("0.45", "v"), ("0.3", "D"), ("0.6", "<"), ("0.15", ">"), ("0.7", "x")])
     for c in compare:
-        pts = [(m["de"], study.value(m, quantity)) for m in c.members if c.value(m, quantity)]
-        pts.sort()
-        if pts:
-            ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], [p[1][1] for p in pts], color="k", ls="--",
-                        marker="^", ms=4, capsize=2, label=c.name)
-            data.setdefault("compare", []).append({"study": c.name, "de": [p[0] for p in pts], "value": [p[1][0] for p in pts]})
+        groups = sorted({(m["phi"], m["placement"]) for m in c.members if c.value(m, quantity)})
+        for phi, placement in groups:
+            xs, ys, es = [], [], []
+            for de in sorted({m["de"] for m in c.members if (m["phi"], m["placement"]) == (phi, placement)}):
+                e = ensemble([c.value(m, quantity) for m in c.members
+                              if (m["phi"], m["placement"], m["de"]) == (phi, placement, de) and c.value(m, quantity)])
+                if e:
+                    xs.append(de), ys.append(e[0]), es.append(e[1])
+            color, marker = next(styles, ("0.5", "."))
+            label = c.name + ("" if len(groups) == 1 else ", phi = %g %s" % (phi, placement))
+            ax.errorbar(xs, ys, es, color=color, ls="--", marker=marker, ms=4, capsize=2, label=label)
+            data.setdefault("compare", []).append({"study": c.name, "phi": phi, "placement": placement, "de": xs,
+                                                   "value": ys, "stderr": es})
     ax.set_xscale("log")
     ax.set_xlabel("De")
     ax.set_ylabel("$\\eta_r$")
