@@ -12,7 +12,7 @@
 #include "engine/scene/scene_spec.hpp"
 #include "engine/step/density_phase.hpp"
 #include "engine/step/force_phase.hpp"
-#include "engine/step/pair_loop.hpp"
+#include "engine/neighbour/partner_traversal.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include "engine/step/body_pair_phase.hpp"
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
-#include "engine/step/pair_loop.hpp"
+#include "engine/step/parallel_loops.hpp"
 #include "engine/step/stress_term.hpp"
 #include "engine/step/velocity_gradient_term.hpp"
 #include "engine/step/sphere_phase.hpp"
@@ -147,7 +147,7 @@ Totals fluid_totals(const System& system) {
       const double g = system.polymer->modulus();
       const Mat3& c = p.conformation[i];
       const Mat3 t = g * (c - Mat3::Identity());
-      tau[i] = {t(0, 0), t(1, 1), t(2, 2), 0.5 * (t(0, 1) + t(1, 0)), 0.5 * (t(0, 2) + t(2, 0)), 0.5 * (t(1, 2) + t(2, 1))};
+      tau[i] = symmetric_part(t);
       pi_over_d2[i] = {(pressure - tau[i][0]) * inv_d2, (pressure - tau[i][1]) * inv_d2, (pressure - tau[i][2]) * inv_d2,
                        -tau[i][3] * inv_d2,            -tau[i][4] * inv_d2,            -tau[i][5] * inv_d2};
     } else {

@@ -6,7 +6,7 @@
 #include "engine/step/body_pair_phase.hpp"
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
-#include "engine/step/pair_loop.hpp"
+#include "engine/step/parallel_loops.hpp"
 #include "engine/step/velocity_gradient_term.hpp"
 #include "engine/step/viscous_pair_power.hpp"
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "engine/step/pair_loop.hpp"
+#include "engine/step/parallel_loops.hpp"
 
 namespace vesph {
 namespace {

@@ -11,7 +11,7 @@
 #include "engine/observe/state_averages.hpp"
 #include "engine/step/boundary_drag.hpp"
 #include "engine/step/instability.hpp"
-#include "engine/step/pair_loop.hpp"
+#include "engine/step/parallel_loops.hpp"
 #include "engine/step/stability_check.hpp"
 
 namespace vesph {

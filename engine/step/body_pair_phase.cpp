@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "engine/step/pair_loop.hpp"
+#include "engine/step/parallel_loops.hpp"
 
 namespace vesph {
 namespace {

@@ -3,7 +3,8 @@
 #include <cmath>
 
 #include "engine/step/cluster_loop.hpp"
-#include "engine/step/pair_loop.hpp"
+#include "engine/step/parallel_loops.hpp"
+#include "engine/step/stress_term.hpp"
 
 namespace vesph {
 namespace {
@@ -42,10 +43,8 @@ void compute_number_density(System& system) {
       if (!polymer) {
         p.pressure_over_density2[i] = pressure * inverse * inverse;
       } else {
-        // c is symmetric to round-off (exactly so in the direct scheme): Π's symmetric part.
-        const Mat3 pi = polymer->stress_tensor(pressure, p.conformation[i]) * (inverse * inverse);
-        p.stress_over_density2[i] = {pi(0, 0), pi(1, 1), pi(2, 2), 0.5 * (pi(0, 1) + pi(1, 0)),
-                                     0.5 * (pi(0, 2) + pi(2, 0)), 0.5 * (pi(1, 2) + pi(2, 1))};
+        p.stress_over_density2[i] =
+            symmetric_part(polymer->stress_tensor(pressure, p.conformation[i]) * (inverse * inverse));
       }
     }
   }, kClusterGrain);

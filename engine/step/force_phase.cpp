@@ -4,7 +4,7 @@
 
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
-#include "engine/step/pair_loop.hpp"
+#include "engine/step/parallel_loops.hpp"
 #include "engine/step/stress_term.hpp"
 #include "engine/step/velocity_gradient_term.hpp"
 

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "engine/step/instability.hpp"
-#include "engine/step/pair_loop.hpp"
+#include "engine/step/parallel_loops.hpp"
 
 namespace vesph {
 namespace {

@@ -4,7 +4,7 @@
 #include "engine/step/body_pair_phase.hpp"
 #include "engine/step/boundary_drag.hpp"
 #include "engine/step/density_phase.hpp"
-#include "engine/step/pair_loop.hpp"
+#include "engine/step/parallel_loops.hpp"
 #include "engine/step/sphere_phase.hpp"
 
 namespace vesph {

@@ -15,7 +15,7 @@
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/step/density_phase.hpp"
-#include "engine/step/pair_loop.hpp"
+#include "engine/neighbour/partner_traversal.hpp"
 
 namespace vesph {
 namespace {

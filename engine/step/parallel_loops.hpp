@@ -1,37 +1,16 @@
 #pragma once
-// Traversals over the neighbour list: one particle's partners (scalar, for analyses
-// that need them one particle at a time, such as the benchmark's neighbour count) and
-// the parallel loops over particles or clusters that every pass runs in. The passes'
-// own traversal is cluster_loop.hpp: every pair term (density, momentum, velocity
-// gradient, wall and sphere reaction, the observers' dissipation) is evaluated in its
-// body, so a step visits the list once per phase that has its own data dependency
-// (density first, then everything that needs the densities).
+// The parallel loops over particles or clusters that every pass and observer runs in,
+// split in a fixed way so that a run's bits depend on neither the thread count nor the
+// CPUs. The pair traversal inside a pass is cluster_loop.hpp (every pair term is evaluated
+// in its body, so a step visits the list once per phase with its own data dependency);
+// one particle's partners one at a time is neighbour/partner_traversal.hpp.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
-#include "engine/neighbour/neighbour_list.hpp"
+#include "engine/neighbour/neighbour_list.hpp"  // the cluster grain
 
 namespace vesph {
-
-// Calls body(j, r_ij, |r_ij|²) for every partner j of fluid particle i within the
-// cutoff (i itself left out), read from its cluster's list: fluid partners first,
-// then boundary ones; r_ij = x_i − x_j through the listed periodic image.
-template <class Body>
-inline void for_each_partner(const NeighbourList& list, const Vec3* x, std::size_t i,
-                             double cutoff2, Body&& body) {
-  const std::size_t c = list.cluster_of(i);
-  const std::uint32_t* entries = list.entries();
-  const Vec3 xi = x[i];
-  for (std::size_t k = list.cluster_begin(c); k < list.cluster_end(c); ++k) {
-    const std::uint32_t e = entries[k], j = NeighbourList::index_of(e);
-    const std::uint32_t image = NeighbourList::image_of(e);
-    if (j == i && image == NeighbourList::unshifted_image) continue;
-    const Vec3 r = xi - x[j] - list.shift_of_image()[image];
-    const double r2 = r.squaredNorm();
-    if (r2 < cutoff2) body(j, r, r2);
-  }
-}
 
 // Items per parallel task: 256 particles, or the 32 clusters that hold as many (a
 // grain of 256 clusters left 2 threads unbalanced in a 10⁴-particle box).
