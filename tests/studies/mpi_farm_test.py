@@ -15,13 +15,15 @@ import copy
 import fcntl
 import glob
 import json
-import math
 import os
 import signal
 import subprocess
 import sys
 import tempfile
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from study_compare import largest_relative_difference, small_study, statistics  # noqa: E402
 
 vesph, mpiexec = sys.argv[1], sys.argv[2]
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
@@ -45,30 +47,16 @@ def plain(f, out):
     return subprocess.run([vesph, "--threads", "2", "run", f, "--out", out, "--quiet"], capture_output=True, text=True)
 
 
-def statistics(path):
-    d = json.load(open(path))
-    return {(m["id"], q): v for p in d["points"] for m in p["members"] for q, v in m.get("steady", {}).items()} | {
-        (str(i), q): s["mean"] for i, p in enumerate(d["points"]) for q, s in p["statistics"].items()}
-
-
 def compare(reference, other, what):
     sa, sb = statistics(os.path.join(reference, "study.json")), statistics(os.path.join(other, "study.json"))
     check(sa.keys() == sb.keys() and len(sa) > 10, "%s: statistics differ in their keys" % what)
-    worst = max((abs(sa[k] - sb[k]) / max(abs(sa[k]), 1e-300) for k in sa
-                 if isinstance(sa[k], float) and isinstance(sb.get(k), float) and math.isfinite(sa[k])), default=math.inf)
+    worst = largest_relative_difference(sa, sb)
     check(worst <= 1e-12, "%s differs from the TBB path by %.3g relative" % (what, worst))
     print("%s: %d statistics compared, largest relative difference %.3g" % (what, len(sa), worst))
 
 
-study = {
-    "study": "mpi_farm_test",
-    "scene": {"box": [0.8, 0.8, 1.0], "dx": 0.1,
-              "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10,
-                        "polymer": {"viscosity": 0.5, "deborah": 0.5}},
-              "shear_rate": 1.0, "initial_velocity": "couette", "run": {"strain": 0.3, "sample_every_strain": 0.01}},
-    # The sound speed sets the time step, so the costs differ and longest-first is an order.
-    "sweep": {"fluid.sound_speed": [10, 14, 12, 18, 16]},
-}
+# The sound speed sets the time step, so the costs differ and longest-first is an order.
+study = small_study("mpi_farm_test", [10, 14, 12, 18, 16])
 
 with tempfile.TemporaryDirectory() as tmp:
     f = os.path.join(tmp, "study.json")

@@ -8,11 +8,13 @@ Usage: /usr/bin/python3 tests/studies/only_run_test.py VESPH
 """
 import fcntl
 import json
-import math
 import os
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from study_compare import largest_relative_difference, small_study, statistics  # noqa: E402
 
 vesph = sys.argv[1]
 failures = []
@@ -27,20 +29,7 @@ def run(*args, threads="1"):
     return subprocess.run([vesph, "--threads", threads, *args], capture_output=True, text=True)
 
 
-def statistics(path):
-    d = json.load(open(path))
-    return {(m["id"], q): v for p in d["points"] for m in p["members"] for q, v in m.get("steady", {}).items()} | {
-        (str(i), q): s["mean"] for i, p in enumerate(d["points"]) for q, s in p["statistics"].items()}
-
-
-study = {
-    "study": "only_run_test",
-    "scene": {"box": [0.8, 0.8, 1.0], "dx": 0.1,
-              "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10,
-                        "polymer": {"viscosity": 0.5, "deborah": 0.5}},
-              "shear_rate": 1.0, "initial_velocity": "couette", "run": {"strain": 0.3, "sample_every_strain": 0.01}},
-    "sweep": {"fluid.sound_speed": [10, 12, 14]},
-}
+study = small_study("only_run_test", [10, 12, 14])
 
 with tempfile.TemporaryDirectory() as tmp:
     f = os.path.join(tmp, "study.json")
@@ -83,8 +72,7 @@ with tempfile.TemporaryDirectory() as tmp:
         sys.exit("FAIL aggregate wrote no study.json: %s %s; earlier: %s" % (r.stdout[-500:], r.stderr[-500:], failures))
     sa, sb = statistics(os.path.join(a, "study.json")), statistics(os.path.join(b, "study.json"))
     check(sa.keys() == sb.keys() and len(sa) > 10, "statistics differ in their keys")
-    worst = max((abs(sa[k] - sb[k]) / max(abs(sa[k]), 1e-300) for k in sa
-                 if isinstance(sa[k], float) and isinstance(sb.get(k), float) and math.isfinite(sa[k])), default=math.inf)
+    worst = largest_relative_difference(sa, sb)
     check(worst <= 1e-12, "task-by-task study differs from the plain one by %.3g relative" % worst)
     print("%d statistics compared, largest relative difference %.3g" % (len(sa), worst))
 
