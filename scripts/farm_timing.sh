@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 rounds=${1:-2}
 bash scripts/install-deps.sh --mpi
 VESPH_MPI=ON bash scripts/build.sh
-if pgrep -x vesph > /dev/null; then
+if [ -n "$(pgrep -x vesph)" ]; then
   echo "farm_timing: another vesph is running; stop it first (it resumes): the timings would be shared cores" >&2
   exit 1
 fi
@@ -33,7 +33,7 @@ run_mode() {  # prints "runs_seconds aggregate_seconds"
     only_run) seq 0 $((runs - 1)) | xargs -P 2 -I{} build/vesph --threads 1 run "$study" --out "$dir" --only-run {} --quiet ;;
   esac
   t1=$(now)
-  if [ "$mode" = only_run ]; then build/vesph aggregate "$study" --out "$dir" > /dev/null; fi
+  if [ "$mode" = only_run ]; then aggregated=$(build/vesph aggregate "$study" --out "$dir"); fi
   t2=$(now)
   awk -v a="$t0" -v b="$t1" -v c="$t2" 'BEGIN { printf "%.2f %.2f\n", b - a, c - b }'
 }
@@ -60,18 +60,15 @@ import json, math, statistics, sys
 out, runs, rounds, commit, cores, cpu = sys.argv[1:7]
 times = {m: [float(x) for x in sys.argv[7 + i].split()] for i, m in enumerate(("tbb", "farm", "only_run"))}
 
-def stats(path):
-    d = json.load(open(path))
-    return {(m["id"], q): v for p in d["points"] for m in p["members"] for q, v in m.get("steady", {}).items()} | {
-        (str(i), q): s["mean"] for i, p in enumerate(d["points"]) for q, s in p["statistics"].items()}
+sys.path.insert(0, "tests/support")
+from study_compare import largest_relative_difference, statistics as stats  # noqa: E402
 
 ref = stats(out + "/tbb/study.json")
 worst = {}
 for m in ("farm", "only_run", "farm_unbound"):
     other = stats(out + "/" + m + "/study.json")
     assert other.keys() == ref.keys(), m + ": different statistics"
-    worst[m] = max(abs(ref[k] - other[k]) / max(abs(ref[k]), 1e-300) for k in ref
-                   if isinstance(ref[k], float) and math.isfinite(ref[k]))
+    worst[m] = largest_relative_difference(ref, other)
 farm = json.load(open(out + "/farm/farm.json"))
 waited = [r["waited_seconds"] for r in farm["runs"]]
 busy = sum(r["seconds"] for r in farm["runs"])
