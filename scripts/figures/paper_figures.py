@@ -37,13 +37,14 @@ class Study:
                     continue
                 s = m["summary"]
                 spheres = s.get("spheres", {})
+                count = int(spheres.get("count", 0))
                 self.members.append({
                     "id": m["id"],
                     "summary": s,
                     "de": float(s.get("deborah", 0.0)),
                     "phi": round(float(spheres.get("volume_fraction", 0.0)), 3),
-                    "count": int(spheres.get("count", 0)),
-                    "placement": p.get("parameters", {}).get("spheres.placement", "random"),
+                    "count": count,
+                    "placement": p.get("parameters", {}).get("spheres.placement", "single" if count == 1 else "random"),
                 })
 
     def value(self, member, quantity):
@@ -87,14 +88,40 @@ def save(fig, plt, out, name, data):
     return name + ".png"
 
 
+def same_phi(a, b):
+    """Volume fractions equal to the rounding the summaries report (3 decimals)."""
+    return abs(a - b) < 5e-4
+
+
+def de_curves(s, quantity):
+    """The ensemble-mean curves over De of a study: one per (phi, placement) that has two De or
+    more (a single-De point belongs on the plateau figure, not on a curve)."""
+    curves = []
+    for phi, placement in sorted({(m["phi"], m["placement"]) for m in s.members if s.value(m, quantity)}):
+        c = {"study": s.name, "phi": phi, "placement": placement, "de": [], "mean": [], "stderr": [], "members": []}
+        for de in sorted({m["de"] for m in s.members if (m["phi"], m["placement"]) == (phi, placement)}):
+            e = ensemble([s.value(m, quantity) for m in s.members
+                          if (m["phi"], m["placement"], m["de"]) == (phi, placement, de) and s.value(m, quantity)])
+            if e:
+                c["de"].append(de), c["mean"].append(e[0]), c["stderr"].append(e[1]), c["members"].append(e[2])
+        if len(c["de"]) >= 2:
+            curves.append(c)
+    return curves
+
+
+def curve_label(c, own):
+    return ("" if own else c["study"] + ", ") + "phi = %g %s" % (c["phi"], c["placement"])
+
+
 def viscosity_vs_de(study, plt, out, quantity="relative_viscosity", discretisation=None, compare=()):
-    """eta_r vs De per phi: every member marked (random: dots, lattice: squares), the ensemble
-    mean of the random members with its standard error, and, drawn apart, a band of the relative
-    discretisation error given (a convergence study's relative uncertainty). compare: other
-    Study objects drawn as labelled curves (the single sphere of figure 1a)."""
+    """eta_r vs De. Left, this study per phi: every member marked (random: dots, lattice: squares),
+    the ensemble mean of the random members with its standard error, and, drawn apart, a band of
+    the relative discretisation error given (a convergence study's relative uncertainty); the
+    compare studies' curves at the same phi (the single sphere of figure 1a) dashed. Right, on a
+    log scale, the random-ensemble curve of every phi of this and the compare studies."""
     if len(study.des()) < 2:
         return None
-    fig, ax = plt.subplots(figsize=(6, 4.2))
+    fig, (ax, overview) = plt.subplots(1, 2, figsize=(11, 4.2))
     data = {"quantity": quantity, "series": []}
     for k, phi in enumerate(study.phis()):
         color = "C%d" % k
@@ -120,28 +147,61 @@ def viscosity_vs_de(study, plt, out, quantity="relative_viscosity", discretisati
             hi = np.array(ys) * (1 + discretisation)
             ax.fill_between(xs, lo, hi, color=color, alpha=0.12, lw=0)
             data.setdefault("discretisation_band", []).append({"phi": phi, "relative": discretisation})
-    # Each other study as one dashed curve per (phi, placement): its ensemble means over De.
     styles = iter([("k", "^"), ("0.45", "v"), ("0.3", "D"), ("0.6", "<"), ("0.15", ">"), ("0.7", "x")])
-    for c in compare:
-        groups = sorted({(m["phi"], m["placement"]) for m in c.members if c.value(m, quantity)})
-        for phi, placement in groups:
-            xs, ys, es = [], [], []
-            for de in sorted({m["de"] for m in c.members if (m["phi"], m["placement"]) == (phi, placement)}):
-                e = ensemble([c.value(m, quantity) for m in c.members
-                              if (m["phi"], m["placement"], m["de"]) == (phi, placement, de) and c.value(m, quantity)])
-                if e:
-                    xs.append(de), ys.append(e[0]), es.append(e[1])
+    for c in (c for s in compare for c in de_curves(s, quantity)):
+        if any(same_phi(c["phi"], phi) for phi in study.phis()):
             color, marker = next(styles, ("0.5", "."))
-            label = c.name + ("" if len(groups) == 1 else ", phi = %g %s" % (phi, placement))
-            ax.errorbar(xs, ys, es, color=color, ls="--", marker=marker, ms=4, capsize=2, label=label)
-            data.setdefault("compare", []).append({"study": c.name, "phi": phi, "placement": placement, "de": xs,
-                                                   "value": ys, "stderr": es})
-    ax.set_xscale("log")
-    ax.set_xlabel("De")
-    ax.set_ylabel("$\\eta_r$")
-    ax.set_title(study.name + ("; band: discretisation error %.1f %%" % (100 * discretisation) if discretisation else ""), fontsize=8)
-    ax.legend(fontsize=7)
+            ax.errorbar(c["de"], c["mean"], c["stderr"], color=color, ls="--", marker=marker, ms=4, capsize=2,
+                        label=curve_label(c, False))
+            data.setdefault("compare", []).append(c)
+    # The overview: every phi's random ensemble, this study's and the compare studies'.
+    data["overview"] = [c for s in (study,) + tuple(compare) for c in de_curves(s, quantity)
+                        if c["placement"] != "lattice"]
+    for k, c in enumerate(sorted(data["overview"], key=lambda c: c["phi"])):
+        overview.errorbar(c["de"], c["mean"], c["stderr"], marker="o", ms=4, capsize=2, color="C%d" % k,
+                          ls="-" if c["study"] == study.name else "--", label=curve_label(c, False))
+    for a, title in ((ax, study.name + ("; band: discretisation error %.1f %%" % (100 * discretisation) if discretisation else "")),
+                     (overview, "every phi (random members' ensemble means)")):
+        a.set_xscale("log")
+        a.set_xlabel("De")
+        a.set_ylabel("$\\eta_r$")
+        a.set_title(title, fontsize=8)
+        a.legend(fontsize=7)
+    overview.set_yscale("log")
     return save(fig, plt, out, "paper_viscosity_vs_de", data)
+
+
+def spin_and_trace_vs_de(study, plt, out, compare=()):
+    """Figures 6b and 7h: <omega_y>/shear rate of the bulk spheres and <Tr c> vs De, one curve
+    per phi (the random ensembles of this and the compare studies), with Jeffery's 1/2 (a free
+    sphere in a Newtonian fluid, the phi -> 0, De -> 0 limit) and the exact phi = 0 3 + 2 De^2."""
+    import numpy as np
+    panels = (("mean_spin_over_shear_rate", "$\\langle\\omega_y\\rangle/\\dot\\gamma$, spheres >= 6a from the walls where L_z allows"),
+              ("mean_trace_c", "$\\langle$Tr c$\\rangle$"))
+    data = {}
+    for quantity, _ in panels:
+        data[quantity] = [c for s in (study,) + tuple(compare) for c in de_curves(s, quantity)
+                          if c["placement"] != "lattice" and c["phi"] > 0]
+    if not any(data.values()):
+        return None
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, (quantity, ylabel) in zip(axes, panels):
+        curves = sorted(data[quantity], key=lambda c: c["phi"])
+        for k, c in enumerate(curves):
+            ax.errorbar(c["de"], c["mean"], c["stderr"], marker="o", ms=4, capsize=2, color="C%d" % k,
+                        label=curve_label(c, False))
+        des = [d for c in curves for d in c["de"]] or [0.1, 1.0]
+        x = np.geomspace(min(des), max(des), 100)
+        if quantity == "mean_trace_c":
+            ax.plot(x, 3 + 2 * x ** 2, "k--", lw=1, label="exact, phi = 0: 3 + 2 De$^2$")
+            ax.set_yscale("log")
+        else:
+            ax.plot(x, 0.5 + 0 * x, "k--", lw=1, label="Jeffery: 1/2 (phi, De -> 0)")
+        ax.set_xscale("log")
+        ax.set_xlabel("De")
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=7)
+    return save(fig, plt, out, "paper_spin_and_trace_vs_de", data)
 
 
 def viscosity_vs_phi(study, plt, out, quantity="relative_viscosity", extra=()):
@@ -161,15 +221,19 @@ def viscosity_vs_phi(study, plt, out, quantity="relative_viscosity", extra=()):
     if len({p["phi"] for p in points}) < 2:
         return None
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    ax.errorbar([p["phi"] for p in points], [p["mean"] for p in points], [p["stderr"] for p in points], fmt="o",
-                capsize=3, label="vesph (lowest De of each phi)")
+    markers = iter("osD^v<>x")
+    for name in dict.fromkeys(p["study"] for p in points):
+        mine = [p for p in points if p["study"] == name]
+        ax.errorbar([p["phi"] for p in mine], [p["mean"] for p in mine], [p["stderr"] for p in mine],
+                    fmt=next(markers, "."), capsize=3, label="%s, De %s" % (name, ", ".join(sorted({"%g" % p["de"] for p in mine}))))
     x = np.linspace(0, max(p["phi"] for p in points) * 1.1, 100)
     for c, style, name in ((EINSTEIN, "k-", "Einstein 1 + 2.5phi"), (BATCHELOR, "k--", "Batchelor-Green 1 + 2.5phi + 7.6phi$^2$"),
                            (PASQUINO, "k:", "Pasquino et al. 1 + 2.5phi + 20.9phi$^2$")):
         ax.plot(x, law(x, c), style, lw=1, label=name)
     ax.set_xlabel("phi")
     ax.set_ylabel("$\\eta_r$")
-    ax.legend(fontsize=7)
+    ax.set_title("vesph: mean over the members (lattice left out) at the lowest De of each phi", fontsize=8)
+    ax.legend(fontsize=6)
     return save(fig, plt, out, "paper_viscosity_vs_phi", {"quantity": quantity, "points": points})
 
 

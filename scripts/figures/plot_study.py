@@ -10,7 +10,9 @@ Writes into DIR/figures/ whichever of these the study's sweeps allow:
   dissipation_scaling.png        <Tr c + Tr c^-1 - 6>/De^2 vs De (fig 8)
 and the paper's figure kinds (paper_figures.py), each PNG with a JSON of the numbers drawn:
   paper_viscosity_vs_de          every member marked (lattice: squares), ensemble mean +/- stderr,
-                                 the discretisation band (--discretisation-error), --with studies as curves
+                                 the discretisation band (--discretisation-error), --with studies of the
+                                 same phi as curves; beside it every phi's curve (figs 1a-3a)
+  paper_spin_and_trace_vs_de     <omega_y>/shear rate (bulk) and <Tr c> vs De per phi (figs 6b, 7h)
   paper_viscosity_vs_phi         the low-De plateau of this and the --with studies, with the laws
   paper_pdfs                     sphere z, omega_y/shear rate (bulk spheres), log10 Tr c per De
   paper_maps                     x-z maps of Tr c, theta^elast, Q, theta^elast/De_loc^2 per De
@@ -117,6 +119,7 @@ def main(directory, others=(), discretisation=None, vesph=None):
     extra = tuple(pf.Study(o) for o in others)
     for drawn in (pf.viscosity_vs_de(study, plt, out, discretisation=discretisation, compare=extra),
                   pf.viscosity_vs_phi(study, plt, out, extra=extra),
+                  pf.spin_and_trace_vs_de(study, plt, out, compare=extra),
                   pf.pdfs(study, h5py, np, plt, out),
                   pf.maps(study, h5py, np, plt, out),
                   pf.dissipation_scaling(study, plt, out, vesph)):

@@ -23,21 +23,31 @@ def viscosity(phi, de, member):
     return 1.0 + 2.5 * phi + 0.05 * de + 0.01 * member
 
 
-def fabricate(root):
-    """Two phi x two De, two random members each, plus a lattice member at phi = 0.05; each
-    member's run.h5 holds a known p.d.f. and known maps, and one snapshot."""
+def trace_c(phi, de, member):
+    return 3.0 + 2.0 * de * de + phi + 0.01 * member
+
+
+def spin(phi, de, member):
+    return 0.5 - 0.1 * de - phi + 0.01 * member
+
+
+def fabricate(root, name="fabricated", phis=PHIS, des=DES, lattice_phi=0.05):
+    """phis x des, two random members each, plus a lattice member at lattice_phi; each member's
+    run.h5 holds a known p.d.f. and known maps, and one snapshot."""
     points, k = [], 0
-    for phi in PHIS:
-        for de in DES:
-            for placement in (["random", "lattice"] if phi == 0.05 else ["random"]):
+    for phi in phis:
+        for de in des:
+            for placement in (["random", "lattice"] if phi == lattice_phi else ["random"]):
                 members = []
                 for m in range(2 if placement == "random" else 1):
                     rid = "p%03d-m%02d" % (k, m)
                     excess = 2.0 * (1 + phi) * de ** ALPHA
+                    value = (lambda q, e: {"mean": q, "stderr": e, "samples": 40})
                     summary = {"deborah": de, "spheres": {"count": 3, "radius": 1.0, "volume_fraction": phi},
-                               "relative_viscosity": {"mean": viscosity(phi, de, m) + (0.1 if placement == "lattice" else 0.0),
-                                                      "stderr": 0.001, "samples": 40},
-                               "mean_conformation_excess": {"mean": excess, "stderr": 1e-4 * excess, "samples": 40}}
+                               "relative_viscosity": value(viscosity(phi, de, m) + (0.1 if placement == "lattice" else 0.0), 0.001),
+                               "mean_conformation_excess": value(excess, 1e-4 * excess),
+                               "mean_trace_c": value(trace_c(phi, de, m), 1e-4),
+                               "mean_spin_over_shear_rate": value(spin(phi, de, m), 1e-3)}
                     members.append({"id": rid, "seed": m, "status": "done", "summary": summary})
                     write_run(os.path.join(root, "runs", rid), phi, de, m)
                 ex = [mm["summary"]["mean_conformation_excess"]["mean"] for mm in members]
@@ -48,9 +58,9 @@ def fabricate(root):
                                                                            "std": 0.0, "n": len(ex), "members": ex}}})
                 k += 1
     with open(os.path.join(root, "study.json"), "w") as f:
-        json.dump({"study": "fabricated", "kind": "sweep", "points": points, "runs": {}}, f)
+        json.dump({"study": name, "kind": "sweep", "points": points, "runs": {}}, f)
     with h5py.File(os.path.join(root, "study.h5"), "w") as f:
-        f.attrs["study"] = "fabricated"
+        f.attrs["study"] = name
         f.create_group("parameters")
         f.create_group("statistics")
 
@@ -89,9 +99,15 @@ def check(condition, what):
 
 def main(vesph):
     with tempfile.TemporaryDirectory() as root:
+        # Two studies drawn beside it: a single sphere at phi = 0.05 over De, and a plateau study
+        # (one De) at phi = 0.2, which has no curve over De.
+        single, plateau = os.path.join(root, "single"), os.path.join(root, "plateau")
+        fabricate(single, "single", phis=[0.05], lattice_phi=None)
+        fabricate(plateau, "plateau", phis=[0.2], des=[0.1], lattice_phi=None)
+        root = os.path.join(root, "study")
         fabricate(root)
         subprocess.run(["/usr/bin/python3", os.path.join(SCRIPTS, "plot_study.py"), root, "--vesph", vesph,
-                        "--discretisation-error", "0.03"], check=True)
+                        "--discretisation-error", "0.03", "--with", single, "--with", plateau], check=True)
         fig = os.path.join(root, "figures")
 
         def side(name):
@@ -110,10 +126,24 @@ def main(vesph):
         check(len(lattice) == len(DES) and all(abs(s["value"] - viscosity(0.05, s["de"], 0) - 0.1) < 1e-12 for s in lattice),
               "the lattice members are marked with their values")
         check(d["discretisation_band"][0]["relative"] == 0.03, "discretisation band")
+        check([(c["study"], c["phi"]) for c in d["compare"]] == [("single", 0.05)],
+              "only the other studies' curves at this study's phi drawn beside it: %s" % d["compare"])
+        check(np.allclose(d["compare"][0]["mean"], [viscosity(0.05, de, 0.5) for de in DES]), "the single sphere's curve")
+        check(sorted((c["study"], c["phi"]) for c in d["overview"])
+              == [("fabricated", 0.05), ("fabricated", 0.1), ("single", 0.05)],
+              "the overview: every random curve over De, none of the single-De plateau study")
+
+        d = side("paper_spin_and_trace_vs_de")
+        for quantity, formula in (("mean_trace_c", trace_c), ("mean_spin_over_shear_rate", spin)):
+            check(len(d[quantity]) == 3, quantity + ": one curve per (study, phi) with two De or more")
+            for c in d[quantity]:
+                check(np.allclose(c["mean"], [formula(c["phi"], de, 0.5) for de in c["de"]]) and c["de"] == DES,
+                      "%s of %s at phi %g" % (quantity, c["study"], c["phi"]))
 
         d = side("paper_viscosity_vs_phi")
-        check(sorted(p["phi"] for p in d["points"]) == PHIS and all(p["de"] == 0.1 for p in d["points"]),
-              "plateau at the lowest De of each phi")
+        check(sorted((p["study"], p["phi"]) for p in d["points"])
+              == [("fabricated", 0.05), ("fabricated", 0.1), ("plateau", 0.2), ("single", 0.05)]
+              and all(p["de"] == 0.1 for p in d["points"]), "plateau at the lowest De of each phi of each study")
 
         d = side("paper_pdfs")
         h = [p for p in d["pdfs"] if p["pdf"] == "sphere_height" and p["phi"] == 0.1 and p["de"] == 1.0][0]
