@@ -206,8 +206,7 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
     VelocityVerlet::refresh_neighbours(s);
   } else {
     if (reference.size() != p.position.size()) throw std::runtime_error(path + " does not match the scene's particles");
-    s.neighbours.set_affine_shear(s.spec.shear_rate, 0.5 * s.box().length.z());
-    s.neighbours.build(reference, p.fluid_count, s.box(), s.spec.cutoff, s.spec.numerics.neighbour_skin * s.spec.cutoff);
+    build_neighbour_list(s, reference);
   }
   // 1/d as the density pass forms it from the saved d: a sample taken before the next step
   // (a stop on a sample's last step) reads it.

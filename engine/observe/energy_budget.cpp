@@ -8,6 +8,7 @@
 #include "engine/step/body_pair_phase.hpp"
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
+#include "engine/step/momentum_pair_term.hpp"
 #include "engine/step/parallel_loops.hpp"
 #include "engine/step/stress_term.hpp"
 #include "engine/step/velocity_gradient_term.hpp"
@@ -38,8 +39,8 @@ struct Totals {
 };
 
 // Per member of a cluster (one per lane), over its partners, at the current state:
-// the pair force F_i the momentum equation gives it (the force pass's expression,
-// engine/step/force_phase.cpp), the density rate split into fluid and boundary partners
+// the pair force F_i the momentum equation gives it (the force pass's terms,
+// engine/step/momentum_pair_term.hpp), the density rate split into fluid and boundary partners
 // (ḋ_i = Σ_j W' e·v_ij, a boundary particle moving with S(x_j)), the velocity gradient
 // κ_i as the force pass forms it, and the polymer stress power Σ_j W' v_ij·τ_i·e of the
 // fluid pairs and 2 Σ_b W' (v_i − S_b)·τ_i·e of the boundary pairs (each before 1/d_i²).
@@ -74,6 +75,7 @@ template <bool Polymer, bool Spheres>
                   lanes_of(m, [&](std::uint32_t i) { return v[3 * i + 2]; })};
   const Lanes inv_di = lanes_of(m, [&](std::uint32_t i) { return in.inv_d[i]; });
   const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
+  const Lanes viscous_over_di = in.viscous * inv_di, viscous_over_di2 = viscous_over_di * inv_di;
   std::array<Lanes, 6> pi_i, tau_i;
   for (int k = 0; k < 6; ++k) {
     pi_i[k] = lanes_of(m, [&](std::uint32_t i) { return in.pi_over_d2[i][k]; });
@@ -87,14 +89,14 @@ template <bool Polymer, bool Spheres>
     const auto [inv_r, ex, ey, ez, dw] = pair_geometry(in.kernel, rx, ry, rz, r2);
     const double inv_dj = in.inv_d[j];
     const Lanes vx = vi.x - v[3 * j], vy = vi.y - v[3 * j + 1], vz = vi.z - v[3 * j + 2];
-    const Lanes ev = ex * vx + ey * vy + ez * vz;
+    const Lanes ev = direction_dot(ex, ey, ez, vx, vy, vz);
     std::array<Lanes, 6> both;  // Π_i/d_i² + Π_j/d_j²
     for (int k = 0; k < 6; ++k) both[k] = pi_i[k] + in.pi_over_d2[j][k];
-    const Lanes3 pe = symmetric_times(both, ex, ey, ez);
-    const Lanes viscous_part = ev * inv_r * dw * in.viscous * inv_di * inv_dj;
-    s.fx += viscous_part * ex - dw * pe.x;
-    s.fy += viscous_part * ey - dw * pe.y;
-    s.fz += viscous_part * ez - dw * pe.z;
+    const Lanes3 f = stress_pair_force(fluid_viscous_along(ev, inv_r, dw, viscous_over_di, inv_dj), dw,
+                                       symmetric_times(both, ex, ey, ez), ex, ey, ez);
+    s.fx += f.x;
+    s.fy += f.y;
+    s.fz += f.z;
     s.density_rate_fluid += dw * ev;
     if constexpr (Polymer) {
       add_velocity_gradient_term(s.kappa, dw * inv_dj, vx, vy, vz, ex, ey, ez);
@@ -110,20 +112,18 @@ template <bool Polymer, bool Spheres>
     const Vec3& sb = no_slip.rigid;
     const Lanes ux = vi.x - sb.x(), uy = vi.y - sb.y(), uz = vi.z - sb.z();  // v_i − S_b
     const Lanes3 pe = symmetric_times(pi_i, ex, ey, ez);
-    const Lanes viscous_part = (ex * vx + ey * vy + ez * vz) * inv_r * dw * in.viscous * inv_di * inv_di;
-    const Lanes fx = viscous_part * ex - 2.0 * dw * pe.x;
-    const Lanes fy = viscous_part * ey - 2.0 * dw * pe.y;
-    const Lanes fz = viscous_part * ez - 2.0 * dw * pe.z;
-    s.fx += fx;
-    s.fy += fy;
-    s.fz += fz;
+    const Lanes viscous_part = direction_dot(ex, ey, ez, vx, vy, vz) * boundary_viscous_coefficient(inv_r, dw, viscous_over_di2);
+    const Lanes3 f = stress_pair_force(viscous_part, dw, {2.0 * pe.x, 2.0 * pe.y, 2.0 * pe.z}, ex, ey, ez);
+    s.fx += f.x;
+    s.fy += f.y;
+    s.fz += f.z;
     s.density_rate_boundary += dw * (ex * ux + ey * uy + ez * uz);
     if constexpr (Polymer) {
       add_velocity_gradient_term(s.kappa, dw * inv_di, vx, vy, vz, ex, ey, ez);
       const Lanes3 te = symmetric_times(tau_i, ex, ey, ez);
       s.polymer_boundary += 2.0 * dw * (ux * te.x + uy * te.y + uz * te.z);
     }
-    const Lanes on_boundary = fx * sb.x() + fy * sb.y() + fz * sb.z();
+    const Lanes on_boundary = f.x * sb.x() + f.y * sb.y() + f.z * sb.z();
     if (Spheres && boundary.is_sphere(j) && !in.spheres_prescribed) s.free_sphere -= on_boundary;
     else s.boundary_power += on_boundary;
   });
@@ -135,8 +135,8 @@ Totals fluid_totals(const System& system) {
   const Particles& p = system.particles;
   const std::size_t n = p.fluid_count;
   const EquationOfState& eos = system.equation_of_state;
-  const double m = system.spec.particle_mass();
-  const double n0 = system.spec.fluid.density / m;  // the lattice's number density
+  const double m = eos.particle_mass;
+  const double n0 = eos.rest_number_density();
   // Π/d² and τ at the current conformation: the stored Π/d² is the last force
   // evaluation's, a half kick of c behind a sample.
   std::vector<std::array<double, 6>> pi_over_d2(n), tau(Polymer ? n : 0);
@@ -155,7 +155,7 @@ Totals fluid_totals(const System& system) {
     }
   });
   const BudgetInput in{system.kernel,
-                       2.0 * (kDimensions + 2.0) * system.spec.fluid.solvent_viscosity,
+                       system.solvent.pair_coefficient(),
                        p.inverse_density.data(),
                        p.velocity.data()->data(),
                        pi_over_d2.data(),

@@ -71,7 +71,7 @@ FlowFields flow_fields(const System& system) {
   const std::size_t n = p.fluid_count;
   const NeighbourList& list = system.neighbours;
   const BoundaryPartner boundary(system);
-  const double eta_s = system.spec.fluid.solvent_viscosity;
+  const double theta_coefficient = system.solvent.dissipation_coefficient();
   FlowFields f;
   f.viscous_dissipation.resize(n);
   f.flow_type.resize(n);
@@ -84,7 +84,7 @@ FlowFields flow_fields(const System& system) {
     const std::uint32_t* members = list.cluster_members(c);
     for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
       const std::size_t i = members[lane];
-      const double theta = (kDimensions + 2.0) * eta_s * s.theta[lane];
+      const double theta = theta_coefficient * s.theta[lane];
       Mat3 kappa;
       kappa << s.kappa[0][lane], s.kappa[1][lane], s.kappa[2][lane], s.kappa[3][lane], s.kappa[4][lane],
           s.kappa[5][lane], s.kappa[6][lane], s.kappa[7][lane], s.kappa[8][lane];

@@ -33,7 +33,7 @@ struct Sums {
 
 StateAverages average_state(const System& system, bool with_eigenvalues) {
   const Particles& p = system.particles;
-  const double m = system.spec.particle_mass();
+  const double m = system.equation_of_state.particle_mass;
   const bool polymer = p.has_polymer();
   const Sums s = parallel_sum_over<Sums>(p.fluid_count, [&](std::size_t i) {
     Sums a;

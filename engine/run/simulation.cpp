@@ -91,8 +91,8 @@ void Simulation::step_once() {
   last_wall_forces_ = integrator_.step(system_, dt_);
   check_stability(system_);
   const PeakAcceleration peak = max_acceleration(system_, dt_);
-  const double limit = force_time_step_limit(system_.kernel, system_.spec.numerics.time_step_safety, peak.value);
-  if (dt_ > limit && !system_.spec.numerics.time_step)
+  const double limit = force_time_step_limit(system_.kernel, limits_.safety, peak.value);
+  if (dt_ > limit && !limits_.fixed())
     throw InstabilityError("acceleration", peak.index, system_.step, peak.value,
                            "the force limit 0.25 sqrt(h/|a|) = " + std::to_string(limit) +
                                " fell below the time step " + std::to_string(dt_) +

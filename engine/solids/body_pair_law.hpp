@@ -11,6 +11,7 @@
 // represented (it is what the lubrication model is for).
 #include "engine/core/box.hpp"
 #include "engine/fluid/equation_of_state.hpp"
+#include "engine/fluid/solvent.hpp"
 #include "engine/kernel/quintic.hpp"
 
 namespace vesph {
@@ -20,10 +21,9 @@ struct BodyPairLaw {
   double pressure_term = 0.0;  // 2 P0 / n0²
   double viscous = 0.0;        // 2(D+2) η_s / n0²
 
-  static BodyPairLaw from(const QuinticKernel& kernel, const EquationOfState& eos, double solvent_viscosity,
-                          double reference_number_density) {
-    const double n0 = reference_number_density;
-    return {kernel, 2.0 * eos.pressure(n0) / (n0 * n0), 2.0 * (kDimensions + 2.0) * solvent_viscosity / (n0 * n0)};
+  static BodyPairLaw from(const QuinticKernel& kernel, const EquationOfState& eos, const Solvent& solvent) {
+    const double n0 = eos.rest_number_density();
+    return {kernel, 2.0 * eos.pressure(n0) / (n0 * n0), solvent.pair_coefficient() / (n0 * n0)};
   }
 
   // Force on particle b from b', r = x_b − x_b' (0 < |r| < r_cut), v = v_b − v_b'.

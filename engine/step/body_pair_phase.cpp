@@ -54,7 +54,7 @@ Sum sum_over_body_pairs(const System& system, Pair&& pair) {
   const RigidSpheres& s = *system.spheres;
   const Particles& p = system.particles;
   const Box& box = system.box();
-  const double cutoff = system.spec.cutoff, cutoff2 = cutoff * cutoff;
+  const double cutoff = system.kernel.cutoff(), cutoff2 = cutoff * cutoff;
   const double reach = s.outer_shell + cutoff;  // of a sphere's particles around the other body's centre
 
   struct Task {
@@ -66,7 +66,7 @@ Sum sum_over_body_pairs(const System& system, Pair&& pair) {
   for (const SpherePair& pair_of_spheres : find_sphere_pairs(s.centre, s.radius, box, cutoff).close)
     tasks.push_back({pair_of_spheres.first, static_cast<long>(pair_of_spheres.second),
                      box.separation(s.centre[pair_of_spheres.first], s.centre[pair_of_spheres.second])});
-  if (system.spec.boundaries == Boundaries::walls)
+  if (system.walls.present)
     for (std::uint32_t k = 0; k < s.count(); ++k) {
       if (s.centre[k].z() < reach) tasks.push_back({k, kBottomWall, Vec3::Zero()});
       if (system.walls.top - s.centre[k].z() < reach) tasks.push_back({k, kTopWall, Vec3::Zero()});

@@ -4,6 +4,7 @@
 
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
+#include "engine/step/momentum_pair_term.hpp"
 #include "engine/step/parallel_loops.hpp"
 #include "engine/step/stress_term.hpp"
 #include "engine/step/velocity_gradient_term.hpp"
@@ -12,15 +13,23 @@ namespace vesph {
 namespace {
 
 
+// The force and torque (about its centre) the fluid exerts on one sphere.
+struct SphereReaction {
+  Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+};
+
 // What the fluid–boundary pairs exert back on the boundaries.
 struct Reactions {
   WallForces walls;
-  std::vector<Vec3> sphere;  // per sphere: force, torque (left empty by chunks that touch no sphere)
+  std::vector<SphereReaction> sphere;  // per sphere (left empty by chunks that touch no sphere)
   Reactions& operator+=(const Reactions& o) {
     walls += o.walls;
     if (sphere.empty()) sphere = o.sphere;
     else
-      for (std::size_t k = 0; k < o.sphere.size(); ++k) sphere[k] += o.sphere[k];
+      for (std::size_t k = 0; k < o.sphere.size(); ++k) {
+        sphere[k].force += o.sphere[k].force;
+        sphere[k].torque += o.sphere[k].torque;
+      }
     return *this;
   }
 };
@@ -36,13 +45,12 @@ struct FluidPairData {
 };
 
 // Sums over the fluid partners of each member i of a cluster (one per lane) of the
-// pair force less its Π_i part (f), of −W' e (a, which Π_i/d_i² multiplies once), and
-// of κ_i's terms −(W'/d_j) v_ij eᵀ. The pair force is
-// −W'(Π_i/d_i² + Π_j/d_j²)·e + (2(D+2)η_s W' e·v_ij / (r d_i d_j)) e,
-// Π_j = P_j I − G(c_j − I) (Newtonian: Π = P I, and only f is summed).
+// pair force (momentum_pair_term.hpp) less its Π_i part (f), of −W' e (own_stress_weight,
+// which Π_i/d_i² multiplies once), and of κ_i's terms −(W'/d_j) v_ij eᵀ. Newtonian: the
+// pressure is summed into f, and own_stress_weight stays zero.
 struct FluidPairSums {
   Lanes fx = 0.0, fy = 0.0, fz = 0.0;
-  Lanes ax = 0.0, ay = 0.0, az = 0.0;
+  Lanes own_stress_weight_x = 0.0, own_stress_weight_y = 0.0, own_stress_weight_z = 0.0;
   std::array<Lanes, 9> kappa{};  // κ_i row-major (value-initialised lanes are zero)
   // −∂f/∂v_i of the boundary pairs' viscous terms, Σ |c|(1 + ratio) e eᵀ (xx, yy, zz, xy, xz, yz).
   std::array<Lanes, 6> drag{};
@@ -70,18 +78,19 @@ template <bool Polymer>
     const auto [inv_r, ex, ey, ez, dw] = pair_geometry(kernel, rx, ry, rz, r2);
     const double inv_dj = inv_d[j];
     const Lanes vx = vix - vd[3 * j], vy = viy - vd[3 * j + 1], vz = viz - vd[3 * j + 2];
-    const Lanes viscous_part = (ex * vx + ey * vy + ez * vz) * inv_r * dw * viscous_inv_di * inv_dj;
+    const Lanes viscous_part = fluid_viscous_along(direction_dot(ex, ey, ez, vx, vy, vz), inv_r, dw, viscous_inv_di, inv_dj);
     if constexpr (Polymer) {
-      const Lanes3 se = symmetric_times(stress + 6 * j, ex, ey, ez);  // (Π_j/d_j²)·e
-      s.fx += viscous_part * ex - dw * se.x;
-      s.fy += viscous_part * ey - dw * se.y;
-      s.fz += viscous_part * ez - dw * se.z;
-      s.ax -= dw * ex;
-      s.ay -= dw * ey;
-      s.az -= dw * ez;
+      // The Π_j half of the stress term here; the Π_i half is Π_i/d_i² times own_stress_weight.
+      const Lanes3 f = stress_pair_force(viscous_part, dw, symmetric_times(stress + 6 * j, ex, ey, ez), ex, ey, ez);
+      s.fx += f.x;
+      s.fy += f.y;
+      s.fz += f.z;
+      s.own_stress_weight_x -= dw * ex;
+      s.own_stress_weight_y -= dw * ey;
+      s.own_stress_weight_z -= dw * ez;
       add_velocity_gradient_term(s.kappa, dw * inv_dj, vx, vy, vz, ex, ey, ez);
     } else {
-      const Lanes along = viscous_part - dw * (pi_scalar + p_over_d2[j]);
+      const Lanes along = pressure_pair_along(viscous_part, dw, pi_scalar + p_over_d2[j]);
       s.fx += along * ex;
       s.fy += along * ey;
       s.fz += along * ez;
@@ -92,15 +101,15 @@ template <bool Polymer>
 
 // Adds the boundary (wall, sphere) partners of cluster c's members to their sums, and
 // their reactions to `out`: the no-slip velocity of each pair, i's own density and stress
-// for the boundary particle. The pair force is
-// −2W'(Π_i/d_i²)·e + (2(D+2)η_s W' e·v_ij / (r d_i²)) e, and κ_i gains −(W'/d_i) v_ij eᵀ.
+// for the boundary particle (the boundary pair force of momentum_pair_term.hpp), and
+// κ_i gains −(W'/d_i) v_ij eᵀ.
 // The entries come sorted by index, so a sphere's are consecutive and its force and
 // torque are summed over the lanes once per run of them. Drag: the scene's no-slip rule
 // is taken implicitly in the kicks, so the pairs' viscous stiffness is summed too.
 template <bool Polymer, bool Spheres, bool Drag>
 [[gnu::flatten, gnu::noinline]] void add_boundary_pairs(const NeighbourList& list, const Vec3* x, std::size_t c,
                                          const FluidPairData in, const BoundaryPartner& boundary,
-                                         std::size_t sphere_terms, FluidPairSums& s, Reactions& out) {
+                                         std::size_t sphere_count, FluidPairSums& s, Reactions& out) {
   const std::size_t begin = list.boundary_begin(c), end = list.cluster_end(c);
   if (begin == end) return;
   const QuinticKernel kernel = in.kernel;
@@ -126,12 +135,12 @@ template <bool Polymer, bool Spheres, bool Drag>
   Lanes3 run_force{0.0, 0.0, 0.0}, run_torque{0.0, 0.0, 0.0};
   auto end_run = [&] {
     if (run_sphere == no_sphere) return;
-    if (out.sphere.empty()) out.sphere.assign(sphere_terms, Vec3::Zero());
+    if (out.sphere.empty()) out.sphere.assign(sphere_count, SphereReaction{});
     // F = Σ_b m a_b, T = Σ_b (x_b − X) × m a_b, m a_b being the reaction of the pair.
-    out.sphere[2 * run_sphere] -= Vec3(sum_of_lanes(run_force.x, members), sum_of_lanes(run_force.y, members),
-                                       sum_of_lanes(run_force.z, members));
-    out.sphere[2 * run_sphere + 1] -= Vec3(sum_of_lanes(run_torque.x, members), sum_of_lanes(run_torque.y, members),
-                                           sum_of_lanes(run_torque.z, members));
+    out.sphere[run_sphere].force -= Vec3(sum_of_lanes(run_force.x, members), sum_of_lanes(run_force.y, members),
+                                         sum_of_lanes(run_force.z, members));
+    out.sphere[run_sphere].torque -= Vec3(sum_of_lanes(run_torque.x, members), sum_of_lanes(run_torque.y, members),
+                                          sum_of_lanes(run_torque.z, members));
     run_force = run_torque = {0.0, 0.0, 0.0};
   };
   for_each_cluster_entry(list, x, c, begin, end, [&](std::uint32_t j, const Lanes& rx, const Lanes& ry,
@@ -141,8 +150,8 @@ template <bool Polymer, bool Spheres, bool Drag>
     const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz);
     const Lanes3& vj = no_slip.velocity;
     const Lanes vx = vi.x - vj.x, vy = vi.y - vj.y, vz = vi.z - vj.z;
-    const Lanes viscous_coefficient = inv_r * dw * viscous_inv_di2;  // ≤ 0
-    const Lanes viscous_part = (ex * vx + ey * vy + ez * vz) * viscous_coefficient;
+    const Lanes viscous_coefficient = boundary_viscous_coefficient(inv_r, dw, viscous_inv_di2);
+    const Lanes viscous_part = direction_dot(ex, ey, ez, vx, vy, vz) * viscous_coefficient;
     if constexpr (Drag) {
       // v_ij = v_i − v_j* grows by (1 + ratio) per unit of v_i.
       const Lanes stiffness = -viscous_coefficient * (1.0 + no_slip.ratio);
@@ -155,10 +164,9 @@ template <bool Polymer, bool Spheres, bool Drag>
     }
     const Lanes3 f = [&]() -> Lanes3 {
       if constexpr (Polymer) {
-        const Lanes3 se = symmetric_times(two_stress, ex, ey, ez);  // 2(Π_i/d_i²)·e
-        return {viscous_part * ex - dw * se.x, viscous_part * ey - dw * se.y, viscous_part * ez - dw * se.z};
+        return stress_pair_force(viscous_part, dw, symmetric_times(two_stress, ex, ey, ez), ex, ey, ez);
       } else {
-        const Lanes along = viscous_part - dw * two_stress[0];
+        const Lanes along = pressure_pair_along(viscous_part, dw, two_stress[0]);
         return {along * ex, along * ey, along * ez};
       }
     }();
@@ -199,9 +207,9 @@ WallForces forces(System& system) {
   Particles& p = system.particles;
   const QuinticKernel& kernel = system.kernel;
   const BoundaryPartner boundary(system);
-  const double viscous = 2.0 * (kDimensions + 2.0) * system.spec.fluid.solvent_viscosity;
-  const double inv_mass = 1.0 / system.spec.particle_mass();
-  const std::size_t sphere_terms = Spheres ? 2 * system.spheres->count() : 0;
+  const double viscous = system.solvent.pair_coefficient();
+  const double inv_mass = 1.0 / system.equation_of_state.particle_mass;
+  const std::size_t sphere_count = Spheres ? system.spheres->count() : 0;
   const Vec3* x = p.position.data();
   const Vec3* v = p.velocity.data();
   const double* inv_d = p.inverse_density.data();
@@ -213,8 +221,8 @@ WallForces forces(System& system) {
   const NeighbourList& list = system.neighbours;
   const Reactions total = parallel_accumulate_over<Reactions>(list.cluster_count(), [&](std::size_t c, Reactions& out) {
     FluidPairSums sums = fluid_pair_sums<Polymer>(list, x, c, fluid);
-    if (store_drag) add_boundary_pairs<Polymer, Spheres, true>(list, x, c, fluid, boundary, sphere_terms, sums, out);
-    else add_boundary_pairs<Polymer, Spheres, false>(list, x, c, fluid, boundary, sphere_terms, sums, out);
+    if (store_drag) add_boundary_pairs<Polymer, Spheres, true>(list, x, c, fluid, boundary, sphere_count, sums, out);
+    else add_boundary_pairs<Polymer, Spheres, false>(list, x, c, fluid, boundary, sphere_count, sums, out);
     const std::uint32_t* members = list.cluster_members(c);
     for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
       const std::size_t i = members[lane];
@@ -223,7 +231,8 @@ WallForces forces(System& system) {
         const std::array<double, 6>& m = p.stress_over_density2[i];
         Mat3 pi_over_d2;  // Π_i/d_i²
         pi_over_d2 << m[0], m[3], m[4], m[3], m[1], m[5], m[4], m[5], m[2];
-        force += pi_over_d2 * Vec3(sums.ax[lane], sums.ay[lane], sums.az[lane]);
+        force += pi_over_d2 *
+                 Vec3(sums.own_stress_weight_x[lane], sums.own_stress_weight_y[lane], sums.own_stress_weight_z[lane]);
         const auto& k = sums.kappa;
         p.velocity_gradient[i] << k[0][lane], k[1][lane], k[2][lane], k[3][lane], k[4][lane], k[5][lane], k[6][lane],
             k[7][lane], k[8][lane];
@@ -237,8 +246,8 @@ WallForces forces(System& system) {
   if constexpr (Spheres) {
     RigidSpheres& s = *system.spheres;
     for (std::size_t k = 0; k < s.count(); ++k) {
-      s.force[k] = total.sphere.empty() ? Vec3::Zero() : total.sphere[2 * k];
-      s.torque[k] = total.sphere.empty() ? Vec3::Zero() : total.sphere[2 * k + 1];
+      s.force[k] = total.sphere.empty() ? Vec3::Zero() : total.sphere[k].force;
+      s.torque[k] = total.sphere.empty() ? Vec3::Zero() : total.sphere[k].torque;
     }
   }
   return total.walls;

@@ -15,7 +15,7 @@ constexpr std::size_t kMaxContactSubsteps = 100000;
 
 ContactDriftInput contact_input(const System& system, const Repulsion& repulsion) {
   const RigidSpheres& s = *system.spheres;
-  return {repulsion,         system.box(),     s.radius, s.mass, system.spec.boundaries == Boundaries::walls,
+  return {repulsion,         system.box(),     s.radius, s.mass, system.walls.present,
           system.walls.top, kMaxContactSubsteps};
 }
 
@@ -29,8 +29,7 @@ WallForces compute_sphere_contacts(System& system) {
   s.close_pairs = std::move(pairs.close);
   s.smallest_gap = pairs.smallest_gap;
   s.smallest_gap_seen = std::min(s.smallest_gap_seen, pairs.smallest_gap);
-  const bool walls = system.spec.boundaries == Boundaries::walls;
-  if (walls)
+  if (system.walls.present)
     for (const Vec3& c : s.centre)
       s.smallest_wall_gap_seen =
           std::min({s.smallest_wall_gap_seen, c.z() - s.radius, system.walls.top - c.z() - s.radius});

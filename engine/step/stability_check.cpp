@@ -26,7 +26,7 @@ struct FirstFailure {
 
 void check_stability(const System& system) {
   const Particles& p = system.particles;
-  const double rho0 = system.spec.fluid.density, m = system.spec.particle_mass();
+  const double rho0 = system.equation_of_state.rest_density, m = system.equation_of_state.particle_mass;
   const FirstFailure f = parallel_sum_over<FirstFailure>(p.fluid_count, [&](std::size_t i) {
     FirstFailure out;
     if (!p.velocity[i].allFinite() || !p.position[i].allFinite()) out = {i, not_finite};

@@ -23,6 +23,7 @@ TimeStepLimits automatic_time_step(const SceneSpec& spec) {
     eta += (1.0 - elastic_weight) * p->viscosity;
   }
   TimeStepLimits t;
+  t.safety = safety;
   t.acoustic = safety * 0.25 * h / std::sqrt(wave2);
   t.viscous = safety * 0.125 * h * h * rho / eta;
   if (spec.numerics.time_step) {

@@ -17,11 +17,16 @@
 
 namespace vesph {
 
+// Built once from the scene; the run checks the force limit each step with its safety.
 struct TimeStepLimits {
   double acoustic = 0.0;
   double viscous = 0.0;
   double chosen = 0.0;
+  double safety = 1.0;     // the factor every limit carries (numerics.time_step_safety)
   std::string limited_by;  // "acoustic", "viscous" or "fixed"
+
+  // A time step the scene fixed (numerics.time_step) is kept even past the force limit.
+  [[nodiscard]] bool fixed() const { return limited_by == "fixed"; }
 };
 
 TimeStepLimits automatic_time_step(const SceneSpec& spec);

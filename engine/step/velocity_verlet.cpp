@@ -14,10 +14,8 @@ void VelocityVerlet::refresh_neighbours(System& system) {
   const std::size_t moving_end = p.first_sphere_boundary();
   for (std::size_t i = 0; i < moving_end; ++i) p.position[i] = system.box().wrap(p.position[i]);
   if (system.spheres) wrap_spheres(*system.spheres, p, system.box());
-  system.neighbours.set_affine_shear(system.spec.shear_rate, 0.5 * system.box().length.z());
   system.neighbours_built_at = system.time;
-  system.neighbours.build(p.position, p.fluid_count, system.box(), system.spec.cutoff,
-                          system.spec.numerics.neighbour_skin * system.spec.cutoff);
+  build_neighbour_list(system, p.position);
 }
 
 VelocityVerlet::WallReactions VelocityVerlet::evaluate(System& system) {

@@ -47,6 +47,7 @@ struct Particles {
 
 // Two planar walls z = 0 and z = L_z moving along x with −V_w and +V_w.
 struct Walls {
+  bool present = false;  // false: the box is periodic in z too, and there are no wall particles
   double speed = 0.0;  // V_w
   double top = 0.0;    // L_z
   [[nodiscard]] Vec3 bottom_velocity() const { return Vec3(-speed, 0.0, 0.0); }

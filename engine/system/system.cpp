@@ -9,14 +9,21 @@ System make_system(const SceneSpec& spec) {
   System s{.spec = spec,
            .kernel = QuinticKernel(spec.cutoff),
            .particles = build_particles(spec),
-           .walls = {.speed = spec.wall_speed(), .top = spec.box.length.z()},
+           .walls = {.present = spec.boundaries == Boundaries::walls,
+                     .speed = spec.wall_speed(),
+                     .top = spec.box.length.z()},
            .no_slip = NoSlipRule::from(spec),
            .equation_of_state = {.sound_speed2 = spec.fluid.sound_speed * spec.fluid.sound_speed,
                                  .reference_density = spec.fluid.reference_density,
-                                 .particle_mass = spec.particle_mass()},
+                                 .particle_mass = spec.particle_mass(),
+                                 .rest_density = spec.fluid.density},
+           .solvent = {.viscosity = spec.fluid.solvent_viscosity},
            .polymer = std::nullopt,
            .spheres = std::nullopt,
            .body_pairs = std::nullopt,
+           .lubrication = std::nullopt,
+           .repulsion = std::nullopt,
+           .neighbour_refresh = {.skin = spec.numerics.neighbour_skin * spec.cutoff, .shear_rate = spec.shear_rate},
            .neighbours = {},
            .neighbours_built_at = 0.0};
   if (spec.fluid.polymer)
@@ -35,9 +42,13 @@ System make_system(const SceneSpec& spec) {
     if (sp.repulsion.enabled) s.repulsion = Repulsion(sp.repulsion, a, sp.lubrication.min_gap * a);
   }
   if (spec.spheres && spec.spheres->body_pairs)
-    s.body_pairs = BodyPairLaw::from(s.kernel, s.equation_of_state, spec.fluid.solvent_viscosity,
-                                     spec.fluid.density / spec.particle_mass());
+    s.body_pairs = BodyPairLaw::from(s.kernel, s.equation_of_state, s.solvent);
   return s;
+}
+
+void build_neighbour_list(System& s, const std::vector<Vec3>& positions) {
+  s.neighbours.set_affine_shear(s.neighbour_refresh.shear_rate, 0.5 * s.box().length.z());
+  s.neighbours.build(positions, s.particles.fluid_count, s.box(), s.kernel.cutoff(), s.neighbour_refresh.skin);
 }
 
 }  // namespace vesph

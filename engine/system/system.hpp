@@ -8,6 +8,7 @@
 #include "engine/boundary/no_slip_rule.hpp"
 #include "engine/fluid/equation_of_state.hpp"
 #include "engine/fluid/oldroyd_b.hpp"
+#include "engine/fluid/solvent.hpp"
 #include "engine/kernel/quintic.hpp"
 #include "engine/neighbour/neighbour_list.hpp"
 #include "engine/scene/scene_spec.hpp"
@@ -19,6 +20,13 @@
 
 namespace vesph {
 
+// How the neighbour list is rebuilt: the skin beyond the cutoff (length), and the imposed
+// shear rate whose affine motion the list's rebuild test discounts.
+struct NeighbourRefresh {
+  double skin = 0.0;
+  double shear_rate = 0.0;  // γ̇
+};
+
 struct System {
   SceneSpec spec;
   QuinticKernel kernel;
@@ -26,11 +34,13 @@ struct System {
   Walls walls;
   NoSlipRule no_slip;  // how wall and sphere particles extrapolate the fluid's velocity
   EquationOfState equation_of_state;
+  Solvent solvent;
   std::optional<OldroydB> polymer;
   std::optional<RigidSpheres> spheres;  // absent ⇒ no sphere data, lubrication or repulsion
   std::optional<BodyPairLaw> body_pairs;  // absent ⇒ boundary particles of different bodies ignore each other
   std::optional<Lubrication> lubrication;  // absent ⇒ no lubrication (no spheres, or switched off)
   std::optional<Repulsion> repulsion;      // absent ⇒ no repulsion
+  NeighbourRefresh neighbour_refresh;
   NeighbourList neighbours;
   double neighbours_built_at = 0.0;  // time of the last neighbour-list build
   double time = 0.0;
@@ -40,5 +50,9 @@ struct System {
 };
 
 System make_system(const SceneSpec& spec);
+
+// Builds s.neighbours from `positions` (wrapped into the box) with the cutoff, skin and
+// affine shear the system was built with.
+void build_neighbour_list(System& s, const std::vector<Vec3>& positions);
 
 }  // namespace vesph
