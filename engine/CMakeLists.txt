@@ -31,7 +31,10 @@ add_library(vesph_engine
   observe/plane_map.cpp
   observe/elastic_dissipation_maps.cpp
   observe/microstructure.cpp
+  observe/field_map_observer.cpp
+  observe/sphere_observer.cpp
   run/simulation.cpp
+  run/run_columns.cpp
   io/atomic_file.cpp
   io/hdf5_writer.cpp
   io/hdf5_reader.cpp

@@ -9,6 +9,7 @@
 #include "engine/io/checkpoint.hpp"
 #include "engine/scene/scene_error.hpp"
 #include "engine/observe/state_averages.hpp"
+#include "engine/run/run_columns.hpp"
 #include "engine/step/boundary_drag.hpp"
 #include "engine/step/instability.hpp"
 #include "engine/step/parallel_loops.hpp"
@@ -17,21 +18,10 @@
 namespace vesph {
 namespace {
 
-std::vector<std::string> column_names(const System& s) {
-  std::vector<std::string> names = {"time", "strain", "wall_force_bottom_x", "wall_force_top_x",
-                                    "shear_stress", "kinetic_energy", "min_density", "max_density"};
-  if (s.spec.shear_rate > 0.0) {
-    names.push_back("viscosity");
-    names.push_back("relative_viscosity");
-  }
-  if (s.spheres) names.emplace_back("fluid_volume_fraction");  // V_f/V
-  if (s.polymer) {
-    for (const char* n : {"polymer_shear_stress", "first_normal_stress_difference",
-                          "second_normal_stress_difference", "mean_trace_c", "mean_conformation_excess",
-                          "mean_elastic_dissipation", "min_conformation_eigenvalue"})
-      names.emplace_back(n);
-  }
-  return names;
+// Whether the sample that ends at `time` averages an interval (the sample's) lying after
+// average_from, the start of the averaging window.
+bool in_averaging_window(double time, double interval, double average_from) {
+  return time - interval >= average_from - 1e-9 * interval;
 }
 
 // Largest acceleration of a fluid particle or a sphere (the force limit of §6), and whose.
@@ -113,13 +103,12 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
 
 RunResult Simulation::run(const RunControl& control) {
   const auto start = std::chrono::steady_clock::now();
-  const SceneSpec& spec = system_.spec;
-  const double area = spec.box.length.x() * spec.box.length.y();
-  const double gamma = spec.shear_rate;
-  const double eta_t = spec.fluid.total_viscosity();
+  const RunSpec& spec = system_.spec.run;
+  const double gamma = system_.shear_rate;
   RunResult result;
   Microstructure& micro = result.microstructure.emplace(system_);
-  std::vector<std::string> names = column_names(system_);
+  ColumnObserver own(run_columns(system_));
+  std::vector<std::string> names = own.columns();
   names.insert(names.end(), micro.columns().begin(), micro.columns().end());
   result.series = TimeSeries(names);
   const double sample_interval = dt_ * steps_per_sample_;
@@ -128,8 +117,8 @@ RunResult Simulation::run(const RunControl& control) {
   auto every = [&](double interval) -> std::int64_t {
     return interval > 0.0 ? std::max<std::int64_t>(1, std::llround(interval / sample_interval)) : 0;
   };
-  const std::int64_t checkpoint_every = control.checkpoint_file.empty() ? 0 : every(spec.run.checkpoint_interval);
-  const std::int64_t snapshot_every = control.snapshot ? every(spec.run.snapshot_interval) : 0;
+  const std::int64_t checkpoint_every = control.checkpoint_file.empty() ? 0 : every(spec.checkpoint_interval);
+  const std::int64_t snapshot_every = control.snapshot ? every(spec.snapshot_interval) : 0;
 
   CheckpointProgress resumed;
   if (!control.checkpoint_file.empty() &&
@@ -159,28 +148,17 @@ RunResult Simulation::run(const RunControl& control) {
     }
     mean_forces.bottom /= static_cast<double>(steps_per_sample_);
     mean_forces.top /= static_cast<double>(steps_per_sample_);
-    // The top wall pushes the fluid along +x, the bottom one along −x: their
-    // average with sign is the shear force F_x = σ_xz L_x L_y.
-    const double shear_stress = 0.5 * (mean_forces.top.x() - mean_forces.bottom.x()) / area;
-    const StateAverages avg = average_state(system_, true);
-    std::vector<double> row = {system_.time,     gamma * system_.time, mean_forces.bottom.x(),
-                               mean_forces.top.x(), shear_stress,      avg.kinetic_energy,
-                               avg.min_density,  avg.max_density};
-    if (gamma > 0.0) {
-      row.push_back(shear_stress / gamma);
-      row.push_back(shear_stress / gamma / eta_t);
-    }
-    if (system_.spheres) row.push_back(avg.fluid_volume / spec.box.volume());
-    if (system_.polymer) {
-      const double g = system_.polymer->modulus();
-      const Mat3& c = avg.mean_conformation;
-      row.insert(row.end(), {g * c(0, 2), g * (c(0, 0) - c(2, 2)), g * (c(2, 2) - c(1, 1)), avg.mean_trace_c(),
-                             avg.mean_conformation_excess, avg.mean_elastic_dissipation,
-                             avg.min_conformation_eigenvalue});
-    }
-    const bool in_window = system_.time - sample_interval >= spec.run.average_from - 1e-9 * sample_interval;
-    const std::vector<double> extra = micro.sample(system_, in_window);
-    row.insert(row.end(), extra.begin(), extra.end());
+    const StateAverages averages = average_state(system_, true);
+    micro.evaluate(system_);
+    const SampleState state{system_,
+                            mean_forces,
+                            averages,
+                            micro.last_fields(),
+                            micro.last_budget(),
+                            in_averaging_window(system_.time, sample_interval, spec.average_from)};
+    std::vector<double> row;
+    own.sample(state, row);
+    micro.sample(state, row);
     result.series.append(row);
     if (control.progress) control.progress(static_cast<double>(sample + 1) / samples_, gamma > 0 ? gamma * system_.time : system_.time);
     if (snapshot_every > 0 && (sample + 1) % snapshot_every == 0)
@@ -188,15 +166,21 @@ RunResult Simulation::run(const RunControl& control) {
     if (checkpoint_every > 0 && (sample + 1) % checkpoint_every == 0 && sample + 1 < samples_)
       save_checkpoint(control.checkpoint_file, system_, {sample + 1, spent()}, result.series, micro);
   }
+  finish(result, sample_interval);
+  result.wall_seconds = spent();
+  return result;
+}
 
-  // Steady window: the samples whose averaging interval lies after average_from.
-  const double interval = dt_ * steps_per_sample_;
+// The steady window (the samples whose averaging interval lies after average_from), the
+// block-averaged statistics of every column over it, and the run's counts.
+void Simulation::finish(RunResult& result, double sample_interval) {
+  const RunSpec& spec = system_.spec.run;
   const auto& time = result.series.column("time");
   std::size_t first = 0;
-  while (first < time.size() && time[first] - interval < spec.run.average_from - 1e-9 * interval) ++first;
-  result.window_begin = first < time.size() ? time[first] - interval : spec.run.duration;
+  while (first < time.size() && !in_averaging_window(time[first], sample_interval, spec.average_from)) ++first;
+  result.window_begin = first < time.size() ? time[first] - sample_interval : spec.duration;
   result.window_end = time.empty() ? 0.0 : time.back();
-  micro.finish(system_, first < time.size() ? time[first] : spec.run.duration);
+  result.microstructure->finish(system_, first < time.size() ? time[first] : spec.duration);
   for (const auto& name : result.series.names()) {
     if (name == "time" || name == "strain") continue;
     const auto& col = result.series.column(name);
@@ -208,8 +192,6 @@ RunResult Simulation::run(const RunControl& control) {
   result.bytes_per_fluid_particle = (system_.particles.bytes() + (system_.spheres ? system_.spheres->bytes() : 0)) /
                                     std::max<std::size_t>(1, result.fluid_particles);
   result.neighbour_builds = system_.neighbours.builds();
-  result.wall_seconds = spent();
-  return result;
 }
 
 }  // namespace vesph

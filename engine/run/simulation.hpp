@@ -83,6 +83,7 @@ class Simulation {
 
  private:
   void step_once();
+  void finish(RunResult& result, double sample_interval);
 
   System system_;
   VelocityVerlet integrator_;

@@ -23,7 +23,8 @@ System make_system(const SceneSpec& spec) {
            .body_pairs = std::nullopt,
            .lubrication = std::nullopt,
            .repulsion = std::nullopt,
-           .neighbour_refresh = {.skin = spec.numerics.neighbour_skin * spec.cutoff, .shear_rate = spec.shear_rate},
+           .shear_rate = spec.shear_rate,
+           .neighbour_skin = spec.numerics.neighbour_skin * spec.cutoff,
            .neighbours = {},
            .neighbours_built_at = 0.0};
   if (spec.fluid.polymer)
@@ -47,8 +48,8 @@ System make_system(const SceneSpec& spec) {
 }
 
 void build_neighbour_list(System& s, const std::vector<Vec3>& positions) {
-  s.neighbours.set_affine_shear(s.neighbour_refresh.shear_rate, 0.5 * s.box().length.z());
-  s.neighbours.build(positions, s.particles.fluid_count, s.box(), s.kernel.cutoff(), s.neighbour_refresh.skin);
+  s.neighbours.set_affine_shear(s.shear_rate, 0.5 * s.box().length.z());
+  s.neighbours.build(positions, s.particles.fluid_count, s.box(), s.kernel.cutoff(), s.neighbour_skin);
 }
 
 }  // namespace vesph

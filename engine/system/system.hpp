@@ -20,13 +20,6 @@
 
 namespace vesph {
 
-// How the neighbour list is rebuilt: the skin beyond the cutoff (length), and the imposed
-// shear rate whose affine motion the list's rebuild test discounts.
-struct NeighbourRefresh {
-  double skin = 0.0;
-  double shear_rate = 0.0;  // γ̇
-};
-
 struct System {
   SceneSpec spec;
   QuinticKernel kernel;
@@ -40,7 +33,8 @@ struct System {
   std::optional<BodyPairLaw> body_pairs;  // absent ⇒ boundary particles of different bodies ignore each other
   std::optional<Lubrication> lubrication;  // absent ⇒ no lubrication (no spheres, or switched off)
   std::optional<Repulsion> repulsion;      // absent ⇒ no repulsion
-  NeighbourRefresh neighbour_refresh;
+  double shear_rate = 0.0;  // γ̇ the walls impose (0: unsheared); the neighbour list discounts its affine motion
+  double neighbour_skin = 0.0;  // the neighbour list's reach beyond the cutoff (length)
   NeighbourList neighbours;
   double neighbours_built_at = 0.0;  // time of the last neighbour-list build
   double time = 0.0;

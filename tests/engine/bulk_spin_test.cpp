@@ -25,7 +25,11 @@ TEST(BulkSpin, TheSpinMeanLeavesOutSpheresWithinSixRadiiOfAWall) {
   const auto& columns = micro.columns();
   const auto at = std::find(columns.begin(), columns.end(), "mean_spin_over_shear_rate");
   ASSERT_NE(at, columns.end());
-  const std::vector<double> row = micro.sample(s, true);
+  micro.evaluate(s);
+  const StateAverages averages = average_state(s, true);
+  std::vector<double> row;
+  micro.sample({s, sim.wall_forces(), averages, micro.last_fields(), micro.last_budget(), true}, row);
+  ASSERT_EQ(row.size(), columns.size());
   EXPECT_DOUBLE_EQ(row[static_cast<std::size_t>(at - columns.begin())], 0.2 / 0.5);  // the bulk sphere alone
   EXPECT_EQ(micro.spheres()->spin_average_over, "spheres at least 6a from the walls");
   micro.finish(s, 0.0);

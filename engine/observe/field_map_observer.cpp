@@ -1,0 +1,51 @@
+#include "engine/observe/field_map_observer.hpp"
+
+#include <cmath>
+
+#include "engine/io/binary_stream.hpp"
+
+namespace vesph {
+
+FieldMapObserver::FieldMapObserver(const System& s) {
+  if (s.polymer) trace_c_pdf_ = Histogram(-1.0, 4.0, 250);
+  std::vector<std::string> fields = {"flow_type", "viscous_dissipation", "extension_rate_squared"};
+  if (s.polymer) fields.insert(fields.end(), {"trace_c", "elastic_dissipation"});
+  maps_ = PlaneMap(s.box(), s.spec.dx, fields);
+}
+
+void FieldMapObserver::sample(const SampleState& state, std::vector<double>&) {
+  if (!state.in_window) return;
+  const System& s = state.system;
+  const FlowFields& f = state.fields;
+  const Particles& p = s.particles;
+  std::vector<double> extension2(p.fluid_count);
+  for (std::size_t i = 0; i < p.fluid_count; ++i) extension2[i] = f.extension_rate[i] * f.extension_rate[i];
+  std::vector<const std::vector<double>*> values = {&f.flow_type, &f.viscous_dissipation, &extension2};
+  std::vector<double> trace;
+  if (s.polymer) {
+    trace.resize(p.fluid_count);
+    for (std::size_t i = 0; i < p.fluid_count; ++i) {
+      trace[i] = p.conformation[i].trace();
+      trace_c_pdf_.add(std::log10(trace[i]));
+    }
+    values.push_back(&trace);
+    values.push_back(&f.elastic_dissipation);
+  }
+  maps_.add(p.position, values);
+}
+
+void FieldMapObserver::save(BinaryWriter& out) const {
+  out.vector(trace_c_pdf_.counts());
+  out.value(trace_c_pdf_.below());
+  out.value(trace_c_pdf_.above());
+  maps_.save(out);
+}
+
+void FieldMapObserver::load(BinaryReader& in) {
+  auto counts = in.vector<std::uint64_t>();
+  const auto below = in.value<std::uint64_t>(), above = in.value<std::uint64_t>();
+  trace_c_pdf_.restore(std::move(counts), below, above);
+  maps_.load(in);
+}
+
+}  // namespace vesph

@@ -1,0 +1,26 @@
+#pragma once
+// The fluid's fields over the averaging window: the p.d.f. of log10 Tr c and the x–z maps
+// of Q, θ^visc, the squared extension rate and, for Oldroyd-B, Tr c and θ^elast (§3.6).
+#include "engine/observe/histogram.hpp"
+#include "engine/observe/observer.hpp"
+#include "engine/observe/plane_map.hpp"
+
+namespace vesph {
+
+class FieldMapObserver final : public Observer {
+ public:
+  explicit FieldMapObserver(const System& system);
+
+  void sample(const SampleState& state, std::vector<double>& row) override;
+  void save(BinaryWriter& out) const override;
+  void load(BinaryReader& in) override;
+
+  [[nodiscard]] const Histogram& trace_c_pdf() const { return trace_c_pdf_; }  // of log10 Tr c
+  [[nodiscard]] const PlaneMap& maps() const { return maps_; }
+
+ private:
+  Histogram trace_c_pdf_;
+  PlaneMap maps_;
+};
+
+}  // namespace vesph
