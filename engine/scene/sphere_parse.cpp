@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "engine/solids/placement.hpp"
+#include "engine/scene/sphere_placement.hpp"
 
 namespace vesph {
 namespace {

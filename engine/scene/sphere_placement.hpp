@@ -1,7 +1,9 @@
 #pragma once
-// Initial sphere centres. Each strategy either returns `count` centres that keep
-// every gap ≥ placement_gap·a and every wall clearance ≥ wall_clearance·a, or
-// throws SceneError naming the key that made it impossible.
+// Initial sphere centres, part of resolving a scene: the parser places the spheres, so
+// that the resolved scene a run echoes and checks its checkpoints against holds them.
+// Each strategy either returns `count` centres that keep every gap ≥ placement_gap·a
+// and every wall clearance ≥ wall_clearance·a, or throws SceneError naming the key that
+// made it impossible.
 #include <vector>
 
 #include "engine/core/box.hpp"

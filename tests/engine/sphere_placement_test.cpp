@@ -5,7 +5,7 @@
 
 #include "engine/scene/scene_error.hpp"
 #include "engine/scene/scene_spec.hpp"
-#include "engine/solids/placement.hpp"
+#include "engine/scene/sphere_placement.hpp"
 
 namespace vesph {
 namespace {

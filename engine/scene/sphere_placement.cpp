@@ -1,4 +1,4 @@
-#include "engine/solids/placement.hpp"
+#include "engine/scene/sphere_placement.hpp"
 
 #include <algorithm>
 #include <cmath>
