@@ -1,6 +1,12 @@
 #pragma once
 // Raw little-endian-as-the-machine binary (de)serialisation of plain values and
 // vectors of trivially copyable types, for checkpoints: exact bits in, exact bits out.
+//
+// Both classes are also archives: out(x) writes x and in(x) reads it back into x, choosing
+// the encoding from x's type, so that a struct lists its checkpointed members once, in
+//   template <class Archive, class Self> void checkpoint_fields(Archive& a, Self& self),
+// which saves (Self const) and loads alike. A vector the scene has already sized (a
+// particle array) must come back with that length; an empty one takes what was saved.
 #include <cstdint>
 #include <algorithm>
 #include <cstring>
@@ -9,10 +15,25 @@
 #include <type_traits>
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace vesph {
+
+namespace binary_detail {
+template <class T>
+struct is_vector : std::false_type {};
+template <class T, class A>
+struct is_vector<std::vector<T, A>> : std::true_type {};
+// Eigen's fixed-size vectors and matrices (and quaternions, through coeffs()).
+template <class E>
+concept FixedEigen = requires(E e) { E::SizeAtCompileTime; e.data(); };
+template <class E>
+concept Quaternion = requires(E e) { e.coeffs(); e.w(); };
+}  // namespace binary_detail
 
 class BinaryWriter {
  public:
+  static constexpr bool writes = true;
   template <class T>
   void value(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -38,6 +59,26 @@ class BinaryWriter {
     value<std::uint64_t>(s.size());
     bytes_.insert(bytes_.end(), s.begin(), s.end());
   }
+  template <class T>
+  BinaryWriter& operator()(const T& x) {
+    if constexpr (std::is_same_v<T, std::string>) {
+      string(x);
+    } else if constexpr (binary_detail::is_vector<T>::value) {
+      using E = typename T::value_type;
+      if constexpr (binary_detail::Quaternion<E>) {
+        std::vector<Eigen::Vector4d> coeffs;
+        for (const E& q : x) coeffs.push_back(q.coeffs());
+        eigen_vector(coeffs);
+      } else if constexpr (binary_detail::FixedEigen<E>) {
+        eigen_vector(x);
+      } else {
+        vector(x);
+      }
+    } else {
+      value(x);
+    }
+    return *this;
+  }
   [[nodiscard]] const std::vector<char>& bytes() const { return bytes_; }
 
  private:
@@ -46,6 +87,7 @@ class BinaryWriter {
 
 class BinaryReader {
  public:
+  static constexpr bool writes = false;
   explicit BinaryReader(std::vector<char> bytes) : bytes_(std::move(bytes)) {}
   template <class T>
   T value() {
@@ -78,6 +120,33 @@ class BinaryReader {
     std::string s(bytes_.data() + at_, n);
     at_ += n;
     return s;
+  }
+  template <class T>
+  BinaryReader& operator()(T& x) {
+    if constexpr (std::is_same_v<T, std::string>) {
+      x = string();
+    } else if constexpr (binary_detail::is_vector<T>::value) {
+      using E = typename T::value_type;
+      T loaded;
+      if constexpr (binary_detail::Quaternion<E>) {
+        for (const auto& c : eigen_vector<Eigen::Vector4d>()) {
+          E q;
+          q.coeffs() = c;
+          loaded.push_back(q);
+        }
+      } else if constexpr (binary_detail::FixedEigen<E>) {
+        loaded = eigen_vector<E>();
+      } else {
+        loaded = vector<E>();
+      }
+      if (!x.empty() && loaded.size() != x.size())
+        throw std::runtime_error("checkpoint does not match the scene (an array of " + std::to_string(loaded.size()) +
+                                 " where the scene has " + std::to_string(x.size()) + ")");
+      x = std::move(loaded);
+    } else {
+      x = value<T>();
+    }
+    return *this;
   }
   [[nodiscard]] bool done() const { return at_ == bytes_.size(); }
 

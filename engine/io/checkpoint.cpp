@@ -46,43 +46,9 @@ void save_checkpoint(const std::string& path, const System& s, const CheckpointP
   out.value(s.step);
   out.value(s.neighbours_built_at);
   out.eigen_vector(s.neighbours.reference_positions());
-  const Particles& p = s.particles;
-  out.eigen_vector(p.position);
-  out.eigen_vector(p.velocity);
-  out.eigen_vector(p.acceleration);
-  out.vector(p.number_density);
-  out.eigen_vector(p.conformation);
-  out.eigen_vector(p.velocity_gradient);
-  out.vector(p.boundary_drag);
+  checkpoint_fields(out, s.particles);
   out.value<std::uint8_t>(s.spheres ? 1 : 0);
-  if (const auto& sp = s.spheres) {
-    out.eigen_vector(sp->centre);
-    out.eigen_vector(sp->velocity);
-    out.eigen_vector(sp->spin);
-    std::vector<Eigen::Vector4d> q;
-    for (const auto& o : sp->orientation) q.push_back(o.coeffs());
-    out.eigen_vector(q);
-    out.eigen_vector(sp->force);
-    out.eigen_vector(sp->torque);
-    out.eigen_vector(sp->contact_force);
-    out.value<std::uint64_t>(sp->contact_substeps_most);
-    out.eigen_vector(sp->offset);
-    out.eigen_vector(sp->image);
-    std::vector<std::uint32_t> index;
-    std::vector<Vec3> normal;
-    std::vector<double> gap;
-    for (const auto& pair : sp->close_pairs) {
-      index.insert(index.end(), {pair.first, pair.second});
-      normal.push_back(pair.normal);
-      gap.push_back(pair.gap);
-    }
-    out.vector(index);
-    out.eigen_vector(normal);
-    out.vector(gap);
-    out.value(sp->smallest_gap);
-    out.value(sp->smallest_gap_seen);
-    out.value(sp->smallest_wall_gap_seen);
-  }
+  if (s.spheres) checkpoint_fields(out, *s.spheres);
   out.vector(std::vector<std::uint64_t>{series.rows(), series.names().size()});
   for (const auto& name : series.names()) out.string(name);
   for (const auto& column : series.columns()) out.vector(column);
@@ -141,41 +107,10 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
       s.neighbours_built_at = in.value<double>();
       reference = in.eigen_vector<Vec3>();
     }
-    auto same_size = [&](auto&& loaded, auto& target) {
-      if (loaded.size() != target.size()) throw std::runtime_error(path + " does not match the scene's particles");
-      target = std::move(loaded);
-    };
-    same_size(in.eigen_vector<Vec3>(), p.position);
-    same_size(in.eigen_vector<Vec3>(), p.velocity);
-    same_size(in.eigen_vector<Vec3>(), p.acceleration);
-    same_size(in.vector<double>(), p.number_density);
-    same_size(in.eigen_vector<Mat3>(), p.conformation);
-    same_size(in.eigen_vector<Mat3>(), p.velocity_gradient);
-    same_size(in.vector<std::array<double, 6>>(), p.boundary_drag);
+    checkpoint_fields(in, p);
     const bool has_spheres = in.value<std::uint8_t>() != 0;
     if (has_spheres != s.spheres.has_value()) throw std::runtime_error(path + " does not match the scene's spheres");
-    if (auto& sp = s.spheres) {
-      same_size(in.eigen_vector<Vec3>(), sp->centre);
-      same_size(in.eigen_vector<Vec3>(), sp->velocity);
-      same_size(in.eigen_vector<Vec3>(), sp->spin);
-      const auto q = in.eigen_vector<Eigen::Vector4d>();
-      if (q.size() != sp->orientation.size()) throw std::runtime_error(path + " does not match the scene's spheres");
-      for (std::size_t k = 0; k < q.size(); ++k) sp->orientation[k].coeffs() = q[k];
-      same_size(in.eigen_vector<Vec3>(), sp->force);
-      same_size(in.eigen_vector<Vec3>(), sp->torque);
-      same_size(in.eigen_vector<Vec3>(), sp->contact_force);
-      sp->contact_substeps_most = in.value<std::uint64_t>();
-      same_size(in.eigen_vector<Vec3>(), sp->offset);
-      same_size(in.eigen_vector<Vec3>(), sp->image);
-      const auto index = in.vector<std::uint32_t>();
-      const auto normal = in.eigen_vector<Vec3>();
-      const auto gap = in.vector<double>();
-      sp->close_pairs.clear();
-      for (std::size_t k = 0; k < gap.size(); ++k) sp->close_pairs.push_back({index[2 * k], index[2 * k + 1], normal[k], gap[k]});
-      sp->smallest_gap = in.value<double>();
-      sp->smallest_gap_seen = in.value<double>();
-      sp->smallest_wall_gap_seen = in.value<double>();
-    }
+    if (s.spheres) checkpoint_fields(in, *s.spheres);
     const auto rows = in.vector<std::uint64_t>();
     if (with_reference) {
       // Columns are added as vesph grows: a checkpoint recorded with others is of another version.

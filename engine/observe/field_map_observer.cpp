@@ -35,17 +35,13 @@ void FieldMapObserver::sample(const SampleState& state, std::vector<double>&) {
 }
 
 void FieldMapObserver::save(BinaryWriter& out) const {
-  out.vector(trace_c_pdf_.counts());
-  out.value(trace_c_pdf_.below());
-  out.value(trace_c_pdf_.above());
-  maps_.save(out);
+  checkpoint_fields(out, trace_c_pdf_);
+  checkpoint_fields(out, maps_);
 }
 
 void FieldMapObserver::load(BinaryReader& in) {
-  auto counts = in.vector<std::uint64_t>();
-  const auto below = in.value<std::uint64_t>(), above = in.value<std::uint64_t>();
-  trace_c_pdf_.restore(std::move(counts), below, above);
-  maps_.load(in);
+  checkpoint_fields(in, trace_c_pdf_);
+  checkpoint_fields(in, maps_);
 }
 
 }  // namespace vesph

@@ -1,6 +1,8 @@
 #pragma once
 // Fixed-bin histogram normalised to a probability density; values outside the
 // range are counted apart so the density over the range stays honest.
+#include <concepts>
+#include <type_traits>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -40,13 +42,14 @@ class Histogram {
   }
   [[nodiscard]] std::uint64_t below() const { return below_; }
   [[nodiscard]] const std::vector<std::uint64_t>& counts() const { return counts_; }
-  void restore(std::vector<std::uint64_t> counts, std::uint64_t below, std::uint64_t above) {
-    if (counts.size() != counts_.size()) throw std::runtime_error("checkpoint does not match the histogram bins");
-    counts_ = std::move(counts);
-    below_ = below;
-    above_ = above;
-  }
   [[nodiscard]] std::uint64_t above() const { return above_; }
+
+  // The counts a checkpoint carries (io/binary_stream.hpp's archives); the bins are the scene's.
+  template <class Archive, class Self>
+    requires std::same_as<std::remove_const_t<Self>, Histogram>
+  friend void checkpoint_fields(Archive& a, Self& h) {
+    a(h.counts_)(h.below_)(h.above_);
+  }
 
  private:
   double lo_ = 0.0, hi_ = 1.0;

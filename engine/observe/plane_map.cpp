@@ -5,8 +5,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "engine/io/binary_stream.hpp"
-
 namespace vesph {
 
 PlaneMap::PlaneMap(const Box& box, double bin, std::vector<std::string> fields)
@@ -35,23 +33,6 @@ std::vector<double> PlaneMap::mean(std::size_t f) const {
   for (std::size_t b = 0; b < m.size(); ++b)
     m[b] = count_[b] > 0 ? sum_[f][b] / count_[b] : std::numeric_limits<double>::quiet_NaN();
   return m;
-}
-
-}  // namespace vesph
-
-namespace vesph {
-
-void PlaneMap::save(BinaryWriter& out) const {
-  out.value<std::uint64_t>(samples_);
-  out.vector(count_);
-  for (const auto& s : sum_) out.vector(s);
-}
-
-void PlaneMap::load(BinaryReader& in) {
-  samples_ = in.value<std::uint64_t>();
-  count_ = in.vector<double>();
-  if (count_.size() != nx_ * nz_) throw std::runtime_error("checkpoint does not match the map bins");
-  for (auto& s : sum_) s = in.vector<double>();
 }
 
 }  // namespace vesph

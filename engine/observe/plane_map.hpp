@@ -1,6 +1,8 @@
 #pragma once
 // Time-averaged maps projected on the shearing (x–z) plane: fluid particles are
 // binned by (x, z) on the lattice spacing and averaged over y and over samples.
+#include <concepts>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -23,8 +25,14 @@ class PlaneMap {
   [[nodiscard]] std::vector<double> mean(std::size_t f) const;
   [[nodiscard]] std::size_t samples() const { return samples_; }
   [[nodiscard]] const Box& box() const { return box_; }
-  void save(class BinaryWriter& out) const;
-  void load(class BinaryReader& in);
+
+  // The sums a checkpoint carries (io/binary_stream.hpp's archives); the bins are the scene's.
+  template <class Archive, class Self>
+    requires std::same_as<std::remove_const_t<Self>, PlaneMap>
+  friend void checkpoint_fields(Archive& a, Self& m) {
+    a(m.samples_)(m.count_);
+    for (auto& sum : m.sum_) a(sum);
+  }
 
  private:
   Box box_;

@@ -96,24 +96,8 @@ void SphereObserver::finish(const System& s, double window_begin) {
   }
 }
 
-void SphereObserver::save(BinaryWriter& out) const {
-  out.vector(record_.position);
-  out.vector(record_.velocity);
-  out.vector(record_.spin);
-  out.vector(record_.hydrodynamic_force);
-  out.vector(record_.hydrodynamic_torque);
-  out.vector(record_.time);
-  out.value<std::uint64_t>(record_.samples_without_far);
-}
+void SphereObserver::save(BinaryWriter& out) const { checkpoint_fields(out, record_); }
 
-void SphereObserver::load(BinaryReader& in) {
-  record_.position = in.vector<double>();
-  record_.velocity = in.vector<double>();
-  record_.spin = in.vector<double>();
-  record_.hydrodynamic_force = in.vector<double>();
-  record_.hydrodynamic_torque = in.vector<double>();
-  record_.time = in.vector<double>();
-  record_.samples_without_far = in.value<std::uint64_t>();
-}
+void SphereObserver::load(BinaryReader& in) { checkpoint_fields(in, record_); }
 
 }  // namespace vesph

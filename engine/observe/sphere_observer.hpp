@@ -3,6 +3,8 @@
 // every sample; ⟨ω_y⟩/γ̇ over the bulk spheres and the smallest gap as columns; over the
 // averaging window the p.d.f.s of sphere height and of ω_y/γ̇ and each sphere's mean force
 // and torque (§3.6).
+#include <concepts>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,14 @@ struct SphereRecord {
   // Per sphere and component, over the averaging window: [sphere][3]
   std::vector<MeanError> mean_hydrodynamic_force, mean_hydrodynamic_torque;
 };
+
+// What a checkpoint carries of the record: the per-sample series (the window statistics
+// are made from them at the end).
+template <class Archive, class Self>
+  requires std::same_as<std::remove_const_t<Self>, SphereRecord>
+void checkpoint_fields(Archive& a, Self& r) {
+  a(r.position)(r.velocity)(r.spin)(r.hydrodynamic_force)(r.hydrodynamic_torque)(r.time)(r.samples_without_far);
+}
 
 class SphereObserver final : public Observer {
  public:

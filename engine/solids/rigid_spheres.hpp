@@ -3,8 +3,11 @@
 // body-frame layout of their boundary particles. All spheres share one radius,
 // so sphere k owns boundary particles [k·per_sphere, (k+1)·per_sphere) of the
 // sphere range in Particles.
+#include <concepts>
+#include <type_traits>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/core/box.hpp"
@@ -46,5 +49,31 @@ struct RigidSpheres {
   [[nodiscard]] Vec3 surface_velocity(std::size_t k, const Vec3& r) const { return velocity[k] + spin[k].cross(r); }
   [[nodiscard]] std::size_t bytes() const;
 };
+
+// The sphere state a checkpoint carries (io/binary_stream.hpp's archives). The close
+// pairs travel as three arrays: their index pairs, normals and gaps.
+template <class Archive, class Self>
+  requires std::same_as<std::remove_const_t<Self>, RigidSpheres>
+void checkpoint_fields(Archive& a, Self& s) {
+  a(s.centre)(s.velocity)(s.spin)(s.orientation)(s.force)(s.torque)(s.contact_force)(s.contact_substeps_most);
+  a(s.offset)(s.image);
+  std::vector<std::uint32_t> index;
+  std::vector<Vec3> normal;
+  std::vector<double> gap;
+  if constexpr (Archive::writes)
+    for (const SpherePair& pair : s.close_pairs) {
+      index.insert(index.end(), {pair.first, pair.second});
+      normal.push_back(pair.normal);
+      gap.push_back(pair.gap);
+    }
+  a(index)(normal)(gap);
+  if constexpr (!Archive::writes) {
+    if (index.size() != 2 * gap.size() || normal.size() != gap.size())
+      throw std::runtime_error("checkpoint is damaged (the spheres' close pairs)");
+    s.close_pairs.clear();
+    for (std::size_t k = 0; k < gap.size(); ++k) s.close_pairs.push_back({index[2 * k], index[2 * k + 1], normal[k], gap[k]});
+  }
+  a(s.smallest_gap)(s.smallest_gap_seen)(s.smallest_wall_gap_seen);
+}
 
 }  // namespace vesph

@@ -3,6 +3,8 @@
 // wall particles follow, bottom wall first, then the spheres' boundary particles,
 // sphere by sphere: each kind is a contiguous range so the hot loop needs no
 // per-particle kind field.
+#include <concepts>
+#include <type_traits>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -44,6 +46,14 @@ struct Particles {
   [[nodiscard]] bool has_polymer() const { return !conformation.empty(); }
   [[nodiscard]] std::size_t bytes() const;
 };
+
+// The particle state a checkpoint carries (io/binary_stream.hpp's archives); what the
+// passes derive from it (1/d, P/d², Π/d²) is not stored.
+template <class Archive, class Self>
+  requires std::same_as<std::remove_const_t<Self>, Particles>
+void checkpoint_fields(Archive& a, Self& p) {
+  a(p.position)(p.velocity)(p.acceleration)(p.number_density)(p.conformation)(p.velocity_gradient)(p.boundary_drag);
+}
 
 // Two planar walls z = 0 and z = L_z moving along x with −V_w and +V_w.
 struct Walls {
