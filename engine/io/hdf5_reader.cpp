@@ -7,16 +7,69 @@
 
 namespace vesph {
 
-std::vector<double> read_hdf5_doubles(const std::string& file, const std::string& dataset) {
+namespace {
+
+hid_t open_for_reading(const std::string& file) {
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) throw std::runtime_error("cannot open " + file);
-  std::vector<double> out;
-  // Each link on the way must exist before H5Lexists may be asked about the next.
-  bool ok = !dataset.empty() && dataset.front() == '/';
-  for (std::size_t slash = dataset.find('/', 1); ok; slash = dataset.find('/', slash + 1)) {
-    ok = H5Lexists(f, dataset.substr(0, slash).c_str(), H5P_DEFAULT) > 0;
+  return f;
+}
+
+// Whether the absolute path names a link in f: each link on the way must exist before
+// H5Lexists may be asked about the next.
+bool link_exists(hid_t f, const std::string& path) {
+  bool ok = !path.empty() && path.front() == '/';
+  for (std::size_t slash = path.find('/', 1); ok; slash = path.find('/', slash + 1)) {
+    ok = H5Lexists(f, path.substr(0, slash).c_str(), H5P_DEFAULT) > 0;
     if (slash == std::string::npos) break;
   }
+  return ok;
+}
+
+}  // namespace
+
+std::vector<std::size_t> hdf5_dataset_shape(const std::string& file, const std::string& dataset) {
+  const hid_t f = open_for_reading(file);
+  std::vector<std::size_t> shape;
+  if (link_exists(f, dataset)) {
+    const hid_t set = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
+    const hid_t space = set >= 0 ? H5Dget_space(set) : -1;
+    const int rank = space >= 0 ? H5Sget_simple_extent_ndims(space) : -1;
+    if (rank >= 0) {
+      std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+      H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+      shape.assign(dims.begin(), dims.end());
+    }
+    if (space >= 0) H5Sclose(space);
+    if (set >= 0) H5Dclose(set);
+  }
+  H5Fclose(f);
+  return shape;
+}
+
+std::vector<std::string> hdf5_group_members(const std::string& file, const std::string& group) {
+  const hid_t f = open_for_reading(file);
+  std::vector<std::string> names;
+  if (link_exists(f, group)) {
+    const hid_t g = H5Gopen2(f, group.c_str(), H5P_DEFAULT);
+    H5G_info_t info;
+    if (g >= 0 && H5Gget_info(g, &info) >= 0)
+      for (hsize_t k = 0; k < info.nlinks; ++k) {
+        const ssize_t n = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+        std::string name(n > 0 ? static_cast<std::size_t>(n) : 0, '\0');
+        if (n > 0) H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), name.size() + 1, H5P_DEFAULT);
+        names.push_back(std::move(name));
+      }
+    if (g >= 0) H5Gclose(g);
+  }
+  H5Fclose(f);
+  return names;
+}
+
+std::vector<double> read_hdf5_doubles(const std::string& file, const std::string& dataset) {
+  const hid_t f = open_for_reading(file);
+  std::vector<double> out;
+  bool ok = link_exists(f, dataset);
   if (ok) {
     const hid_t set = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
     const hid_t space = H5Dget_space(set);

@@ -10,12 +10,11 @@
 #include "engine/observe/block_average.hpp"
 #include "engine/run/simulation.hpp"
 #include "tests/engine/scene_helpers.hpp"
-#include "tests/support/hdf5_read.hpp"
+#include "engine/io/hdf5_reader.hpp"
 
 namespace vesph {
 namespace {
 
-using test::dataset_shape;
 
 TEST(RunOutput, WritesSummaryAndHdf5WithTheDocumentedLayout) {
   test::CouetteCase c;
@@ -41,17 +40,18 @@ TEST(RunOutput, WritesSummaryAndHdf5WithTheDocumentedLayout) {
   for (const char* key : {"steps", "time_step", "particles", "wall_seconds"}) EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["steps"].get<std::int64_t>(), r.steps);
 
-  const hid_t file = H5Fopen((dir / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  ASSERT_GE(file, 0);
+  const std::string file = dir / "run.h5";
   const std::size_t nf = sim.system().particles.fluid_count, n = sim.system().particles.size();
-  EXPECT_EQ(dataset_shape(file, "/time_series/relative_viscosity"), std::vector<hsize_t>{r.series.rows()});
-  EXPECT_EQ(dataset_shape(file, "/particles/position"), (std::vector<hsize_t>{n, 3}));
-  EXPECT_EQ(dataset_shape(file, "/particles/velocity"), (std::vector<hsize_t>{nf, 3}));
-  EXPECT_EQ(dataset_shape(file, "/particles/conformation"), (std::vector<hsize_t>{nf, 3, 3}));
-  EXPECT_EQ(dataset_shape(file, "/steady/mean_trace_c/mean"), std::vector<hsize_t>{1});
-  EXPECT_EQ(dataset_shape(file, "/steady/mean_trace_c/samples"), std::vector<hsize_t>{1});
-  EXPECT_EQ(H5Lexists(file, "/input/scene", H5P_DEFAULT), 1);
-  H5Fclose(file);
+  using Shape = std::vector<std::size_t>;
+  EXPECT_EQ(hdf5_dataset_shape(file, "/time_series/relative_viscosity"), Shape{r.series.rows()});
+  EXPECT_EQ(hdf5_dataset_shape(file, "/particles/position"), (Shape{n, 3}));
+  EXPECT_EQ(hdf5_dataset_shape(file, "/particles/velocity"), (Shape{nf, 3}));
+  EXPECT_EQ(hdf5_dataset_shape(file, "/particles/conformation"), (Shape{nf, 3, 3}));
+  EXPECT_EQ(hdf5_dataset_shape(file, "/steady/mean_trace_c/mean"), Shape{1});
+  EXPECT_EQ(hdf5_dataset_shape(file, "/steady/mean_trace_c/samples"), Shape{1});
+  const hid_t h5 = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_EQ(H5Lexists(h5, "/input/scene", H5P_DEFAULT), 1);
+  H5Fclose(h5);
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << "temporary file left behind";
   std::filesystem::remove_all(dir);

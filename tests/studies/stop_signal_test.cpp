@@ -13,7 +13,7 @@
 #include <fstream>
 #include <thread>
 
-#include "tests/support/hdf5_read.hpp"
+#include "engine/io/hdf5_reader.hpp"
 #include "tests/support/run_vesph.hpp"
 
 namespace vesph {
@@ -29,10 +29,9 @@ const char* kScene = R"({"box": [0.8, 0.8, 2.0], "dx": 0.1, "cutoff": 0.4,
   "run": {"strain": 2, "average_from_strain": 1, "sample_every_strain": 0.25, "checkpoint_every_strain": 1}})";
 
 std::map<std::string, std::vector<double>> all_series(const fs::path& run_h5) {
-  const hid_t f = H5Fopen(run_h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   std::map<std::string, std::vector<double>> out;
-  for (const auto& name : test::group_members(f, "/time_series")) out[name] = test::read_doubles(f, "/time_series/" + name);
-  H5Fclose(f);
+  for (const auto& name : hdf5_group_members(run_h5, "/time_series"))
+    out[name] = read_hdf5_doubles(run_h5, "/time_series/" + name);
   return out;
 }
 

@@ -16,7 +16,7 @@
 #include <regex>
 #include <thread>
 
-#include "tests/support/hdf5_read.hpp"
+#include "engine/io/hdf5_reader.hpp"
 #include "tests/support/run_vesph.hpp"
 
 namespace vesph {
@@ -35,10 +35,7 @@ const char* kStudy = R"({"study": "resume_test",
 using test::run_vesph;
 
 std::vector<double> series(const fs::path& run_h5, const std::string& name) {
-  const hid_t f = H5Fopen(run_h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  auto v = test::read_doubles(f, "/time_series/" + name);
-  H5Fclose(f);
-  return v;
+  return read_hdf5_doubles(run_h5, "/time_series/" + name);
 }
 
 TEST(StudyResume, KilledStudyResumesToTheUninterruptedTimeSeries) {
@@ -119,10 +116,7 @@ TEST(StudyResume, KilledStudyResumesToTheUninterruptedTimeSeries) {
   std::size_t items = 0;
   for (auto it = std::sregex_iterator(xml.begin(), xml.end(), item); it != std::sregex_iterator(); ++it) {
     const std::string dims = (*it)[1], file = (*it)[2], dataset = (*it)[3];
-    const hid_t f = H5Fopen((run_dir / file).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    ASSERT_GE(f, 0) << file;
-    const auto shape = test::dataset_shape(f, dataset.c_str());
-    H5Fclose(f);
+    const auto shape = hdf5_dataset_shape(run_dir / file, dataset);
     std::string got;
     for (auto s : shape) got += (got.empty() ? "" : " ") + std::to_string(s);
     EXPECT_EQ(got, dims) << file << dataset;
