@@ -39,6 +39,29 @@ def groups(phi, n):
     return [(v, np.where(phi == v)[0]) for v in np.unique(phi[np.isfinite(phi)])]
 
 
+def point_values(directory, n):
+    """De and phi of each of the study's n points, as its first finished member's summary
+    reports them (None where a point has none)."""
+    import json
+    path = os.path.join(directory, "study.json")
+    out = {"de": None, "phi": None}
+    if not os.path.exists(path):
+        return out
+    with open(path) as f:
+        points = json.load(f).get("points", [])
+    if len(points) != n:
+        return out
+    de, phi = [], []
+    for p in points:
+        done = [m["summary"] for m in p.get("members", []) if m.get("status") == "done" and "summary" in m]
+        de.append(float(done[0].get("deborah", np.nan)) if done else np.nan)
+        phi.append(round(float(done[0].get("spheres", {}).get("volume_fraction", np.nan)), 3) if done else np.nan)
+    de, phi = np.array(de), np.array(phi)
+    out["de"] = de if np.all(np.isfinite(de)) else None
+    out["phi"] = phi if np.all(np.isfinite(phi)) else None
+    return out
+
+
 def label(v):
     return "phi = %g" % v if v is not None else "study"
 
@@ -51,6 +74,14 @@ def main(directory, others=(), discretisation=None, vesph=None):
         stats = {q: {k: f["statistics"][q][k][()] for k in f["statistics"][q]} for q in f["statistics"]}
     n = len(next(iter(stats.values()))["mean"]) if stats else 0
     de, phi = params.get(DE), params.get(PHI)
+    # A study swept by lambda or the shear rate (not by De itself), or by the sphere count:
+    # De and phi per point from its members' summaries.
+    if de is None or phi is None:
+        from_summaries = point_values(directory, n)
+        if de is None and from_summaries["de"] is not None and len(np.unique(from_summaries["de"])) > 1:
+            de = from_summaries["de"]
+        if phi is None and from_summaries["phi"] is not None and len(np.unique(from_summaries["phi"])) > 1:
+            phi = from_summaries["phi"]
     out = os.path.join(directory, "figures")
     os.makedirs(out, exist_ok=True)
     written = []

@@ -92,6 +92,28 @@ def write_run(directory, phi, de, member):
         f.attrs["strain"] = 4.0
 
 
+def fabricate_relaxation_time_sweep(root):
+    """A study swept by lambda, not by De: its study.h5 names no De, its summaries do."""
+    lambdas, gamma = [0.1, 1.0], 2.0
+    points = []
+    for k, lam in enumerate(lambdas):
+        summary = {"deborah": lam * gamma, "spheres": {"count": 3, "radius": 1.0, "volume_fraction": 0.05},
+                   "relative_viscosity": {"mean": viscosity(0.05, lam * gamma, 0), "stderr": 0.001, "samples": 40}}
+        points.append({"parameters": {"fluid.polymer.relaxation_time": lam},
+                       "members": [{"id": "p%03d-m00" % k, "seed": 0, "status": "done", "summary": summary}]})
+    os.makedirs(root)
+    with open(os.path.join(root, "study.json"), "w") as f:
+        json.dump({"study": "lambda_sweep", "kind": "sweep", "points": points, "runs": {}}, f)
+    with h5py.File(os.path.join(root, "study.h5"), "w") as f:
+        f.attrs["study"] = "lambda_sweep"
+        f["parameters/fluid.polymer.relaxation_time"] = np.array(lambdas)
+        q = f.create_group("statistics/relative_viscosity")
+        q["mean"] = np.array([p["members"][0]["summary"]["relative_viscosity"]["mean"] for p in points])
+        q["stderr"] = np.full(2, 0.001)
+        q["std"] = np.zeros(2)
+        q["members"] = q["mean"][()].reshape(2, 1)
+
+
 def check(condition, what):
     if not condition:
         sys.exit("FAILED: " + what)
@@ -165,6 +187,12 @@ def main(vesph):
 
         d = side("paper_snapshot_phi0.05_de0.1")
         check(d["sphere_particles"] == 2 and d["strain"] == 4.0, "snapshot")
+        # The generic figures of a study swept by lambda still have their De axis.
+        swept = os.path.join(os.path.dirname(root), "lambda_sweep")
+        fabricate_relaxation_time_sweep(swept)
+        subprocess.run(["/usr/bin/python3", os.path.join(SCRIPTS, "plot_study.py"), swept], check=True)
+        check(os.path.exists(os.path.join(swept, "figures", "relative_viscosity_vs_de.png")),
+              "a study swept by lambda gets its eta_r(De) figure (De from the members' summaries)")
     print("paper figures: every side file holds the fabricated numbers")
 
 
