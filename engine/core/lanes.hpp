@@ -27,6 +27,13 @@ template <class Value>
   return Lanes([&](auto lane) { return value(members[lane]); });
 }
 
+// Lane l holds the 3-vector of particle members[l] in an array of three doubles per particle.
+[[nodiscard]] inline Lanes3 lane_vectors_of(const std::uint32_t* members, const double* xyz) {
+  return {lanes_of(members, [&](std::uint32_t i) { return xyz[3 * i]; }),
+          lanes_of(members, [&](std::uint32_t i) { return xyz[3 * i + 1]; }),
+          lanes_of(members, [&](std::uint32_t i) { return xyz[3 * i + 2]; })};
+}
+
 // Sum of the first `count` lanes (a cluster's members; the rest repeat the last one).
 [[nodiscard]] inline double sum_of_lanes(const Lanes& v, std::size_t count) {
   double s = 0.0;

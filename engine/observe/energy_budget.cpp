@@ -70,9 +70,7 @@ template <bool Polymer, bool Spheres>
                                                                      const BoundaryPartner& boundary) {
   const std::uint32_t* m = list.cluster_members(c);
   const double* v = in.v;
-  const Lanes3 vi{lanes_of(m, [&](std::uint32_t i) { return v[3 * i]; }),
-                  lanes_of(m, [&](std::uint32_t i) { return v[3 * i + 1]; }),
-                  lanes_of(m, [&](std::uint32_t i) { return v[3 * i + 2]; })};
+  const Lanes3 vi = lane_vectors_of(m, v);
   const Lanes inv_di = lanes_of(m, [&](std::uint32_t i) { return in.inv_d[i]; });
   const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
   const Lanes viscous_over_di = in.viscous * inv_di, viscous_over_di2 = viscous_over_di * inv_di;

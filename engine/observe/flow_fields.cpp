@@ -35,9 +35,7 @@ template <bool Spheres>
                                                                   const QuinticKernel kernel,
                                                                   const BoundaryPartner& boundary, std::size_t c) {
   const std::uint32_t* m = list.cluster_members(c);
-  const Lanes3 vi{lanes_of(m, [&](std::uint32_t i) { return v[3 * i]; }),
-                  lanes_of(m, [&](std::uint32_t i) { return v[3 * i + 1]; }),
-                  lanes_of(m, [&](std::uint32_t i) { return v[3 * i + 2]; })};
+  const Lanes3 vi = lane_vectors_of(m, v);
   const Lanes inv_di = lanes_of(m, [&](std::uint32_t i) { return inv_d[i]; });
   const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
   ClusterFlowSums s;

@@ -66,9 +66,7 @@ template <bool Polymer>
   const double* stress = in.stress;
   const double viscous = in.viscous;
   const std::uint32_t* m = list.cluster_members(c);
-  const Lanes vix = lanes_of(m, [&](std::uint32_t i) { return vd[3 * i]; });
-  const Lanes viy = lanes_of(m, [&](std::uint32_t i) { return vd[3 * i + 1]; });
-  const Lanes viz = lanes_of(m, [&](std::uint32_t i) { return vd[3 * i + 2]; });
+  const auto [vix, viy, viz] = lane_vectors_of(m, vd);
   const Lanes viscous_inv_di = viscous * lanes_of(m, [&](std::uint32_t i) { return inv_d[i]; });
   Lanes pi_scalar = 0.0;  // P_i/d_i² (Newtonian)
   if constexpr (!Polymer) pi_scalar = lanes_of(m, [&](std::uint32_t i) { return p_over_d2[i]; });
@@ -116,9 +114,7 @@ template <bool Polymer, bool Spheres, bool Drag>
   const std::uint32_t* m = list.cluster_members(c);
   const std::size_t members = list.cluster_size(c);
   const double* vd = in.v;
-  const Lanes3 vi{lanes_of(m, [&](std::uint32_t i) { return vd[3 * i]; }),
-                  lanes_of(m, [&](std::uint32_t i) { return vd[3 * i + 1]; }),
-                  lanes_of(m, [&](std::uint32_t i) { return vd[3 * i + 2]; })};
+  const Lanes3 vi = lane_vectors_of(m, vd);
   const Lanes inv_di = lanes_of(m, [&](std::uint32_t i) { return in.inv_d[i]; });
   const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
   const Lanes viscous_inv_di2 = in.viscous * inv_di * inv_di;
