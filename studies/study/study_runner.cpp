@@ -119,13 +119,9 @@ void record_failure(const fs::path& dir, const std::string& kind, const std::str
                         nlohmann::json{{"status", "failed"}, {"kind", kind}, {"error", message}}.dump(2) + "\n");
 }
 
-}  // namespace
 
-RunnerReport run_study(const StudyPlan& plan, const std::string& directory, const RunnerOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  const fs::path root(directory);
-  fs::create_directories(root / "runs");
-  // The runs this invocation touches: all, or the one it was given.
+// The runs this invocation touches: all, or the one it was given.
+std::vector<std::size_t> selected_runs(const StudyPlan& plan, const RunnerOptions& options) {
   std::vector<std::size_t> selected;
   if (options.only_run) {
     if (*options.only_run >= plan.runs.size()) throw std::logic_error("only_run is not a run of the plan");
@@ -133,8 +129,12 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
   } else {
     for (std::size_t k = 0; k < plan.runs.size(); ++k) selected.push_back(k);
   }
-  // Resuming is only safe into the same study: a run directory whose scene differs
-  // from the planned one belongs to another study (or an edited one).
+  return selected;
+}
+
+// Resuming is only safe into the same study: a run directory whose scene differs
+// from the planned one belongs to another study (or an edited one).
+void require_same_study(const StudyPlan& plan, const std::vector<std::size_t>& selected, const fs::path& root) {
   for (const std::size_t k : selected) {
     const PlannedRun& run = plan.runs[k];
     const fs::path scene = root / "runs" / run.id / "scene.json";
@@ -151,8 +151,11 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
                                ": the output directory belongs to another (or an edited) study; use another --out "
                                "or remove it");
   }
-  // A finished run whose summary.json or run.h5 does not read back is redone, and that is
-  // said: both files are set aside (renamed, kept) so the run counts as unfinished.
+}
+
+// A finished run whose summary.json or run.h5 does not read back is redone, and that is
+// said: both files are set aside (renamed, kept) so the run counts as unfinished.
+void set_aside_unreadable_results(const StudyPlan& plan, const std::vector<std::size_t>& selected, const fs::path& root) {
   for (const std::size_t k : selected) {
     const PlannedRun& run = plan.runs[k];
     const fs::path dir = root / "runs" / run.id;
@@ -180,13 +183,20 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
     std::fprintf(stderr, "vesph: run %s finished but does not read back (%s); set aside: %s; the run is redone\n",
                  run.id.c_str(), problem.c_str(), names.c_str());
   }
-  auto finished_or_given_up = [&](const fs::path& dir) {
-    return fs::exists(dir / "summary.json") || (!options.retry_failed && fs::exists(dir / "error.json"));
-  };
-  // The matrix companions the unfinished suspension runs need, each distinct one run once
-  // (DIR/matrix/<key>/), before the runs that divide by them.
-  std::vector<std::string> companion_of(plan.runs.size());
+}
+
+// The matrix companions the unfinished suspension runs need, each distinct one once:
+// per run its companion's key (empty: none needed), and the distinct companions by key.
+struct CompanionPlan {
+  std::vector<std::string> key_of_run;
   std::map<std::string, SceneSpec> companions;
+};
+
+template <class Finished>
+CompanionPlan plan_companions(const StudyPlan& plan, const std::vector<std::size_t>& selected, const fs::path& root,
+                              Finished&& finished_or_given_up) {
+  CompanionPlan out;
+  out.key_of_run.resize(plan.runs.size());
   for (const std::size_t k : selected) {
     const auto c = matrix_companion(plan.runs[k].spec);
     if (!c) continue;
@@ -202,11 +212,75 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
                                  "directory to rerun it");
     }
     if (finished_or_given_up(dir)) continue;
-    companion_of[k] = companion_key(*c);
-    const auto [it, added] = companions.emplace(companion_of[k], *c);
+    out.key_of_run[k] = companion_key(*c);
+    const auto [it, added] = out.companions.emplace(out.key_of_run[k], *c);
     if (!added && resolved_scene_json(it->second) != resolved_scene_json(*c))
-      throw std::runtime_error("two different matrix companions share the key " + companion_of[k]);
+      throw std::runtime_error("two different matrix companions share the key " + out.key_of_run[k]);
   }
+  return out;
+}
+
+
+struct CompanionResult {
+  nlohmann::json summary;
+  std::string error;
+  bool stopped = false;  // interrupted or not written: its runs wait, they did not fail
+};
+
+// Runs the distinct matrix companions side by side. locked: runs started one by one may
+// share a companion, so one computes it under DIR/matrix/<key>/'s lock and the others wait.
+template <class Stop, class NoteWriteError>
+std::map<std::string, CompanionResult> run_companions(const std::map<std::string, SceneSpec>& companions,
+                                                      const fs::path& root, bool locked, Stop&& stop,
+                                                      NoteWriteError&& note_write_error) {
+  std::vector<std::pair<std::string, SceneSpec>> todo(companions.begin(), companions.end());
+  std::vector<CompanionResult> done(todo.size());
+  tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
+    tbb::this_task_arena::isolate([&] {
+      try {
+        if (stop()) throw RunInterrupted(stop(), 0, "");
+        const fs::path dir = root / "matrix" / todo[i].first;
+        std::optional<DirectoryLock> lock;
+        if (locked) {
+          try {
+            lock.emplace(dir.string(), LockMode::exclusive, ".vesph.lock", [&] { return !stop(); });
+          } catch (const std::runtime_error&) {
+            if (stop()) throw RunInterrupted(stop(), 0, "");  // stopped while waiting for it
+            throw;
+          }
+        }
+        done[i].summary = run_matrix_companion(todo[i].second, dir, stop);
+      } catch (const RunInterrupted&) {
+        done[i].stopped = true;
+      } catch (const WriteError& e) {
+        note_write_error(e);
+        done[i].stopped = true;
+      } catch (const std::exception& e) {
+        done[i].error = e.what();
+      }
+    });
+  }, tbb::simple_partitioner());
+  std::map<std::string, CompanionResult> results;
+  for (std::size_t i = 0; i < todo.size(); ++i) results[todo[i].first] = std::move(done[i]);
+  return results;
+}
+
+}  // namespace
+
+RunnerReport run_study(const StudyPlan& plan, const std::string& directory, const RunnerOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path root(directory);
+  fs::create_directories(root / "runs");
+  const std::vector<std::size_t> selected = selected_runs(plan, options);
+  require_same_study(plan, selected, root);
+  set_aside_unreadable_results(plan, selected, root);
+  auto finished_or_given_up = [&](const fs::path& dir) {
+    return fs::exists(dir / "summary.json") || (!options.retry_failed && fs::exists(dir / "error.json"));
+  };
+  // Each distinct matrix companion is run once (DIR/matrix/<key>/), before the runs that divide by it.
+  const CompanionPlan companion_plan = plan_companions(plan, selected, root, finished_or_given_up);
+  const std::vector<std::string>& companion_of = companion_plan.key_of_run;
+  const std::map<std::string, SceneSpec>& companions = companion_plan.companions;
   // A stop request or a file that cannot be written (a full disk) stops the running runs at
   // their checkpoints and starts no more; neither is a run's failure.
   RunnerReport report;
@@ -218,43 +292,8 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
     const std::lock_guard lock(write_error_mutex);
     if (!cannot_write.exchange(true)) report.write_error = e.what();
   };
-  struct CompanionResult {
-    nlohmann::json summary;
-    std::string error;
-    bool stopped = false;  // interrupted or not written: its runs wait, they did not fail
-  };
-  std::map<std::string, CompanionResult> companion_results;
-  {
-    std::vector<std::pair<std::string, SceneSpec>> todo(companions.begin(), companions.end());
-    std::vector<CompanionResult> done(todo.size());
-    tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
-      tbb::this_task_arena::isolate([&] {
-        try {
-          if (stop()) throw RunInterrupted(stop(), 0, "");
-          const fs::path dir = root / "matrix" / todo[i].first;
-          // Runs started one by one may share a companion: one computes it, the others wait.
-          std::optional<DirectoryLock> lock;
-          if (options.only_run) {
-            try {
-              lock.emplace(dir.string(), LockMode::exclusive, ".vesph.lock", [&] { return !stop(); });
-            } catch (const std::runtime_error&) {
-              if (stop()) throw RunInterrupted(stop(), 0, "");  // stopped while waiting for it
-              throw;
-            }
-          }
-          done[i].summary = run_matrix_companion(todo[i].second, dir, stop);
-        } catch (const RunInterrupted&) {
-          done[i].stopped = true;
-        } catch (const WriteError& e) {
-          note_write_error(e);
-          done[i].stopped = true;
-        } catch (const std::exception& e) {
-          done[i].error = e.what();
-        }
-      });
-    }, tbb::simple_partitioner());
-    for (std::size_t i = 0; i < todo.size(); ++i) companion_results[todo[i].first] = std::move(done[i]);
-  }
+  const std::map<std::string, CompanionResult> companion_results =
+      run_companions(companions, root, options.only_run.has_value(), stop, note_write_error);
 
   std::vector<RunState> states(plan.runs.size());
   std::atomic<std::size_t> completed{0}, skipped{0}, failed{0};
