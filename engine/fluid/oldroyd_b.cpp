@@ -6,8 +6,30 @@
 
 namespace vesph {
 
+namespace {
+
+// The eigen-decomposition of a symmetric 3×3 tensor: in closed form (Eigen's computeDirect:
+// trigonometric eigenvalues, eigenvectors from cross products), about half the cost of the
+// iterative solver. Its eigenvectors lose accuracy as two eigenvalues approach each other
+// (a tensor with a double eigenvalue, off its axes, is reconstructed 1e-5 off relative to a
+// step's update); there the iterative solver takes over. With kCloseEigenvalues the advance
+// stays within 1e-8 of a step's update on random, stretched and nearly degenerate tensors
+// (tests/engine/conformation_update_test.cpp).
+constexpr double kCloseEigenvalues = 1e-3;
+
+void decompose_symmetric(Eigen::SelfAdjointEigenSolver<Mat3>& eig, const Mat3& t) {
+  eig.computeDirect(t);
+  const Vec3& l = eig.eigenvalues();  // ascending
+  if (l[1] - l[0] < kCloseEigenvalues * (std::abs(l[0]) + std::abs(l[1])) ||
+      l[2] - l[1] < kCloseEigenvalues * (std::abs(l[1]) + std::abs(l[2])))
+    eig.compute(t);
+}
+
+}  // namespace
+
 Mat3 advect_log_conformation(const Mat3& c, const Mat3& kappa, double h) {
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(c);
+  Eigen::SelfAdjointEigenSolver<Mat3> eig;
+  decompose_symmetric(eig, c);
   const Mat3& u = eig.eigenvectors();
   const Vec3 ell = eig.eigenvalues().cwiseMax(1e-300);
   const Vec3 psi = ell.array().log();
@@ -28,7 +50,8 @@ Mat3 advect_log_conformation(const Mat3& c, const Mat3& kappa, double h) {
   }
   Mat3 log_c_new = u * (psi.asDiagonal().toDenseMatrix() + h * rate) * u.transpose();
   log_c_new = 0.5 * (log_c_new + log_c_new.transpose()).eval();
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig_new(log_c_new);
+  Eigen::SelfAdjointEigenSolver<Mat3> eig_new;
+  decompose_symmetric(eig_new, log_c_new);
   const Vec3 exp_mu = eig_new.eigenvalues().array().exp();
   return eig_new.eigenvectors() * exp_mu.asDiagonal() * eig_new.eigenvectors().transpose();
 }

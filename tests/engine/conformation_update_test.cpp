@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <cmath>
+#include <random>
 
 #include "engine/fluid/oldroyd_b.hpp"
 
@@ -73,6 +75,83 @@ TEST_P(ConformationScheme_, StiffRelaxationGivesTheNewtonianLimit) {
 INSTANTIATE_TEST_SUITE_P(Schemes, ConformationScheme_,
                          ::testing::Values(ConformationScheme::direct, ConformationScheme::log),
                          [](const auto& info) { return info.param == ConformationScheme::log ? "log" : "direct"; });
+
+// The log-conformation advance (Fattal & Kupferman's rotation-stretching split, no
+// relaxation) written out independently in long double with the iterative eigensolver,
+// as the reference for the engine's closed-form decompositions.
+using MatL = Eigen::Matrix<long double, 3, 3>;
+MatL reference_log_advance(const MatL& c, const MatL& kappa, long double h) {
+  using VecL = Eigen::Matrix<long double, 3, 1>;
+  const Eigen::SelfAdjointEigenSolver<MatL> eig(c);
+  const MatL& u = eig.eigenvectors();
+  const VecL ell = eig.eigenvalues();
+  const MatL m = u.transpose() * kappa * u;
+  MatL rate;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      if (a == b) {
+        rate(a, a) = 2 * m(a, a);
+        continue;
+      }
+      // g = (log ℓ_b − log ℓ_a)/(ℓ_b − ℓ_a), → 1/ℓ for equal eigenvalues
+      const long double dl = ell[b] - ell[a];
+      const long double g = std::abs(dl) > 1e-15L * (ell[a] + ell[b]) ? (std::log(ell[b]) - std::log(ell[a])) / dl
+                                                                     : 2 / (ell[a] + ell[b]);
+      rate(a, b) = g * (ell[b] * m(a, b) + ell[a] * m(b, a));
+    }
+  VecL log_ell = ell.array().log();
+  MatL log_c = u * (MatL(log_ell.asDiagonal()) + h * rate) * u.transpose();
+  log_c = (0.5L * (log_c + log_c.transpose())).eval();
+  const Eigen::SelfAdjointEigenSolver<MatL> back(log_c);
+  const VecL e = back.eigenvalues().array().exp();
+  return back.eigenvectors() * e.asDiagonal() * back.eigenvectors().transpose();
+}
+
+// The closed-form eigensolver loses its eigenvectors' accuracy where two eigenvalues meet;
+// the engine then falls back to the iterative one. Over random tensors (Tr c up to 3 + 2·100²),
+// strongly stretched ones (eigenvalues 1e4, 1, 1e-2), ones near the identity, and ones with a
+// double or nearly double eigenvalue off the axes, the advance stays within 1e-8 of the
+// step's own update |c_new − c| (the iterative solver in double: within 4e-10; the closed
+// form without its fallback: 7e-6 at a double eigenvalue).
+TEST(ConformationUpdate, LogAdvanceMatchesALongDoubleReferenceNearDegenerateEigenvalues) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto rotated = [&](double l0, double l1, double l2) {
+    Eigen::Quaterniond q(u(rng), u(rng), u(rng), u(rng));
+    q.normalize();
+    const Mat3 r = q.toRotationMatrix();
+    return Mat3(r * Vec3(l0, l1, l2).asDiagonal() * r.transpose());
+  };
+  const char* kinds[] = {"random", "near identity", "double eigenvalue", "gap 1e-6", "gap 1e-4", "stretched"};
+  for (int kind = 0; kind < 6; ++kind) {
+    double worst = 0.0;
+    for (int trial = 0; trial < 2000; ++trial) {
+      Mat3 a, kappa;
+      for (int k = 0; k < 9; ++k) a.data()[k] = u(rng), kappa.data()[k] = u(rng);
+      Mat3 c;
+      switch (kind) {
+        case 0: {
+          const double de = std::pow(10.0, 2.0 * u(rng));
+          c = Mat3::Identity() + 0.15 * de * (a + a.transpose());
+          c = (c * c.transpose()).eval();
+          c *= (3.0 + 2.0 * de * de) / c.trace();
+          break;
+        }
+        case 1: c = Mat3::Identity() + 1e-9 * (a + a.transpose()); break;
+        case 2: c = rotated(2.0, 2.0, 0.5); break;
+        case 3: c = rotated(2.0, 2.0 * (1 + 1e-6), 0.5); break;
+        case 4: c = rotated(2.0, 2.0 * (1 + 1e-4), 0.5); break;
+        default: c = rotated(1e4, 1.0, 1e-2); break;
+      }
+      c = (0.5 * (c + c.transpose())).eval();
+      const double h = 1e-3;
+      const Mat3 reference = reference_log_advance(c.cast<long double>(), kappa.cast<long double>(), h).cast<double>();
+      const Mat3 got = advect_log_conformation(c, kappa, h);
+      worst = std::max(worst, (got - reference).norm() / (reference - c).norm());
+    }
+    EXPECT_LT(worst, 1e-8) << kinds[kind];
+  }
+}
 
 TEST(ConformationUpdate, LogSchemeStaysPositiveDefiniteWhereTheDirectOneFails) {
   // Strong extension with a step far beyond the explicit limit h|κ| ≪ 1.
