@@ -31,6 +31,7 @@ add_library(vesph_engine
   observe/plane_map.cpp
   observe/elastic_dissipation_maps.cpp
   observe/microstructure.cpp
+  core/symmetric_eigen.cpp
   observe/field_map_observer.cpp
   observe/sphere_observer.cpp
   run/simulation.cpp

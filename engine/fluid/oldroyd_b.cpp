@@ -8,30 +8,11 @@ namespace vesph {
 
 namespace {
 
-// The eigen-decomposition of a symmetric 3×3 tensor: in closed form (Eigen's computeDirect:
-// trigonometric eigenvalues, eigenvectors from cross products), about half the cost of the
-// iterative solver. Its eigenvectors lose accuracy as two eigenvalues approach each other
-// (a tensor with a double eigenvalue, off its axes, is reconstructed 1e-5 off relative to a
-// step's update); there the iterative solver takes over. With kCloseEigenvalues the advance
-// stays within 1e-8 of a step's update on random, stretched and nearly degenerate tensors
-// (tests/engine/conformation_update_test.cpp).
-constexpr double kCloseEigenvalues = 1e-3;
-
-void decompose_symmetric(Eigen::SelfAdjointEigenSolver<Mat3>& eig, const Mat3& t) {
-  eig.computeDirect(t);
-  const Vec3& l = eig.eigenvalues();  // ascending
-  if (l[1] - l[0] < kCloseEigenvalues * (std::abs(l[0]) + std::abs(l[1])) ||
-      l[2] - l[1] < kCloseEigenvalues * (std::abs(l[1]) + std::abs(l[2])))
-    eig.compute(t);
-}
-
-}  // namespace
-
-Mat3 advect_log_conformation(const Mat3& c, const Mat3& kappa, double h) {
-  Eigen::SelfAdjointEigenSolver<Mat3> eig;
-  decompose_symmetric(eig, c);
-  const Mat3& u = eig.eigenvectors();
-  const Vec3 ell = eig.eigenvalues().cwiseMax(1e-300);
+// The upper-convected advance of log c from c's decomposition: the decomposition of the
+// advected c (before relaxation).
+SymmetricEigen advect_log_eigen(const SymmetricEigen& c, const Mat3& kappa, double h) {
+  const Mat3& u = c.vectors;
+  const Vec3 ell = c.values.cwiseMax(1e-300);
   const Vec3 psi = ell.array().log();
   const Mat3 m = u.transpose() * kappa * u;  // κ in the eigenbasis of c
   // dΨ/dt in the eigenbasis: diagonal 2m_αα (stretching); off-diagonal the
@@ -50,22 +31,35 @@ Mat3 advect_log_conformation(const Mat3& c, const Mat3& kappa, double h) {
   }
   Mat3 log_c_new = u * (psi.asDiagonal().toDenseMatrix() + h * rate) * u.transpose();
   log_c_new = 0.5 * (log_c_new + log_c_new.transpose()).eval();
-  Eigen::SelfAdjointEigenSolver<Mat3> eig_new;
-  decompose_symmetric(eig_new, log_c_new);
-  const Vec3 exp_mu = eig_new.eigenvalues().array().exp();
-  return eig_new.eigenvectors() * exp_mu.asDiagonal() * eig_new.eigenvectors().transpose();
+  SymmetricEigen advected = symmetric_eigen(log_c_new);
+  advected.values = advected.values.array().exp();
+  return advected;
+}
+
+}  // namespace
+
+Mat3 advect_log_conformation(const Mat3& c, const Mat3& kappa, double h) {
+  return advect_log_eigen(symmetric_eigen(c), kappa, h).tensor();
+}
+
+Mat3 OldroydB::advance_log(const Mat3& c, SymmetricEigen& basis, const Mat3& kappa, double h) const {
+  if (c != basis.tensor()) basis = symmetric_eigen(c);
+  SymmetricEigen next = advect_log_eigen(basis, kappa, h);
+  // Backward-Euler relaxation (c + rI)/(1 + r) keeps the eigenvectors: each eigenvalue relaxes.
+  const double r = h / relaxation_time;
+  next.values = (next.values.array() + r) / (1.0 + r);
+  basis = next;
+  return basis.tensor();
 }
 
 Mat3 OldroydB::advance(const Mat3& c, const Mat3& kappa, double h) const {
-  Mat3 advected;
   if (scheme == ConformationScheme::log) {
-    advected = advect_log_conformation(c, kappa, h);
-  } else {
-    const Mat3 kc = kappa * c;
-    advected = c + h * (kc + kc.transpose());
+    SymmetricEigen basis = symmetric_eigen(c);
+    return advance_log(basis.tensor(), basis, kappa, h);
   }
+  const Mat3 kc = kappa * c;
+  Mat3 out = c + h * (kc + kc.transpose());
   const double r = h / relaxation_time;
-  Mat3 out = advected;
   out.diagonal().array() += r;
   return out / (1.0 + r);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Single-mode Oldroyd-B matrix in the GENERIC/SPH form of the paper (2.1)–(2.5).
 #include "engine/core/box.hpp"
+#include "engine/core/symmetric_eigen.hpp"
 #include "engine/scene/scene_spec.hpp"
 
 namespace vesph {
@@ -27,6 +28,9 @@ struct OldroydB {
   // positivity-preserving scheme); the relaxation is backward Euler, so the step is
   // stable for any h/λ and tends to the quasi-steady c = I + λ(κ + κᵀ) when λ ≪ h.
   [[nodiscard]] Mat3 advance(const Mat3& c, const Mat3& kappa, double h) const;
+  // The log scheme's advance given c's decomposition `basis` when it is still c's (c ==
+  // basis.tensor(); otherwise c is decomposed afresh), which it replaces by the new c's.
+  [[nodiscard]] Mat3 advance_log(const Mat3& c, SymmetricEigen& basis, const Mat3& kappa, double h) const;
 
   // θ^elast = (η_p / 2λ²)(Tr c + Tr c⁻¹ − 6), the elastic dissipation (3.2).
   [[nodiscard]] double elastic_dissipation(const Mat3& c) const;

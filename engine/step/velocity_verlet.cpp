@@ -40,10 +40,12 @@ void VelocityVerlet::half_kick(System& system, double h) {
   auto kick = [&](std::size_t i) { p.velocity[i] += h * drag_filtered_acceleration(p.acceleration[i], p.boundary_drag[i], h); };
   if (system.polymer) {
     const OldroydB& law = *system.polymer;
+    const bool log = !p.conformation_basis.empty();
     parallel_over(p.fluid_count, [&](std::size_t i) {
       if (drag) kick(i);
       else p.velocity[i] += h * p.acceleration[i];
-      p.conformation[i] = law.advance(p.conformation[i], p.velocity_gradient[i], h);
+      p.conformation[i] = log ? law.advance_log(p.conformation[i], p.conformation_basis[i], p.velocity_gradient[i], h)
+                              : law.advance(p.conformation[i], p.velocity_gradient[i], h);
     });
   } else if (drag) {
     parallel_over(p.fluid_count, kick);

@@ -52,6 +52,7 @@ Particles build_particles(const SceneSpec& spec) {
   if (spec.fluid.polymer) {
     p.conformation.assign(n, Mat3::Identity());
     p.velocity_gradient.assign(n, Mat3::Zero());
+    if (spec.numerics.conformation == ConformationScheme::log) p.conformation_basis.assign(n, SymmetricEigen{});
     p.stress_over_density2.assign(n, {});
   }
   if (spec.numerics.no_slip == NoSlipForm::floored && (walls || spec.spheres)) p.boundary_drag.assign(n, {});

@@ -5,12 +5,15 @@
 // per-particle kind field.
 #include <concepts>
 #include <type_traits>
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/core/box.hpp"
+#include "engine/core/symmetric_eigen.hpp"
 
 namespace vesph {
 
@@ -30,6 +33,9 @@ struct Particles {
   // Present only when the matrix is viscoelastic (empty otherwise):
   std::vector<Mat3> conformation;       // c_i
   std::vector<Mat3> velocity_gradient;  // κ_i, κ_αβ ≈ ∂v_α/∂x_β
+  // Log-conformation scheme only: c_i's eigen-decomposition as the last update left it
+  // (c_i == conformation_basis[i].tensor()), where the next update starts.
+  std::vector<SymmetricEigen> conformation_basis;
   // Π_i/d_i² from the density pass, symmetric (xx, yy, zz, xy, xz, yz): the force
   // pass reads 6 numbers per partner instead of P_j/d_j² and all of c_j.
   std::vector<std::array<double, 6>> stress_over_density2;
@@ -48,11 +54,32 @@ struct Particles {
 };
 
 // The particle state a checkpoint carries (io/binary_stream.hpp's archives); what the
-// passes derive from it (1/d, P/d², Π/d²) is not stored.
+// passes derive from it (1/d, P/d², Π/d²) is not stored. with_basis: false for the formats
+// written before the log scheme kept c's decomposition (the update then decomposes c).
 template <class Archive, class Self>
   requires std::same_as<std::remove_const_t<Self>, Particles>
-void checkpoint_fields(Archive& a, Self& p) {
+void checkpoint_fields(Archive& a, Self& p, bool with_basis = true) {
   a(p.position)(p.velocity)(p.acceleration)(p.number_density)(p.conformation)(p.velocity_gradient)(p.boundary_drag);
+  if (!with_basis) return;
+  // Each basis as its twelve doubles: U column-major, then ℓ.
+  std::vector<std::array<double, 12>> flat;
+  if constexpr (Archive::writes)
+    for (const SymmetricEigen& e : p.conformation_basis) {
+      std::array<double, 12>& f = flat.emplace_back();
+      std::copy(e.vectors.data(), e.vectors.data() + 9, f.begin());
+      std::copy(e.values.data(), e.values.data() + 3, f.begin() + 9);
+    }
+  else
+    flat.resize(p.conformation_basis.size());  // the scene's length, which the archive checks
+  a(flat);
+  if constexpr (!Archive::writes) {
+    if (flat.size() != p.conformation_basis.size())
+      throw std::runtime_error("checkpoint does not match the scene (conformation bases)");
+    for (std::size_t i = 0; i < flat.size(); ++i) {
+      std::copy(flat[i].begin(), flat[i].begin() + 9, p.conformation_basis[i].vectors.data());
+      std::copy(flat[i].begin() + 9, flat[i].end(), p.conformation_basis[i].values.data());
+    }
+  }
 }
 
 // Two planar walls z = 0 and z = L_z moving along x with −V_w and +V_w.
