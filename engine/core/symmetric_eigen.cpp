@@ -18,10 +18,11 @@ constexpr double kCloseEigenvalues = 1e-3;
 
 void decompose_symmetric(Eigen::SelfAdjointEigenSolver<Mat3>& eig, const Mat3& t) {
   eig.computeDirect(t);
+  // computeDirect works on t − (Tr t/3) I scaled by its largest entry, so its error grows
+  // with a gap small against the spread of the eigenvalues (an isotropic t has none).
   const Vec3& l = eig.eigenvalues();  // ascending
-  if (l[1] - l[0] < kCloseEigenvalues * (std::abs(l[0]) + std::abs(l[1])) ||
-      l[2] - l[1] < kCloseEigenvalues * (std::abs(l[1]) + std::abs(l[2])))
-    eig.compute(t);
+  const double spread = l[2] - l[0];
+  if (l[1] - l[0] <= kCloseEigenvalues * spread || l[2] - l[1] <= kCloseEigenvalues * spread) eig.compute(t);
 }
 
 }  // namespace

@@ -24,9 +24,10 @@ template <class T>
 struct is_vector : std::false_type {};
 template <class T, class A>
 struct is_vector<std::vector<T, A>> : std::true_type {};
-// Eigen's fixed-size vectors and matrices (and quaternions, through coeffs()).
+// Eigen's fixed-size vectors and matrices of doubles (and quaternions, through coeffs()).
 template <class E>
-concept FixedEigen = requires(E e) { E::SizeAtCompileTime; e.data(); };
+concept FixedEigen = requires(E e) { E::SizeAtCompileTime; e.data(); } && E::SizeAtCompileTime > 0 &&
+                     std::is_same_v<typename E::Scalar, double>;
 template <class E>
 concept Quaternion = requires(E e) { e.coeffs(); e.w(); };
 }  // namespace binary_detail

@@ -22,8 +22,10 @@ std::vector<Column> dissipation_viscosity_columns(const System& s) {
 
 std::vector<Column> energy_budget_table(const System& s) {
   std::vector<Column> table;
-  for (const auto& [name, member] : energy_budget_columns(s))
-    table.push_back({name, [member](const SampleState& state) { return state.budget.*member; }});
+  for (const auto& column : energy_budget_columns(s)) {
+    double EnergyBudget::*member = column.second;
+    table.push_back({column.first, [member](const SampleState& state) { return state.budget.*member; }});
+  }
   return table;
 }
 

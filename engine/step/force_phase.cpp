@@ -66,7 +66,8 @@ template <bool Polymer>
   const double* stress = in.stress;
   const double viscous = in.viscous;
   const std::uint32_t* m = list.cluster_members(c);
-  const auto [vix, viy, viz] = lane_vectors_of(m, vd);
+  const Lanes3 vi = lane_vectors_of(m, vd);
+  const Lanes &vix = vi.x, &viy = vi.y, &viz = vi.z;
   const Lanes viscous_inv_di = viscous * lanes_of(m, [&](std::uint32_t i) { return inv_d[i]; });
   Lanes pi_scalar = 0.0;  // P_i/d_i² (Newtonian)
   if constexpr (!Polymer) pi_scalar = lanes_of(m, [&](std::uint32_t i) { return p_over_d2[i]; });

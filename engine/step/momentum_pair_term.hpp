@@ -5,9 +5,9 @@
 // a boundary (wall or sphere) particle b, which carries i's own density and stress,
 //   f_ib = −2W'(Π_i/d_i²)·e + 2(D+2)η_s W'(e·v_ib)/(r d_i²) e,   v_ib = v_i − v_b*,
 // with Π = P I − G(c − I) (Newtonian: Π = P I, and the force lies along e). The force pass
-// and the energy budget both call these, so the power the budget reports is that of the
-// forces the step applied. Included only by sources compiled for the build machine's
-// vector width (core/lanes.hpp).
+// and the energy budget both call these, so the budget evaluates the same pair-force
+// expressions as the step (at the sample's state). Included only by sources compiled for
+// the build machine's vector width (core/lanes.hpp).
 #include "engine/core/lanes.hpp"
 
 namespace vesph {
@@ -34,7 +34,8 @@ namespace vesph {
 }
 
 // The pair force from its viscous part along e and the stress term S·e, S being the pair's
-// Π_i/d_i² + Π_j/d_j² (fluid) or 2Π_i/d_i² (boundary).
+// Π_i/d_i² + Π_j/d_j² (fluid) or 2Π_i/d_i² (boundary). The force pass gives a fluid pair
+// Π_j/d_j² alone and adds Π_i/d_i² times the summed −W' e once per particle.
 [[nodiscard]] inline Lanes3 stress_pair_force(const Lanes& viscous_along, const Lanes& dw, const Lanes3& stress_dot_e,
                                               const Lanes& ex, const Lanes& ey, const Lanes& ez) {
   return {viscous_along * ex - dw * stress_dot_e.x, viscous_along * ey - dw * stress_dot_e.y,

@@ -22,7 +22,7 @@ struct TimeStepLimits {
   double acoustic = 0.0;
   double viscous = 0.0;
   double chosen = 0.0;
-  double safety = 1.0;     // the factor every limit carries (numerics.time_step_safety)
+  double safety = 1.0;     // numerics.time_step_safety: the factor the automatic limits carry
   std::string limited_by;  // "acoustic", "viscous" or "fixed"
 
   // A time step the scene fixed (numerics.time_step) is kept even past the force limit.

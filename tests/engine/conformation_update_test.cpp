@@ -122,8 +122,11 @@ TEST(ConformationUpdate, LogAdvanceMatchesALongDoubleReferenceNearDegenerateEige
     const Mat3 r = q.toRotationMatrix();
     return Mat3(r * Vec3(l0, l1, l2).asDiagonal() * r.transpose());
   };
-  const char* kinds[] = {"random", "near identity", "double eigenvalue", "gap 1e-6", "gap 1e-4", "stretched"};
-  for (int kind = 0; kind < 6; ++kind) {
+  // log c has a double eigenvalue 0 where c has a double eigenvalue 1 (c = I + a n nᵀ, which
+  // relaxation keeps in that form): kinds 6 and 7, with κ = 0 in kind 8.
+  const char* kinds[] = {"random", "near identity", "double eigenvalue", "gap 1e-6", "gap 1e-4", "stretched",
+                         "double eigenvalue 1", "double eigenvalue 1, gap 1e-6", "double eigenvalue 1, kappa 0"};
+  for (int kind = 0; kind < 9; ++kind) {
     double worst = 0.0;
     for (int trial = 0; trial < 2000; ++trial) {
       Mat3 a, kappa;
@@ -141,13 +144,18 @@ TEST(ConformationUpdate, LogAdvanceMatchesALongDoubleReferenceNearDegenerateEige
         case 2: c = rotated(2.0, 2.0, 0.5); break;
         case 3: c = rotated(2.0, 2.0 * (1 + 1e-6), 0.5); break;
         case 4: c = rotated(2.0, 2.0 * (1 + 1e-4), 0.5); break;
-        default: c = rotated(1e4, 1.0, 1e-2); break;
+        case 5: c = rotated(1e4, 1.0, 1e-2); break;
+        case 6: c = rotated(1.0, 1.0, 0.5); break;
+        case 7: c = rotated(1.0, 1.0 + 1e-6, 4.0); break;
+        default: c = rotated(1.0, 1.0, 0.5); kappa.setZero(); break;
       }
       c = (0.5 * (c + c.transpose())).eval();
       const double h = 1e-3;
       const Mat3 reference = reference_log_advance(c.cast<long double>(), kappa.cast<long double>(), h).cast<double>();
       const Mat3 got = advect_log_conformation(c, kappa, h);
-      worst = std::max(worst, (got - reference).norm() / (reference - c).norm());
+      // κ = 0: the advance is the identity map, so the error is against c itself.
+      const double scale = kind == 8 ? c.norm() * 1e-3 : (reference - c).norm();
+      worst = std::max(worst, (got - reference).norm() / scale);
     }
     EXPECT_LT(worst, 1e-8) << kinds[kind];
   }
