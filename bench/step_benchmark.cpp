@@ -16,13 +16,22 @@
 
 namespace {
 
-vesph::SceneSpec periodic_box(int side, bool polymer) {
+// The benchmarks' `polymer` argument: the matrix, and for Oldroyd-B its conformation scheme.
+enum Matrix : int { newtonian = 0, oldroyd_b_direct = 1, oldroyd_b_log = 2 };
+
+const char* label_of(int matrix) {
+  return matrix == newtonian ? "Newtonian" : matrix == oldroyd_b_direct ? "Oldroyd-B" : "Oldroyd-B, log";
+}
+
+vesph::SceneSpec periodic_box(int side, int matrix) {
   const double dx = 0.1, l = side * dx;
   const std::string L = std::to_string(l);
+  const std::string scheme = matrix == oldroyd_b_log ? "log" : "direct";
   return vesph::parse_scene_text(
       "{\"box\": [" + L + ", " + L + ", " + L + "], \"dx\": 0.1, \"cutoff\": 0.4, \"boundaries\": \"periodic\"," +
       "\"fluid\": {\"density\": 1.0, \"solvent_viscosity\": 1.0, \"sound_speed\": 10.0" +
-      (polymer ? ", \"polymer\": {\"viscosity\": 0.5, \"relaxation_time\": 1.0}" : "") + "}, \"run\": {\"time\": 1.0}}");
+      (matrix != newtonian ? ", \"polymer\": {\"viscosity\": 0.5, \"relaxation_time\": 1.0}" : "") + "}," +
+      "\"numerics\": {\"conformation\": \"" + scheme + "\"}, \"run\": {\"time\": 1.0}}");
 }
 
 // Unique pairs (i < j counted once) within the cutoff, as a half-list code counts them.
@@ -38,9 +47,9 @@ double pairs_within_cutoff(const vesph::System& s) {
 void full_step(benchmark::State& state) {
   const int side = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  const bool polymer = state.range(2) != 0;
+  const int matrix = static_cast<int>(state.range(2));
   tbb::global_control cap(tbb::global_control::max_allowed_parallelism, threads);
-  vesph::Simulation sim(periodic_box(side, polymer));
+  vesph::Simulation sim(periodic_box(side, matrix));
   std::mt19937 rng(1);
   std::normal_distribution<double> noise(0.0, 0.05);
   for (auto& v : sim.system().particles.velocity) v = vesph::Vec3(noise(rng), noise(rng), noise(rng));
@@ -61,7 +70,7 @@ void full_step(benchmark::State& state) {
       builds == 0 ? 0.0 : static_cast<double>(state.iterations()) / static_cast<double>(builds);
   state.counters["bytes_per_particle"] = static_cast<double>(sim.system().particles.bytes()) / n;
   state.counters["list_bytes_per_particle"] = static_cast<double>(sim.system().neighbours.bytes()) / n;
-  state.SetLabel(polymer ? "Oldroyd-B" : "Newtonian");
+  state.SetLabel(label_of(matrix));
 }
 
 // The three pieces of a step on their own (one thread, 97 336 particles): the density
@@ -70,19 +79,16 @@ void full_step(benchmark::State& state) {
 enum class Piece { density, forces, neighbour_build };
 
 void step_piece(benchmark::State& state, Piece piece) {
-  const bool polymer = state.range(0) != 0;
+  const int matrix = static_cast<int>(state.range(0));
   tbb::global_control cap(tbb::global_control::max_allowed_parallelism, 1);
-  vesph::Simulation sim(periodic_box(46, polymer));
+  vesph::Simulation sim(periodic_box(46, matrix));
   sim.refresh();
   vesph::System& s = sim.system();
   for (auto _ : state) {
     switch (piece) {
       case Piece::density: vesph::compute_number_density(s); break;
       case Piece::forces: benchmark::DoNotOptimize(vesph::compute_forces(s)); break;
-      case Piece::neighbour_build:
-        s.neighbours.build(s.particles.position, s.particles.fluid_count, s.box(), s.spec.cutoff,
-                           s.spec.numerics.neighbour_skin * s.spec.cutoff);
-        break;
+      case Piece::neighbour_build: vesph::build_neighbour_list(s, s.particles.position); break;
     }
   }
   const double n = static_cast<double>(s.particles.fluid_count);
@@ -90,7 +96,7 @@ void step_piece(benchmark::State& state, Piece piece) {
       benchmark::Counter(n * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["list_entries_per_particle"] = static_cast<double>(s.neighbours.entry_count()) / n;
   state.counters["pair_evaluations_per_particle"] = static_cast<double>(s.neighbours.pair_evaluations()) / n;
-  state.SetLabel(polymer ? "Oldroyd-B" : "Newtonian");
+  state.SetLabel(label_of(matrix));
 }
 BENCHMARK_CAPTURE(step_piece, density, Piece::density)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(step_piece, forces, Piece::forces)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
@@ -98,7 +104,7 @@ BENCHMARK_CAPTURE(step_piece, neighbour_build, Piece::neighbour_build)->ArgName(
 
 BENCHMARK(full_step)
     ->ArgNames({"side", "threads", "polymer"})
-    ->ArgsProduct({{22, 46}, {1, 2}, {0, 1}})
+    ->ArgsProduct({{22, 46}, {1, 2}, {newtonian, oldroyd_b_direct, oldroyd_b_log}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(full_step)
