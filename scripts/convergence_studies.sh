@@ -10,5 +10,5 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 names=("$@")
-[ ${#names[@]} -eq 0 ] && names=(startup_couette_convergence single_sphere_convergence)
+[ ${#names[@]} -eq 0 ] && names=(startup_couette_convergence single_sphere_convergence sound_speed_convergence)
 bash scripts/study_results.sh results/convergence "${names[@]}"
