@@ -54,8 +54,8 @@ Mat3 OldroydB::advance_log(const Mat3& c, SymmetricEigen& basis, const Mat3& kap
 
 Mat3 OldroydB::advance(const Mat3& c, const Mat3& kappa, double h) const {
   if (scheme == ConformationScheme::log) {
-    SymmetricEigen basis = symmetric_eigen(c);
-    return advance_log(basis.tensor(), basis, kappa, h);
+    SymmetricEigen basis;  // the identity's: advance_log decomposes any other c
+    return advance_log(c, basis, kappa, h);
   }
   const Mat3 kc = kappa * c;
   Mat3 out = c + h * (kc + kc.transpose());

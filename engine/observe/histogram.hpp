@@ -1,11 +1,10 @@
 #pragma once
 // Fixed-bin histogram normalised to a probability density; values outside the
 // range are counted apart so the density over the range stays honest.
-#include <concepts>
-#include <type_traits>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
-#include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace vesph {

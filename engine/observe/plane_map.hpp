@@ -2,8 +2,8 @@
 // Time-averaged maps projected on the shearing (x–z) plane: fluid particles are
 // binned by (x, z) on the lattice spacing and averaged over y and over samples.
 #include <concepts>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "engine/core/box.hpp"

@@ -4,8 +4,8 @@
 // averaging window the p.d.f.s of sphere height and of ω_y/γ̇ and each sphere's mean force
 // and torque (§3.6).
 #include <concepts>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "engine/observe/block_average.hpp"

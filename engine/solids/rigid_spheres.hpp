@@ -3,11 +3,11 @@
 // body-frame layout of their boundary particles. All spheres share one radius,
 // so sphere k owns boundary particles [k·per_sphere, (k+1)·per_sphere) of the
 // sphere range in Particles.
-#include <concepts>
-#include <type_traits>
 #include <Eigen/Geometry>
+#include <concepts>
 #include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "engine/core/box.hpp"

@@ -3,13 +3,13 @@
 // wall particles follow, bottom wall first, then the spheres' boundary particles,
 // sphere by sphere: each kind is a contiguous range so the hot loop needs no
 // per-particle kind field.
-#include <concepts>
-#include <type_traits>
 #include <algorithm>
 #include <array>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "engine/core/box.hpp"
