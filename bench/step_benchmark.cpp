@@ -4,14 +4,18 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/step/density_phase.hpp"
 #include "engine/step/force_phase.hpp"
+#include "engine/step/velocity_verlet.hpp"
 #include "engine/neighbour/partner_traversal.hpp"
 
 namespace {
@@ -73,10 +77,12 @@ void full_step(benchmark::State& state) {
   state.SetLabel(label_of(matrix));
 }
 
-// The three pieces of a step on their own (one thread, 97 336 particles): the density
-// pass, the force pass (+ κ for Oldroyd-B) and a neighbour-list build, each per
-// fluid particle, so that a change to one is measured without the others' noise.
-enum class Piece { density, forces, neighbour_build };
+// The pieces of a step on their own (one thread, 97 336 particles): the density pass,
+// the force pass (+ κ for Oldroyd-B), a neighbour-list build, a whole refresh at a
+// rebuild (wrap, the spatial order, the list; the particles already in order, as after
+// a few steps) and the renumbering of every fluid array by a random permutation, each
+// per fluid particle, so that a change to one is measured without the others' noise.
+enum class Piece { density, forces, neighbour_build, neighbour_refresh, fluid_reorder };
 
 void step_piece(benchmark::State& state, Piece piece) {
   const int matrix = static_cast<int>(state.range(0));
@@ -84,11 +90,16 @@ void step_piece(benchmark::State& state, Piece piece) {
   vesph::Simulation sim(periodic_box(46, matrix));
   sim.refresh();
   vesph::System& s = sim.system();
+  std::vector<std::uint32_t> shuffled(s.particles.fluid_count);
+  std::iota(shuffled.begin(), shuffled.end(), 0u);
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(2));
   for (auto _ : state) {
     switch (piece) {
       case Piece::density: vesph::compute_number_density(s); break;
       case Piece::forces: benchmark::DoNotOptimize(vesph::compute_forces(s)); break;
       case Piece::neighbour_build: vesph::build_neighbour_list(s, s.particles.position); break;
+      case Piece::neighbour_refresh: vesph::VelocityVerlet::refresh_neighbours(s); break;
+      case Piece::fluid_reorder: vesph::reorder_fluid(s.particles, shuffled); break;
     }
   }
   const double n = static_cast<double>(s.particles.fluid_count);
@@ -101,6 +112,8 @@ void step_piece(benchmark::State& state, Piece piece) {
 BENCHMARK_CAPTURE(step_piece, density, Piece::density)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(step_piece, forces, Piece::forces)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(step_piece, neighbour_build, Piece::neighbour_build)->ArgName("polymer")->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(step_piece, neighbour_refresh, Piece::neighbour_refresh)->ArgName("polymer")->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(step_piece, fluid_reorder, Piece::fluid_reorder)->ArgName("polymer")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(full_step)
     ->ArgNames({"side", "threads", "polymer"})

@@ -17,7 +17,8 @@
 
 namespace vesph {
 namespace {
-constexpr std::uint64_t kMagic = 0x3630'4b43'4850'5356ULL;  // "VSPHCK06": 05 and the log scheme's conformation bases
+constexpr std::uint64_t kMagic = 0x3730'4b43'4850'5356ULL;  // "VSPHCK07": 06 and the fluid's stable ids
+constexpr std::uint64_t kMagicBeforeIds = 0x3630'4b43'4850'5356ULL;  // "VSPHCK06": 05 and the log scheme's conformation bases
 constexpr std::uint64_t kMagicBeforeBasis = 0x3530'4b43'4850'5356ULL;  // "VSPHCK05": 04 and the neighbour list's reference positions
 constexpr std::uint64_t kMagicBeforeReference = 0x3430'4b43'4850'5356ULL;  // "VSPHCK04": taken right after a rebuild
 constexpr std::uint64_t kMagicFamily = 0x0000'4b43'4850'5356ULL, kFamilyMask = 0x0000'ffff'ffff'ffffULL;  // "VSPHCK"
@@ -70,9 +71,11 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
   std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   std::uint64_t magic = 0;
   if (bytes.size() >= sizeof magic) std::memcpy(&magic, bytes.data(), sizeof magic);
-  const bool with_basis = magic == kMagic;
-  const bool with_reference = with_basis || magic == kMagicBeforeBasis;
-  if (magic != kMagic && magic != kMagicBeforeBasis && magic != kMagicBeforeReference)
+  const ParticleFormat particle_format = magic == kMagic          ? ParticleFormat::current
+                                         : magic == kMagicBeforeIds ? ParticleFormat::before_ids
+                                                                    : ParticleFormat::before_basis;
+  const bool with_reference = magic == kMagic || magic == kMagicBeforeIds || magic == kMagicBeforeBasis;
+  if (!with_reference && magic != kMagicBeforeReference)
     throw DamagedCheckpoint(path + ((magic & kFamilyMask) == kMagicFamily
                                         ? " was written by another vesph version (another checkpoint format)"
                                         : " is not a vesph checkpoint (or its header is damaged)") +
@@ -109,7 +112,12 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
       s.neighbours_built_at = in.value<double>();
       reference = in.eigen_vector<Vec3>();
     }
-    checkpoint_fields(in, p, with_basis);
+    checkpoint_fields(in, p, particle_format);
+    std::vector<bool> seen(p.fluid_count, false);
+    for (const std::uint32_t id : p.fluid_id) {
+      if (id >= seen.size() || seen[id]) throw DamagedCheckpoint(path + " is damaged (the fluid's ids are not a permutation)");
+      seen[id] = true;
+    }
     const bool has_spheres = in.value<std::uint8_t>() != 0;
     if (has_spheres != s.spheres.has_value()) throw std::runtime_error(path + " does not match the scene's spheres");
     if (s.spheres) checkpoint_fields(in, *s.spheres);

@@ -38,11 +38,12 @@ void write_microstructure(Hdf5Writer& h5, const System& system, const Microstruc
   const Particles& p = system.particles;
   const FlowFields& f = m.last_fields();
   if (f.viscous_dissipation.size() == p.fluid_count) {
-    h5.dataset("/particles/viscous_dissipation", f.viscous_dissipation, {p.fluid_count});
-    h5.dataset("/particles/flow_type", f.flow_type, {p.fluid_count});
-    h5.dataset("/particles/extension_rate", f.extension_rate, {p.fluid_count});
+    const std::vector<std::size_t> slots = slot_of_id(p);
+    h5.dataset("/particles/viscous_dissipation", in_id_order(f.viscous_dissipation, slots), {p.fluid_count});
+    h5.dataset("/particles/flow_type", in_id_order(f.flow_type, slots), {p.fluid_count});
+    h5.dataset("/particles/extension_rate", in_id_order(f.extension_rate, slots), {p.fluid_count});
     if (!f.elastic_dissipation.empty())
-      h5.dataset("/particles/elastic_dissipation", f.elastic_dissipation, {p.fluid_count});
+      h5.dataset("/particles/elastic_dissipation", in_id_order(f.elastic_dissipation, slots), {p.fluid_count});
   }
   h5.group("/pdf");
   if (system.polymer) write_histogram(h5, "/pdf/log10_trace_c", m.trace_c_pdf(), "log10(Tr c), fluid particles", "1");
@@ -112,21 +113,22 @@ void write_run_file(const std::string& path, const System& system, const RunResu
     }
 
     const Particles& p = system.particles;
+    const std::vector<std::size_t> slots = slot_of_id(p);  // the fluid rows in stable-id order
     h5.group("/particles");
     std::vector<Vec3> wrapped(p.position.size());
     for (std::size_t i = 0; i < wrapped.size(); ++i) wrapped[i] = system.box().wrap(p.position[i]);
-    h5.dataset("/particles/position", flatten(wrapped, 0, p.size()), {p.size(), 3});
+    h5.dataset("/particles/position", flatten(in_id_order(wrapped, slots), 0, p.size()), {p.size(), 3});
     std::vector<std::uint8_t> kind(p.size(), 0);
     for (std::size_t j = p.first_bottom_wall(); j < p.first_top_wall(); ++j) kind[j] = 1;
     for (std::size_t j = p.first_top_wall(); j < p.first_sphere_boundary(); ++j) kind[j] = 2;
     for (std::size_t j = p.first_sphere_boundary(); j < p.size(); ++j) kind[j] = 3;
     h5.dataset("/particles/kind", kind);
-    h5.dataset("/particles/velocity", flatten(p.velocity, 0, p.fluid_count), {p.fluid_count, 3});
-    h5.dataset("/particles/number_density", p.number_density, {p.fluid_count});
+    h5.dataset("/particles/velocity", flatten(in_id_order(p.velocity, slots), 0, p.fluid_count), {p.fluid_count, 3});
+    h5.dataset("/particles/number_density", in_id_order(p.number_density, slots), {p.fluid_count});
     if (p.has_polymer()) {
       std::vector<double> c;
       c.reserve(9 * p.fluid_count);
-      for (const Mat3& m : p.conformation)
+      for (const Mat3& m : in_id_order(p.conformation, slots))
         for (int a = 0; a < 3; ++a)
           for (int b = 0; b < 3; ++b) c.push_back(m(a, b));
       h5.dataset("/particles/conformation", c, {p.fluid_count, 3, 3});

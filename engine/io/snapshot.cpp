@@ -52,28 +52,31 @@ void write_snapshot(const std::string& dir, const System& s, const Microstructur
   const std::size_t n = p.size(), nf = p.fluid_count;
   std::vector<double> x(3 * n), v(3 * n, 0.0), trace(n, 0.0), theta(n, 0.0), q(n, 0.0);
   std::vector<std::uint8_t> kind(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
+  const std::vector<std::size_t> slots = slot_of_id(p);  // row k < nf: fluid particle k
+  for (std::size_t row = 0; row < n; ++row) {
+    const std::size_t i = row < nf ? slots[row] : row;
     const Vec3 w = s.box().wrap(p.position[i]);
-    for (int d = 0; d < 3; ++d) x[3 * i + d] = w[d];
+    for (int d = 0; d < 3; ++d) x[3 * row + d] = w[d];
     Vec3 vel = Vec3::Zero();
     if (i < nf) {
       vel = p.velocity[i];
     } else if (i < p.first_top_wall()) {
-      vel = s.walls.bottom_velocity(), kind[i] = 1;
+      vel = s.walls.bottom_velocity(), kind[row] = 1;
     } else if (i < p.first_sphere_boundary()) {
-      vel = s.walls.top_velocity(), kind[i] = 2;
+      vel = s.walls.top_velocity(), kind[row] = 2;
     } else {
       const std::size_t b = i - p.first_sphere_boundary(), k = s.spheres->body_of(b);
       vel = s.spheres->surface_velocity(k, s.spheres->offset[b]);
-      kind[i] = 3;
+      kind[row] = 3;
     }
-    for (int d = 0; d < 3; ++d) v[3 * i + d] = vel[d];
+    for (int d = 0; d < 3; ++d) v[3 * row + d] = vel[d];
   }
   const FlowFields& f = micro.last_fields();
-  for (std::size_t i = 0; i < nf; ++i) {
-    if (p.has_polymer()) trace[i] = p.conformation[i].trace();
-    if (!f.elastic_dissipation.empty()) theta[i] = f.elastic_dissipation[i];
-    if (f.flow_type.size() == nf) q[i] = f.flow_type[i];
+  for (std::size_t row = 0; row < nf; ++row) {
+    const std::size_t i = slots[row];
+    if (p.has_polymer()) trace[row] = p.conformation[i].trace();
+    if (!f.elastic_dissipation.empty()) theta[row] = f.elastic_dissipation[i];
+    if (f.flow_type.size() == nf) q[row] = f.flow_type[i];
   }
   const auto folder = std::filesystem::path(dir) / "snapshots";
   std::filesystem::create_directories(folder);

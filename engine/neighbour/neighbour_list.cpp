@@ -133,12 +133,28 @@ void list_in_chunks(std::size_t count, std::size_t chunk, std::vector<std::size_
   });
 }
 
+// Bits of v spread to every third position (v < 2²¹), for a 3-D Morton key.
+std::uint64_t spread_bits3(std::uint64_t v) {
+  v &= 0x1f'ffffULL;
+  v = (v | v << 32) & 0x1f'0000'0000'ffffULL;
+  v = (v | v << 16) & 0x1f'0000'ff00'00ffULL;
+  v = (v | v << 8) & 0x100f'00f0'0f00'f00fULL;
+  v = (v | v << 4) & 0x10c3'0c30'c30c'30c3ULL;
+  v = (v | v << 2) & 0x1249'2492'4924'9249ULL;
+  return v;
+}
+
 }  // namespace
 
 // Columns in x–y about two particle spacings wide, each sorted by z and cut into runs
 // of cluster_width: with 8 members a cluster is a block of about 2×2×2 spacings, whose
-// bounding box adds the least reach³ to the list for its width.
-void NeighbourList::form_clusters(const std::vector<Vec3>& x, std::size_t fluid_count, const Box& box) {
+// bounding box adds the least reach³ to the list for its width. The clusters are then
+// numbered along a Morton curve over (column x, column y, height in cluster heights), so
+// that clusters close in space are close in number: once the particles are stored in
+// this order (spatial_order), a cluster's partners lie in a few compact stretches of
+// memory instead of planes apart.
+NeighbourList::ClusterLayout NeighbourList::layout_clusters(const std::vector<Vec3>& x, std::size_t fluid_count,
+                                                            const Box& box) {
   double z_lo = box.periodic_z ? 0.0 : std::numeric_limits<double>::max(), z_hi = box.periodic_z ? box.length.z() : -z_lo;
   if (!box.periodic_z)
     for (std::size_t i = 0; i < fluid_count; ++i) {
@@ -164,31 +180,69 @@ void NeighbourList::form_clusters(const std::vector<Vec3>& x, std::size_t fluid_
     std::vector<std::size_t> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < fluid_count; ++i) order[fill[column_of(x[i])]++] = static_cast<std::uint32_t>(i);
   }
+  // Clusters in column order first (column by column, bottom to top).
   std::vector<std::size_t> first_cluster(column_count + 1, 0);
   for (std::size_t c = 0; c < column_count; ++c)
     first_cluster[c + 1] = first_cluster[c] + (start[c + 1] - start[c] + cluster_width - 1) / cluster_width;
   const std::size_t clusters = first_cluster.back();
-  members_.assign(clusters * cluster_width, 0);
-  cluster_size_.assign(clusters, 0);
-  cluster_of_.resize(fluid_count);
+  std::vector<std::uint64_t> key(clusters);
+  const double cluster_height = 2.0 * spacing;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, column_count), [&](const auto& r) {
     for (std::size_t c = r.begin(); c < r.end(); ++c) {
       const auto b = order.begin() + static_cast<std::ptrdiff_t>(start[c]);
       const auto e = order.begin() + static_cast<std::ptrdiff_t>(start[c + 1]);
       std::sort(b, e, [&](std::uint32_t i, std::uint32_t j) { return x[i].z() < x[j].z() || (x[i].z() == x[j].z() && i < j); });
-      const std::size_t n = start[c + 1] - start[c];
-      for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t cluster = first_cluster[c] + k / cluster_width;
-        const std::uint32_t i = order[start[c] + k];
-        members_[cluster * cluster_width + k % cluster_width] = i;
-        cluster_of_[i] = static_cast<std::uint32_t>(cluster);
-        ++cluster_size_[cluster];
+      const std::uint64_t cx = c % static_cast<std::size_t>(columns[0]), cy = c / static_cast<std::size_t>(columns[0]);
+      for (std::size_t k = first_cluster[c]; k < first_cluster[c + 1]; ++k) {
+        const double z = x[order[start[c] + (k - first_cluster[c]) * cluster_width]].z();
+        const auto height = static_cast<std::uint64_t>(std::max(0.0, std::floor((z - z_lo) / cluster_height)));
+        key[k] = spread_bits3(cx) | spread_bits3(cy) << 1 | spread_bits3(height) << 2;
       }
     }
   });
-  for (std::size_t c = 0; c < clusters; ++c)
-    for (std::size_t lane = cluster_size_[c]; lane < cluster_width; ++lane)
-      members_[c * cluster_width + lane] = members_[c * cluster_width + cluster_size_[c] - 1];
+  // Equal keys keep the column order, so the numbering is a function of the positions alone.
+  std::vector<std::uint32_t> by_key(clusters);
+  std::iota(by_key.begin(), by_key.end(), 0u);
+  std::sort(by_key.begin(), by_key.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b] || (key[a] == key[b] && a < b); });
+  std::vector<std::size_t> column_of_cluster(clusters);
+  for (std::size_t c = 0; c < column_count; ++c)
+    for (std::size_t k = first_cluster[c]; k < first_cluster[c + 1]; ++k) column_of_cluster[k] = c;
+
+  ClusterLayout layout;
+  layout.members.assign(clusters * cluster_width, 0);
+  layout.size.assign(clusters, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, clusters), [&](const auto& r) {
+    for (std::size_t n = r.begin(); n < r.end(); ++n) {
+      const std::size_t k = by_key[n], c = column_of_cluster[k];
+      const std::size_t from = start[c] + (k - first_cluster[c]) * cluster_width;
+      const std::size_t size = std::min(cluster_width, start[c + 1] - from);
+      std::uint32_t* m = &layout.members[n * cluster_width];
+      for (std::size_t lane = 0; lane < cluster_width; ++lane) m[lane] = order[from + std::min(lane, size - 1)];
+      layout.size[n] = static_cast<std::uint8_t>(size);
+    }
+  });
+  return layout;
+}
+
+std::vector<std::uint32_t> NeighbourList::spatial_order(const std::vector<Vec3>& x, std::size_t fluid_count,
+                                                        const Box& box) {
+  const ClusterLayout layout = layout_clusters(x, fluid_count, box);
+  std::vector<std::uint32_t> order;
+  order.reserve(fluid_count);
+  for (std::size_t c = 0; c < layout.size.size(); ++c)
+    order.insert(order.end(), &layout.members[c * cluster_width], &layout.members[c * cluster_width] + layout.size[c]);
+  return order;
+}
+
+void NeighbourList::form_clusters(const std::vector<Vec3>& x, std::size_t fluid_count, const Box& box) {
+  ClusterLayout layout = layout_clusters(x, fluid_count, box);
+  members_ = std::move(layout.members);
+  cluster_size_ = std::move(layout.size);
+  cluster_of_.resize(fluid_count);
+  for (std::size_t c = 0; c < cluster_size_.size(); ++c)
+    for (std::size_t lane = 0; lane < cluster_size_[c]; ++lane)
+      cluster_of_[members_[c * cluster_width + lane]] = static_cast<std::uint32_t>(c);
 }
 
 void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, const Box& box,

@@ -2,12 +2,13 @@
 // Verlet neighbour lists built from cell-linked lists, periodic in x, y (and z when
 // the box is fully periodic), as cluster-pair lists: the fluid particles are grouped
 // into clusters of `cluster_width` spatially close particles (columns in x–y sorted by
-// z), and each cluster lists every fluid particle within the reach of its bounding box,
-// its own members included, then the boundary particles (walls, sphere shells) within
-// that reach, sorted by index (so by wall and by sphere). A pair pass evaluates one
-// listed partner against all of a cluster's members at once with contiguous vector
-// arithmetic: the partner's data is read once per cluster instead of gathered once per
-// particle.
+// z, the clusters numbered along a Morton curve; the step stores the fluid in that
+// order, spatial_order), and each cluster lists every fluid particle within the reach
+// of its bounding box, its own members included, then the boundary particles (walls,
+// sphere shells) within that reach, sorted by index (so by wall and by sphere). A pair
+// pass evaluates one listed partner against all of a cluster's members at once with
+// contiguous vector arithmetic: the partner's data is read once per cluster instead of
+// gathered once per particle.
 // Each entry packs the partner index with the periodic image it was found in, so that
 // positions need not be wrapped between rebuilds and no pair loop does minimum-image
 // arithmetic. The image is two bits per axis (0, 1, 2 for −1, 0, +1 periods).
@@ -38,6 +39,13 @@ class NeighbourList {
   // particles, the rest boundary particles. Throws if the reach exceeds a period.
   void build(const std::vector<Vec3>& positions, std::size_t fluid_count, const Box& box,
              double cutoff, double skin);
+
+  // The fluid particles [0, fluid_count) cluster by cluster in the order build() numbers
+  // the clusters: order[new slot] = current slot. Stored in this order, each cluster's
+  // members are consecutive and nearby clusters are near in memory; it is a function of
+  // the positions only, so particles already in it get the identity.
+  [[nodiscard]] static std::vector<std::uint32_t> spatial_order(const std::vector<Vec3>& positions,
+                                                                std::size_t fluid_count, const Box& box);
 
   // True once a listed pair may have come closer than the cutoff from outside
   // the skin. Displacements are measured from the affine shear flow
@@ -76,6 +84,12 @@ class NeighbourList {
   [[nodiscard]] std::size_t bytes() const;
 
  private:
+  struct ClusterLayout {
+    std::vector<std::uint32_t> members;  // cluster_width per cluster, unused lanes repeating the last member
+    std::vector<std::uint8_t> size;
+  };
+  [[nodiscard]] static ClusterLayout layout_clusters(const std::vector<Vec3>& positions, std::size_t fluid_count,
+                                                     const Box& box);
   void form_clusters(const std::vector<Vec3>& positions, std::size_t fluid_count, const Box& box);
 
   std::vector<std::uint32_t> members_;       // cluster_width per cluster

@@ -27,7 +27,7 @@ bool in_averaging_window(double time, double interval, double average_from) {
 // Largest acceleration of a fluid particle or a sphere (the force limit of §6), and whose.
 struct PeakAcceleration {
   double value = 0.0;
-  std::size_t index = 0;
+  std::size_t index = 0;  // the fluid particle's stable id, or the sphere's number
   bool sphere = false;
 };
 
@@ -45,7 +45,7 @@ PeakAcceleration max_acceleration(const System& s, double dt) {
   const Max fluid = parallel_sum_over<Max>(p.fluid_count, [&](std::size_t i) {
     const Vec3 a = p.boundary_drag.empty() ? p.acceleration[i]
                                            : drag_filtered_acceleration(p.acceleration[i], p.boundary_drag[i], 0.5 * dt);
-    return Max{a.squaredNorm(), i};
+    return Max{a.squaredNorm(), p.fluid_id[i]};  // the stable id the error names
   });
   PeakAcceleration peak{std::sqrt(fluid.value), fluid.index, false};
   if (s.spheres && s.spheres->moves_freely)

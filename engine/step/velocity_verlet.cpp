@@ -14,6 +14,12 @@ void VelocityVerlet::refresh_neighbours(System& system) {
   const std::size_t moving_end = p.first_sphere_boundary();
   for (std::size_t i = 0; i < moving_end; ++i) p.position[i] = system.box().wrap(p.position[i]);
   if (system.spheres) wrap_spheres(*system.spheres, p, system.box());
+  // The fluid in the list's cluster order: a cluster's members, and its partners, are
+  // then near one another in memory (the passes read them once per cluster).
+  const std::vector<std::uint32_t> order = NeighbourList::spatial_order(p.position, p.fluid_count, system.box());
+  bool reordered = false;
+  for (std::size_t k = 0; k < order.size() && !reordered; ++k) reordered = order[k] != k;
+  if (reordered) reorder_fluid(p, order);
   system.neighbours_built_at = system.time;
   build_neighbour_list(system, p.position);
 }

@@ -1,6 +1,7 @@
 #include "engine/system/build_particles.hpp"
 
 #include <cmath>
+#include <numeric>
 
 namespace vesph {
 
@@ -46,6 +47,8 @@ Particles build_particles(const SceneSpec& spec) {
     for (std::size_t i = 0; i < n; ++i)
       p.velocity[i].x() = spec.shear_rate * (p.position[i].z() - 0.5 * spec.box.length.z());
   p.acceleration.assign(n, Vec3::Zero());
+  p.fluid_id.resize(n);
+  std::iota(p.fluid_id.begin(), p.fluid_id.end(), 0u);
   p.number_density.assign(n, 0.0);
   p.inverse_density.assign(n, 0.0);
   if (!spec.fluid.polymer) p.pressure_over_density2.assign(n, 0.0);

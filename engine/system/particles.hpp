@@ -44,6 +44,10 @@ struct Particles {
   // xz, yz; 1/time). The floored rule's extrapolation makes these pairs stiffer than
   // the viscous Δt limit allows, so the kicks take them implicitly (velocity_verlet.cpp).
   std::vector<std::array<double, 6>> boundary_drag;
+  // Fluid: the particle's stable number (its place in the scene's initial lattice order),
+  // which outputs and error messages use. The slots themselves are renumbered in the
+  // neighbour list's spatial order at list rebuilds (reorder_fluid).
+  std::vector<std::uint32_t> fluid_id;
 
   [[nodiscard]] std::size_t size() const { return position.size(); }
   [[nodiscard]] std::size_t first_bottom_wall() const { return fluid_count; }
@@ -53,14 +57,45 @@ struct Particles {
   [[nodiscard]] std::size_t bytes() const;
 };
 
+// Calls f(v) for every per-particle array that holds the fluid particles in slots
+// [0, fluid_count) (position also holds the boundary particles after them).
+template <class Self, class F>
+  requires std::same_as<std::remove_const_t<Self>, Particles>
+void for_each_fluid_array(Self& p, F&& f) {
+  f(p.position), f(p.velocity), f(p.acceleration), f(p.number_density), f(p.inverse_density);
+  f(p.pressure_over_density2), f(p.conformation), f(p.velocity_gradient), f(p.conformation_basis);
+  f(p.stress_over_density2), f(p.boundary_drag), f(p.fluid_id);
+}
+
+// Moves the fluid particles to new slots: new slot k holds what slot order[k] held
+// (order a permutation of [0, fluid_count)). Boundary particles keep their slots.
+void reorder_fluid(Particles& p, const std::vector<std::uint32_t>& order);
+
+// slot_of_id(p)[id] is the slot that holds fluid particle `id`: outputs list the fluid
+// in stable-id order through it.
+[[nodiscard]] std::vector<std::size_t> slot_of_id(const Particles& p);
+
+// A per-slot array in output order: fluid particle k's value in row k, then the entries
+// past the fluid (boundary particles) as they are.
+template <class T>
+[[nodiscard]] std::vector<T> in_id_order(const std::vector<T>& v, const std::vector<std::size_t>& slot_of_id) {
+  std::vector<T> out(v);
+  for (std::size_t k = 0; k < slot_of_id.size(); ++k) out[k] = v[slot_of_id[k]];
+  return out;
+}
+
+// What the checkpoint formats carried of the particles: before_basis (formats 04, 05)
+// lacks the log scheme's decompositions of c (the update then decomposes c), before_ids
+// (06) the fluid's stable ids (the slots were never renumbered then).
+enum class ParticleFormat { before_basis, before_ids, current };
+
 // The particle state a checkpoint carries (io/binary_stream.hpp's archives); what the
-// passes derive from it (1/d, P/d², Π/d²) is not stored. with_basis: false for the formats
-// written before the log scheme kept c's decomposition (the update then decomposes c).
+// passes derive from it (1/d, P/d², Π/d²) is not stored.
 template <class Archive, class Self>
   requires std::same_as<std::remove_const_t<Self>, Particles>
-void checkpoint_fields(Archive& a, Self& p, bool with_basis = true) {
+void checkpoint_fields(Archive& a, Self& p, ParticleFormat format = ParticleFormat::current) {
   a(p.position)(p.velocity)(p.acceleration)(p.number_density)(p.conformation)(p.velocity_gradient)(p.boundary_drag);
-  if (!with_basis) return;
+  if (format == ParticleFormat::before_basis) return;
   // Each basis as its twelve doubles: U column-major, then ℓ.
   std::vector<std::array<double, 12>> flat;
   if constexpr (Archive::writes)
@@ -80,6 +115,8 @@ void checkpoint_fields(Archive& a, Self& p, bool with_basis = true) {
       std::copy(flat[i].begin() + 9, flat[i].end(), p.conformation_basis[i].values.data());
     }
   }
+  // Before the ids, the fluid was never renumbered: the scene's identity ids stand.
+  if (format == ParticleFormat::current) a(p.fluid_id);
 }
 
 // Two planar walls z = 0 and z = L_z moving along x with −V_w and +V_w.
