@@ -73,7 +73,8 @@ void full_step(benchmark::State& state) {
   state.counters["steps_per_list_build"] =
       builds == 0 ? 0.0 : static_cast<double>(state.iterations()) / static_cast<double>(builds);
   state.counters["bytes_per_particle"] = static_cast<double>(sim.system().particles.bytes()) / n;
-  state.counters["list_bytes_per_particle"] = static_cast<double>(sim.system().neighbours.bytes()) / n;
+  state.counters["list_bytes_per_particle"] =
+      static_cast<double>(sim.system().neighbours.bytes() + sim.system().within_cutoff.bytes()) / n;
   state.SetLabel(label_of(matrix));
 }
 
@@ -107,6 +108,11 @@ void step_piece(benchmark::State& state, Piece piece) {
       benchmark::Counter(n * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["list_entries_per_particle"] = static_cast<double>(s.neighbours.entry_count()) / n;
   state.counters["pair_evaluations_per_particle"] = static_cast<double>(s.neighbours.pair_evaluations()) / n;
+  // The force pass evaluates only the entries the density pass kept (cutoff_entries.hpp).
+  std::size_t kept = 0;
+  for (std::size_t c = 0; c < s.neighbours.cluster_count(); ++c) kept += s.within_cutoff.fluid[c] + s.within_cutoff.boundary[c];
+  state.counters["force_pass_evaluations_per_particle"] =
+      static_cast<double>(kept * vesph::NeighbourList::cluster_width) / n;
   state.SetLabel(label_of(matrix));
 }
 BENCHMARK_CAPTURE(step_piece, density, Piece::density)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -26,26 +26,35 @@ struct PairGeometry {
   return {inv_r, rx * inv_r, ry * inv_r, rz * inv_r, kernel.derivative(rij)};
 }
 
-// Calls body(j, rx, ry, rz, r2) for listed entries [k_begin, k_end) of cluster c, with
-// r = x_member − x_j through the entry's image in the lanes. Entries beyond the
-// cutoff and each member against itself are not skipped: the kernel and its
-// derivative vanish exactly there, so every body must contribute zero at them.
+// Calls body(k, j, rx, ry, rz, r2) for entries [k_begin, k_end) of `entries` (the
+// list's, or a CutoffEntries' copy of some of cluster c's), j the partner and r =
+// x_member − x_j through the entry's image in the lanes. Entries beyond the cutoff and
+// each member against itself are not skipped: the kernel and its derivative vanish
+// exactly there, so every body must contribute zero at them.
 template <class Body>
-inline void for_each_cluster_entry(const NeighbourList& list, const Vec3* x, std::size_t c, std::size_t k_begin,
-                                   std::size_t k_end, Body&& body) {
+inline void for_each_cluster_entry_of(const NeighbourList& list, const std::uint32_t* entries, const Vec3* x,
+                                      std::size_t c, std::size_t k_begin, std::size_t k_end, Body&& body) {
   const std::uint32_t* m = list.cluster_members(c);
   const Lanes xi = lanes_of(m, [&](std::uint32_t i) { return x[i].x(); });
   const Lanes yi = lanes_of(m, [&](std::uint32_t i) { return x[i].y(); });
   const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
-  const std::uint32_t* entries = list.entries();
   const Vec3* shift = list.shift_of_image().data();
   for (std::size_t k = k_begin; k < k_end; ++k) {
     const std::uint32_t e = entries[k];
     const std::uint32_t j = NeighbourList::index_of(e);
     const Vec3 xj = x[j] + shift[NeighbourList::image_of(e)];
     const Lanes rx = xi - xj.x(), ry = yi - xj.y(), rz = zi - xj.z();
-    body(j, rx, ry, rz, rx * rx + ry * ry + rz * rz);
+    body(k, j, rx, ry, rz, rx * rx + ry * ry + rz * rz);
   }
+}
+
+// The same over the list's own entries [k_begin, k_end) of cluster c, body(j, rx, ry, rz, r2).
+template <class Body>
+inline void for_each_cluster_entry(const NeighbourList& list, const Vec3* x, std::size_t c, std::size_t k_begin,
+                                   std::size_t k_end, Body&& body) {
+  for_each_cluster_entry_of(list, list.entries(), x, c, k_begin, k_end,
+                            [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+                                const Lanes& r2) { body(j, rx, ry, rz, r2); });
 }
 
 }  // namespace vesph

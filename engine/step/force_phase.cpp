@@ -1,6 +1,7 @@
 #include "engine/step/force_phase.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
@@ -58,7 +59,8 @@ struct FluidPairSums {
 
 // Flattened for the reason fluid_kernel_sums (density_phase.cpp) is.
 template <bool Polymer>
-[[gnu::flatten, gnu::noinline]] FluidPairSums fluid_pair_sums(const NeighbourList& list, const Vec3* x, std::size_t c, const FluidPairData in) {
+[[gnu::flatten, gnu::noinline]] FluidPairSums fluid_pair_sums(const NeighbourList& list, const CutoffEntries& within,
+                                                               const Vec3* x, std::size_t c, const FluidPairData in) {
   const QuinticKernel kernel = in.kernel;
   const double* inv_d = in.inv_d;
   const double* p_over_d2 = in.p_over_d2;
@@ -72,8 +74,10 @@ template <bool Polymer>
   Lanes pi_scalar = 0.0;  // P_i/d_i² (Newtonian)
   if constexpr (!Polymer) pi_scalar = lanes_of(m, [&](std::uint32_t i) { return p_over_d2[i]; });
   FluidPairSums s;
-  for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.boundary_begin(c), [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
-                                         const Lanes& r2) {
+  const std::size_t begin = list.cluster_begin(c);
+  for_each_cluster_entry_of(list, within.entries.data(), x, c, begin, begin + within.fluid[c],
+                            [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+                                const Lanes& r2) {
     const auto [inv_r, ex, ey, ez, dw] = pair_geometry(kernel, rx, ry, rz, r2);
     const double inv_dj = inv_d[j];
     const Lanes vx = vix - vd[3 * j], vy = viy - vd[3 * j + 1], vz = viz - vd[3 * j + 2];
@@ -106,10 +110,11 @@ template <bool Polymer>
 // torque are summed over the lanes once per run of them. Drag: the scene's no-slip rule
 // is taken implicitly in the kicks, so the pairs' viscous stiffness is summed too.
 template <bool Polymer, bool Spheres, bool Drag>
-[[gnu::flatten, gnu::noinline]] void add_boundary_pairs(const NeighbourList& list, const Vec3* x, std::size_t c,
-                                         const FluidPairData in, const BoundaryPartner& boundary,
-                                         std::size_t sphere_count, FluidPairSums& s, Reactions& out) {
-  const std::size_t begin = list.boundary_begin(c), end = list.cluster_end(c);
+[[gnu::flatten, gnu::noinline]] void add_boundary_pairs(const NeighbourList& list, const CutoffEntries& within,
+                                                        const Vec3* x, std::size_t c, const FluidPairData in,
+                                                        const BoundaryPartner& boundary, std::size_t sphere_count,
+                                                        FluidPairSums& s, Reactions& out) {
+  const std::size_t begin = list.boundary_begin(c), end = begin + within.boundary[c];
   if (begin == end) return;
   const QuinticKernel kernel = in.kernel;
   const std::uint32_t* m = list.cluster_members(c);
@@ -140,8 +145,9 @@ template <bool Polymer, bool Spheres, bool Drag>
                                           sum_of_lanes(run_torque.z, members));
     run_force = run_torque = {0.0, 0.0, 0.0};
   };
-  for_each_cluster_entry(list, x, c, begin, end, [&](std::uint32_t j, const Lanes& rx, const Lanes& ry,
-                                                    const Lanes& rz, const Lanes& r2) {
+  for_each_cluster_entry_of(list, within.entries.data(), x, c, begin, end,
+                            [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+                                const Lanes& r2) {
     const auto [inv_r, ex, ey, ez, dw] = pair_geometry(kernel, rx, ry, rz, r2);
     const bool sphere = Spheres && boundary.is_sphere(j);
     const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz);
@@ -216,10 +222,14 @@ WallForces forces(System& system) {
 
   const bool store_drag = !p.boundary_drag.empty();
   const NeighbourList& list = system.neighbours;
+  const CutoffEntries& within = system.within_cutoff;
+  if (!within.found_for(list.builds(), system.time))
+    throw std::logic_error("compute_forces: the density pass has not run on these positions (its cutoff entries are "
+                           "of another list or time)");
   const Reactions total = parallel_accumulate_over<Reactions>(list.cluster_count(), [&](std::size_t c, Reactions& out) {
-    FluidPairSums sums = fluid_pair_sums<Polymer>(list, x, c, fluid);
-    if (store_drag) add_boundary_pairs<Polymer, Spheres, true>(list, x, c, fluid, boundary, sphere_count, sums, out);
-    else add_boundary_pairs<Polymer, Spheres, false>(list, x, c, fluid, boundary, sphere_count, sums, out);
+    FluidPairSums sums = fluid_pair_sums<Polymer>(list, within, x, c, fluid);
+    if (store_drag) add_boundary_pairs<Polymer, Spheres, true>(list, within, x, c, fluid, boundary, sphere_count, sums, out);
+    else add_boundary_pairs<Polymer, Spheres, false>(list, within, x, c, fluid, boundary, sphere_count, sums, out);
     const std::uint32_t* members = list.cluster_members(c);
     for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
       const std::size_t i = members[lane];

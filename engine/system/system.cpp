@@ -26,6 +26,7 @@ System make_system(const SceneSpec& spec) {
            .shear_rate = spec.shear_rate,
            .neighbour_skin = spec.numerics.neighbour_skin * spec.cutoff,
            .neighbours = {},
+           .within_cutoff = {},
            .neighbours_built_at = 0.0};
   if (spec.fluid.polymer)
     s.polymer = OldroydB{.viscosity = spec.fluid.polymer->viscosity,

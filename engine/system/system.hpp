@@ -10,6 +10,7 @@
 #include "engine/fluid/oldroyd_b.hpp"
 #include "engine/fluid/solvent.hpp"
 #include "engine/kernel/quintic.hpp"
+#include "engine/neighbour/cutoff_entries.hpp"
 #include "engine/neighbour/neighbour_list.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/solids/body_pair_law.hpp"
@@ -36,6 +37,7 @@ struct System {
   double shear_rate = 0.0;  // γ̇ the walls impose (0: unsheared); the neighbour list discounts its affine motion
   double neighbour_skin = 0.0;  // the neighbour list's reach beyond the cutoff (length)
   NeighbourList neighbours;
+  CutoffEntries within_cutoff;  // the density pass's, which the force pass of the same positions reads
   double neighbours_built_at = 0.0;  // time of the last neighbour-list build
   double time = 0.0;
   std::int64_t step = 0;
