@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstring>
 #include <iterator>
+#include <numeric>
 
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/binary_stream.hpp"
@@ -113,6 +114,10 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
       reference = in.eigen_vector<Vec3>();
     }
     checkpoint_fields(in, p, particle_format);
+    // The slots of an older format are the scene's lattice order: its ids are the identity,
+    // whatever the constructor's first list build renumbered this system to.
+    if (particle_format != ParticleFormat::current) std::iota(p.fluid_id.begin(), p.fluid_id.end(), 0u);
+    if (p.fluid_id.size() != p.fluid_count) throw DamagedCheckpoint(path + " is damaged (the fluid's ids)");
     std::vector<bool> seen(p.fluid_count, false);
     for (const std::uint32_t id : p.fluid_id) {
       if (id >= seen.size() || seen[id]) throw DamagedCheckpoint(path + " is damaged (the fluid's ids are not a permutation)");

@@ -17,7 +17,9 @@ namespace vesph {
 struct CutoffEntries {
   std::vector<std::uint32_t> entries;  // as many slots as the list has entries
   std::vector<std::uint32_t> fluid, boundary;  // per cluster: how many of each were kept
-  // What they were found for: the list build (NeighbourList::builds) and the time.
+  // What they were found for: the list build (NeighbourList::builds) and the time. The
+  // force pass refuses entries of another build or time; positions moved without either
+  // changing (only a test or tool could do so) need the density pass run again.
   std::size_t list_build = 0;
   double time = std::numeric_limits<double>::quiet_NaN();
 

@@ -115,7 +115,8 @@ void checkpoint_fields(Archive& a, Self& p, ParticleFormat format = ParticleForm
       std::copy(flat[i].begin() + 9, flat[i].end(), p.conformation_basis[i].values.data());
     }
   }
-  // Before the ids, the fluid was never renumbered: the scene's identity ids stand.
+  // Before the ids the fluid was never renumbered: a reader of such a format sets the
+  // identity (load_checkpoint).
   if (format == ParticleFormat::current) a(p.fluid_id);
 }
 

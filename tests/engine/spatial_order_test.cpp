@@ -1,21 +1,29 @@
 // The fluid's slots renumbered in the neighbour list's cluster order: the order is a
 // permutation that makes every cluster a run of consecutive slots and is the identity
 // on particles already in it; reorder_fluid moves every fluid array; and what a user
-// sees (run.h5's rows, the instability message, a resumed run) goes by the stable ids.
+// sees (run.h5's rows, the instability message, a resumed run, an older checkpoint read
+// back) goes by the stable ids.
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <numeric>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "engine/io/binary_stream.hpp"
+#include "engine/io/checkpoint.hpp"
 #include "engine/io/hdf5_reader.hpp"
 #include "engine/io/run_file.hpp"
 #include "engine/neighbour/neighbour_list.hpp"
+#include "engine/run/run_columns.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/step/instability.hpp"
 #include "engine/step/stability_check.hpp"
@@ -211,6 +219,58 @@ TEST(SpatialOrder, ARunStoppedBeforeRenumberingsResumesBitForBit) {
   EXPECT_EQ(resumed.system().particles.fluid_id, whole.system().particles.fluid_id);
   for (const auto& name : reference.series.names())
     EXPECT_EQ(reference.series.column(name), r.series.column(name)) << name;
+}
+
+// A checkpoint of the format before the ids (06) holds the slots in the scene's lattice
+// order: reading one back sets the identity ids, not the renumbering the constructor's
+// first list build left in the system. The 06 file is this version's, less its ids.
+TEST(SpatialOrder, ACheckpointOfTheFormatBeforeTheIdsReadsBackWithTheIdentityIds) {
+  test::SphereCase c;
+  c.deborah = 0.5;
+  c.strain = 0.3;
+  const SceneSpec spec = parse_scene_text(c.json());
+  const std::string checkpoint =
+      (std::filesystem::temp_directory_path() / ("vesph_format06_" + std::to_string(::getpid()) + ".bin")).string();
+  std::filesystem::remove(checkpoint);
+  RunControl control;
+  control.checkpoint_file = checkpoint;
+  std::int64_t steps = 0;
+  control.stop_requested = [&] { return ++steps == 3 ? 15 : 0; };
+  std::vector<std::uint32_t> ids;
+  {
+    Simulation first(spec);
+    EXPECT_THROW((void)first.run(control), RunInterrupted);
+    ids = first.system().particles.fluid_id;
+  }
+  std::ifstream in(checkpoint, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  BinaryWriter encoded;
+  encoded.vector(ids);
+  const auto at = std::search(bytes.begin(), bytes.end(), encoded.bytes().begin(), encoded.bytes().end());
+  ASSERT_NE(at, bytes.end());
+  bytes.erase(at, at + static_cast<std::ptrdiff_t>(encoded.bytes().size()));
+  ASSERT_EQ(bytes[7], '7');
+  bytes[7] = '6';  // "VSPHCK06"
+  const uLong crc = crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data()),
+                          static_cast<uInt>(bytes.size() - 4));
+  const auto stored = static_cast<std::uint32_t>(crc);
+  std::memcpy(bytes.data() + bytes.size() - 4, &stored, 4);
+  std::ofstream(checkpoint, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+
+  Simulation resumed(spec);
+  System& s = resumed.system();
+  std::size_t renumbered = 0;
+  for (std::size_t i = 0; i < s.particles.fluid_count; ++i) renumbered += s.particles.fluid_id[i] != i;
+  ASSERT_GT(renumbered, s.particles.fluid_count / 2) << "the constructor did not renumber; the test would not tell";
+  Microstructure micro(s);
+  std::vector<std::string> names = ColumnObserver(run_columns(s)).columns();
+  names.insert(names.end(), micro.columns().begin(), micro.columns().end());
+  TimeSeries series(names);
+  CheckpointProgress progress;
+  ASSERT_TRUE(load_checkpoint(checkpoint, s, progress, series, micro));
+  std::filesystem::remove(checkpoint);
+  for (std::size_t i = 0; i < s.particles.fluid_count; ++i) ASSERT_EQ(s.particles.fluid_id[i], i);
 }
 
 }  // namespace
