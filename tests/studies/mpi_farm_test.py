@@ -101,9 +101,12 @@ with tempfile.TemporaryDirectory() as tmp:
     members = {m["id"]: m["status"] for p in json.load(open(os.path.join(u, "study.json")))["points"] for m in p["members"]}
     check(members == {"p000-m00": "done", "p001-m00": "failed"}, "unstable run: members %s" % members)
 
-    # Runs long enough to be stopped mid-way, with checkpoints every tenth of a run.
+    # Runs long enough to be stopped mid-way, with checkpoints every tenth of a run: about 3 s
+    # each on one core, so that the runs holding checkpoints are still running when the
+    # killed rank's job is torn down (at strain 1.5, 1 s a run, a faster step once let them
+    # all finish, removing their checkpoints, before the teardown reached them).
     slow = copy.deepcopy(study)
-    slow["scene"]["run"]["strain"] = 1.5
+    slow["scene"]["run"]["strain"] = 4.5
     slow["sweep"]["fluid.sound_speed"] = [10, 12, 14]
     fs_ = os.path.join(tmp, "slow.json")
     json.dump(slow, open(fs_, "w"))
