@@ -5,6 +5,12 @@
 
 namespace vesph {
 
+// Four counts and twelve per-particle arrays. An array added to Particles changes this size:
+// it must then join for_each_fluid_array (or the renumbering at list rebuilds leaves it in
+// the old slots), bytes() and, if it is state, checkpoint_fields.
+static_assert(sizeof(Particles) == 4 * sizeof(std::size_t) + 12 * sizeof(std::vector<double>),
+              "a new Particles member: add it to for_each_fluid_array, bytes() and checkpoint_fields");
+
 std::size_t Particles::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
   return b(position) + b(velocity) + b(acceleration) + b(number_density) + b(inverse_density) +
