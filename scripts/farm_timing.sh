@@ -54,7 +54,10 @@ rm -rf "$out/farm_unbound"
 "${mpi_env[@]}" mpirun --bind-to none -np 2 build/vesph --threads 1 run "$study" --out "$out/farm_unbound" --quiet
 
 mkdir -p results/cluster
-/usr/bin/python3 - "$out" "$runs" "$rounds" "$(git describe --always --dirty)" "$(nproc)" \
+# Debian's interpreter (its python3-* packages), looked up on the system's default PATH
+# rather than the caller's, where another python3 may come first.
+python=$(command -v -p python3) || { echo "farm_timing.sh: no python3 on the system's default PATH (apt-get install python3)" >&2; exit 1; }
+"$python" - "$out" "$runs" "$rounds" "$(git describe --always --dirty)" "$(nproc)" \
   "$(lscpu | sed -n 's/^Model name: *//p')" "${total[tbb]}" "${total[farm]}" "${total[only_run]}" <<'EOF' > results/cluster/farm_timing.md
 import json, math, statistics, sys
 out, runs, rounds, commit, cores, cpu = sys.argv[1:7]

@@ -185,6 +185,27 @@ TEST(SpatialOrder, AnInstabilityNamesTheStableIdOfTheParticle) {
   }
 }
 
+// The run of `spec` stopped on request at step `stop_at`, which leaves its checkpoint at
+// `checkpoint`; what the stopped system held.
+struct StoppedRun {
+  std::vector<std::uint32_t> ids;
+  std::size_t list_builds = 0;
+};
+StoppedRun run_until_stopped(const SceneSpec& spec, const std::string& checkpoint, std::int64_t stop_at) {
+  std::filesystem::remove(checkpoint);
+  RunControl control;
+  control.checkpoint_file = checkpoint;
+  std::int64_t steps = 0;
+  control.stop_requested = [&] { return ++steps == stop_at ? 15 : 0; };
+  Simulation first(spec);
+  EXPECT_THROW((void)first.run(control), RunInterrupted);
+  return {first.system().particles.fluid_id, first.system().neighbours.builds()};
+}
+
+std::string temporary_checkpoint(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()) + ".bin")).string();
+}
+
 // Stopped before list rebuilds that renumber the slots, a run resumes to the
 // uninterrupted one bit for bit (the checkpoint carries the slots' order and ids).
 TEST(SpatialOrder, ARunStoppedBeforeRenumberingsResumesBitForBit) {
@@ -194,28 +215,16 @@ TEST(SpatialOrder, ARunStoppedBeforeRenumberingsResumesBitForBit) {
   const SceneSpec spec = parse_scene_text(c.json());
   Simulation whole(spec);
   const RunResult reference = whole.run();
-  const std::string checkpoint =
-      (std::filesystem::temp_directory_path() / ("vesph_spatial_resume_" + std::to_string(::getpid()) + ".bin")).string();
-  std::filesystem::remove(checkpoint);
+  const std::string checkpoint = temporary_checkpoint("vesph_spatial_resume");
+  const StoppedRun stopped = run_until_stopped(spec, checkpoint, 7);
   RunControl control;
   control.checkpoint_file = checkpoint;
-  std::int64_t steps = 0;
-  std::size_t builds_at_stop = 0;
-  std::vector<std::uint32_t> ids_at_stop;
-  control.stop_requested = [&] { return ++steps == 7 ? 15 : 0; };
-  {
-    Simulation first(spec);
-    EXPECT_THROW((void)first.run(control), RunInterrupted);
-    builds_at_stop = first.system().neighbours.builds();
-    ids_at_stop = first.system().particles.fluid_id;
-  }
-  control.stop_requested = {};
   Simulation resumed(spec);
   const RunResult r = resumed.run(control);
   std::filesystem::remove(checkpoint);
   EXPECT_EQ(r.resumed_from_sample, 0);
-  ASSERT_GT(whole.system().neighbours.builds(), builds_at_stop + 1) << "no list rebuild after the stop";
-  EXPECT_NE(resumed.system().particles.fluid_id, ids_at_stop) << "no renumbering after the stop";
+  ASSERT_GT(whole.system().neighbours.builds(), stopped.list_builds + 1) << "no list rebuild after the stop";
+  EXPECT_NE(resumed.system().particles.fluid_id, stopped.ids) << "no renumbering after the stop";
   EXPECT_EQ(resumed.system().particles.fluid_id, whole.system().particles.fluid_id);
   for (const auto& name : reference.series.names())
     EXPECT_EQ(reference.series.column(name), r.series.column(name)) << name;
@@ -229,19 +238,8 @@ TEST(SpatialOrder, ACheckpointOfTheFormatBeforeTheIdsReadsBackWithTheIdentityIds
   c.deborah = 0.5;
   c.strain = 0.3;
   const SceneSpec spec = parse_scene_text(c.json());
-  const std::string checkpoint =
-      (std::filesystem::temp_directory_path() / ("vesph_format06_" + std::to_string(::getpid()) + ".bin")).string();
-  std::filesystem::remove(checkpoint);
-  RunControl control;
-  control.checkpoint_file = checkpoint;
-  std::int64_t steps = 0;
-  control.stop_requested = [&] { return ++steps == 3 ? 15 : 0; };
-  std::vector<std::uint32_t> ids;
-  {
-    Simulation first(spec);
-    EXPECT_THROW((void)first.run(control), RunInterrupted);
-    ids = first.system().particles.fluid_id;
-  }
+  const std::string checkpoint = temporary_checkpoint("vesph_format06");
+  const std::vector<std::uint32_t> ids = run_until_stopped(spec, checkpoint, 3).ids;
   std::ifstream in(checkpoint, std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   in.close();
