@@ -5,6 +5,8 @@ if(VESPH_BUILD_BENCHMARKS)
   target_link_libraries(step_benchmark PRIVATE vesph_engine benchmark::benchmark TBB::tbb)
   add_executable(sphere_step_benchmark sphere_step_benchmark.cpp)
   target_link_libraries(sphere_step_benchmark PRIVATE vesph_engine benchmark::benchmark TBB::tbb)
+  add_executable(conformation_benchmark conformation_benchmark.cpp)
+  target_link_libraries(conformation_benchmark PRIVATE vesph_engine benchmark::benchmark)
 endif()
 
 add_executable(startup_couette_convergence startup_couette_convergence.cpp)

@@ -49,14 +49,15 @@ target_link_libraries(vesph_engine
   PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB)
 target_include_directories(vesph_engine PRIVATE ${HDF5_C_INCLUDE_DIRS})
-# The two pair passes and the observers that share their pair loops run their pair
-# arithmetic on vectors of eight doubles (std::experimental::simd, engine/core/lanes.hpp).
+# The two pair passes, the observers that share their pair loops and the log-conformation
+# update run their arithmetic on vectors of eight doubles (std::experimental::simd, engine/core/lanes.hpp).
 # They are an object library of their own, the only files given the machine's instruction
 # set, so that the vectors are AVX-512 registers where the build machine has them (Eigen's
 # alignment is pinned project-wide in the top-level CMakeLists.txt so that it does not
 # change with it). GCC 12 warns "'__Y' may be used uninitialized" inside its own
 # _mm512_sqrt_pd (the intrinsic's deliberately undefined pass-through operand), hence the -Wno.
 add_library(vesph_engine_vectorised OBJECT
+  fluid/log_conformation_lanes.cpp
   step/density_phase.cpp
   step/force_phase.cpp
   observe/flow_fields.cpp

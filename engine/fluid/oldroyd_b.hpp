@@ -1,5 +1,7 @@
 #pragma once
 // Single-mode Oldroyd-B matrix in the GENERIC/SPH form of the paper (2.1)–(2.5).
+#include <cstddef>
+
 #include "engine/core/box.hpp"
 #include "engine/core/symmetric_eigen.hpp"
 #include "engine/scene/scene_spec.hpp"
@@ -28,9 +30,15 @@ struct OldroydB {
   // positivity-preserving scheme); the relaxation is backward Euler, so the step is
   // stable for any h/λ and tends to the quasi-steady c = I + λ(κ + κᵀ) when λ ≪ h.
   [[nodiscard]] Mat3 advance(const Mat3& c, const Mat3& kappa, double h) const;
-  // The log scheme's advance given c's decomposition `basis` when it is still c's (c ==
-  // basis.tensor(); otherwise c is decomposed afresh), which it replaces by the new c's.
+  // The log scheme's advance given c's decomposition `basis` when it is still c's (c equal
+  // to the tensor the last update formed from it; otherwise c is decomposed afresh), which
+  // it replaces by the new c's.
   [[nodiscard]] Mat3 advance_log(const Mat3& c, SymmetricEigen& basis, const Mat3& kappa, double h) const;
+  // The same for particles k < count ≤ 8 at once, c[k] and basis[k] in place: one particle in
+  // each lane of the vector units (engine/fluid/log_conformation_lanes.cpp); each particle's
+  // result is the one it gets alone.
+  void advance_log_lanes(Mat3* c, SymmetricEigen* basis, const Mat3* kappa, std::size_t count, double h) const;
+  static constexpr std::size_t log_update_lanes = 8;
 
   // θ^elast = (η_p / 2λ²)(Tr c + Tr c⁻¹ − 6), the elastic dissipation (3.2).
   [[nodiscard]] double elastic_dissipation(const Mat3& c) const;

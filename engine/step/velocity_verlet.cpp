@@ -1,5 +1,7 @@
 #include "engine/step/velocity_verlet.hpp"
 
+#include <algorithm>
+
 #include "engine/solids/rigid_motion.hpp"
 #include "engine/step/body_pair_phase.hpp"
 #include "engine/step/boundary_drag.hpp"
@@ -44,14 +46,24 @@ void VelocityVerlet::half_kick(System& system, double h) {
   Particles& p = system.particles;
   const bool drag = !p.boundary_drag.empty();
   auto kick = [&](std::size_t i) { p.velocity[i] += h * drag_filtered_acceleration(p.acceleration[i], p.boundary_drag[i], h); };
-  if (system.polymer) {
+  if (system.polymer && !p.conformation_basis.empty()) {
+    // The log update takes the particles eight at a time, one in each vector lane.
     const OldroydB& law = *system.polymer;
-    const bool log = !p.conformation_basis.empty();
+    constexpr std::size_t width = OldroydB::log_update_lanes;
+    parallel_over((p.fluid_count + width - 1) / width, [&](std::size_t batch) {
+      const std::size_t first = batch * width, count = std::min(width, p.fluid_count - first);
+      for (std::size_t i = first; i < first + count; ++i) {
+        if (drag) kick(i);
+        else p.velocity[i] += h * p.acceleration[i];
+      }
+      law.advance_log_lanes(&p.conformation[first], &p.conformation_basis[first], &p.velocity_gradient[first], count, h);
+    }, kClusterGrain);
+  } else if (system.polymer) {
+    const OldroydB& law = *system.polymer;
     parallel_over(p.fluid_count, [&](std::size_t i) {
       if (drag) kick(i);
       else p.velocity[i] += h * p.acceleration[i];
-      p.conformation[i] = log ? law.advance_log(p.conformation[i], p.conformation_basis[i], p.velocity_gradient[i], h)
-                              : law.advance(p.conformation[i], p.velocity_gradient[i], h);
+      p.conformation[i] = law.advance(p.conformation[i], p.velocity_gradient[i], h);
     });
   } else if (drag) {
     parallel_over(p.fluid_count, kick);

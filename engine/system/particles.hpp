@@ -34,7 +34,7 @@ struct Particles {
   std::vector<Mat3> conformation;       // c_i
   std::vector<Mat3> velocity_gradient;  // κ_i, κ_αβ ≈ ∂v_α/∂x_β
   // Log-conformation scheme only: c_i's eigen-decomposition as the last update left it
-  // (c_i == conformation_basis[i].tensor()), where the next update starts.
+  // (c_i is U diag(ℓ) Uᵀ as that update formed it), where the next update starts.
   std::vector<SymmetricEigen> conformation_basis;
   // Π_i/d_i² from the density pass, symmetric (xx, yy, zz, xy, xz, yz): the force
   // pass reads 6 numbers per partner instead of P_j/d_j² and all of c_j.

@@ -4,8 +4,10 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "engine/fluid/oldroyd_b.hpp"
 
@@ -40,10 +42,14 @@ TEST_P(ConformationScheme_, StartUpOfSimpleShearConvergesToTheExactTransient) {
     // only to its first-order truncation error, counted in err.
     const double err = std::abs(c(0, 2) - cxz) + std::abs(c(0, 0) - cxx) + std::abs(c(2, 2) - 1.0);
     EXPECT_NEAR(c(1, 1), 1.0, 1e-9);
-    if (GetParam() == ConformationScheme::direct) EXPECT_NEAR(c(2, 2), 1.0, 1e-12);
+    if (GetParam() == ConformationScheme::direct) {
+      EXPECT_NEAR(c(2, 2), 1.0, 1e-12);
+    }
     // The sub-step is first order (explicit convection, implicit relaxation):
     // error ≈ C h, so it halves with h and is small at 800 steps.
-    if (previous > 0) EXPECT_NEAR(previous / err, 2.0, 0.2) << steps << " steps";
+    if (previous > 0) {
+      EXPECT_NEAR(previous / err, 2.0, 0.2) << steps << " steps";
+    }
     previous = err;
   }
   EXPECT_LT(previous, 0.01 * cxx);
@@ -158,6 +164,140 @@ TEST(ConformationUpdate, LogAdvanceMatchesALongDoubleReferenceNearDegenerateEige
       worst = std::max(worst, (got - reference).norm() / scale);
     }
     EXPECT_LT(worst, 1e-8) << kinds[kind];
+  }
+}
+
+// A random rotation, from a normalised random quaternion.
+Mat3 random_rotation(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Quaterniond q(u(rng), u(rng), u(rng), u(rng));
+  q.normalize();
+  return q.toRotationMatrix();
+}
+
+// near_diagonal_eigen on the tensors the log update hands it (diagonal but for a step's
+// change, with distinct, equal and nearly equal diagonal entries) and on tensors far from
+// diagonal (where it must still be right, through the general solver): R orthonormal,
+// R diag(values) Rᵀ = m, and the eigenvalues those of Eigen's iterative solver. Every
+// operation rounds once, and a tensor takes at most a few dozen rotations, so each is
+// held to 1e-14 of the tensor's size.
+TEST(ConformationUpdate, NearDiagonalEigenDiagonalisesTheTensorsTheLogUpdateMeets) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const char* kinds[] = {"distinct, off-diagonal 1e-3", "distinct, off-diagonal 1e-7", "double diagonal entry",
+                         "diagonal entries 1e-9 apart", "all equal (near I)", "far from diagonal"};
+  for (int kind = 0; kind < 6; ++kind) {
+    double worst = 0.0;
+    for (int trial = 0; trial < 2000; ++trial) {
+      Mat3 off;
+      for (int k = 0; k < 9; ++k) off.data()[k] = u(rng);
+      off = (0.5 * (off + off.transpose())).eval();
+      off.diagonal().setZero();
+      Vec3 d(u(rng), 2.0 + u(rng), 5.0 + u(rng));
+      Mat3 m;
+      switch (kind) {
+        case 0: m = Mat3(d.asDiagonal()) + 1e-3 * off; break;
+        case 1: m = Mat3(d.asDiagonal()) + 1e-7 * off; break;
+        case 2: d[1] = d[0]; m = Mat3(d.asDiagonal()) + 1e-3 * off; break;
+        case 3: d[1] = d[0] + 1e-9; m = Mat3(d.asDiagonal()) + 1e-4 * off; break;
+        case 4: m = 1e-6 * off; break;
+        default: m = Mat3(d.asDiagonal()) + 3.0 * off; break;
+      }
+      const SymmetricEigen e = near_diagonal_eigen(m);
+      const double scale = 1.0 + m.norm();
+      Vec3 sorted = e.values;
+      std::sort(sorted.data(), sorted.data() + 3);
+      const Vec3 exact = Eigen::SelfAdjointEigenSolver<Mat3>(m).eigenvalues();
+      worst = std::max({worst, (e.vectors.transpose() * e.vectors - Mat3::Identity()).norm(),
+                        (e.vectors * e.values.asDiagonal() * e.vectors.transpose() - m).norm() / scale,
+                        (sorted - exact).norm() / scale});
+    }
+    EXPECT_LT(worst, 1e-14) << kinds[kind];
+  }
+}
+
+// Particles in a stretched, rotating flow, each with its own history: c's and their kept
+// decompositions after `updates` log updates under a mixed κ (shear, extension, rotation)
+// at De up to 3. Particle 5 has a double eigenvalue 1 (c = I + a n nᵀ, relaxing at rest) and
+// a κ that splits it, so that its next update rotates at large angles (the scalar solver's
+// case); particle 6's c was changed after its last update (its kept
+// decomposition is stale); particle 7 is at rest at c = I.
+struct Histories {
+  std::vector<Mat3> c, kappa;
+  std::vector<SymmetricEigen> basis;
+};
+
+Histories particle_histories(const OldroydB& law, int updates, double h) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Histories p;
+  for (int i = 0; i < 8; ++i) {
+    Mat3 k;
+    for (int e = 0; e < 9; ++e) k.data()[e] = 0.5 * u(rng);
+    k(0, 2) += 3.0 * std::abs(u(rng));
+    k -= (k.trace() / 3.0) * Mat3::Identity();
+    if (i == 7) k.setZero();
+    SymmetricEigen basis;
+    Mat3 c = Mat3::Identity();
+    if (i == 5) {
+      const Mat3 r = random_rotation(rng);
+      c = r * Vec3(1.0, 1.0, 3.0).asDiagonal() * r.transpose();
+    }
+    // Relaxation alone keeps c = I + a n nᵀ: the double eigenvalue 1 stays.
+    for (int s = 0; s < updates; ++s) c = law.advance_log(c, basis, i == 5 ? Mat3::Zero() : k, h);
+    if (i == 6) c(0, 1) = c(1, 0) = c(0, 1) * (1.0 + 1e-3);
+    p.c.push_back(c);
+    p.kappa.push_back(k);
+    p.basis.push_back(basis);
+  }
+  return p;
+}
+
+// Each lane computes what its particle computes alone: the same bits whatever shares its
+// batch, in whichever lane, and in a partly filled batch (the fluid's last).
+TEST(ConformationUpdate, LogUpdateInLanesGivesEachParticleItsOwnResult) {
+  const OldroydB law{.viscosity = 1.0, .relaxation_time = 0.7, .scheme = ConformationScheme::log};
+  const double h = 1e-3;
+  Histories batch = particle_histories(law, 300, h);
+  Histories alone = batch, reversed = batch;
+  std::reverse(reversed.c.begin(), reversed.c.end());
+  std::reverse(reversed.kappa.begin(), reversed.kappa.end());
+  std::reverse(reversed.basis.begin(), reversed.basis.end());
+  Histories partial = batch;
+  law.advance_log_lanes(batch.c.data(), batch.basis.data(), batch.kappa.data(), 8, h);
+  law.advance_log_lanes(reversed.c.data(), reversed.basis.data(), reversed.kappa.data(), 8, h);
+  law.advance_log_lanes(partial.c.data(), partial.basis.data(), partial.kappa.data(), 5, h);
+  law.advance_log_lanes(partial.c.data() + 5, partial.basis.data() + 5, partial.kappa.data() + 5, 3, h);
+  for (int i = 0; i < 8; ++i) {
+    alone.c[i] = law.advance_log(alone.c[i], alone.basis[i], alone.kappa[i], h);
+    for (const Histories* other : {&batch, &partial}) {
+      EXPECT_EQ(other->c[i], alone.c[i]) << "particle " << i;
+      EXPECT_EQ(other->basis[i].vectors, alone.basis[i].vectors) << "particle " << i;
+      EXPECT_EQ(other->basis[i].values, alone.basis[i].values) << "particle " << i;
+    }
+    EXPECT_EQ(reversed.c[7 - i], alone.c[i]) << "particle " << i;
+  }
+}
+
+// The kept decompositions against the update that decomposes c afresh every time (what
+// OldroydB::advance does): after 20 000 updates the two agree to the accumulated round-off
+// (a few ulps per update, so 20 000 · 4 · 1.1e-16 ≈ 1e-11 at most), and the kept
+// eigenvectors are orthonormal to a few ulps (1e-14), as after one update: they do not
+// drift (without the update's polar correction they were 5e-13 off here, growing).
+TEST(ConformationUpdate, KeptDecompositionsFollowTheFreshlyDecomposedUpdate) {
+  const OldroydB law{.viscosity = 1.0, .relaxation_time = 0.7, .scheme = ConformationScheme::log};
+  const double h = 1e-4;
+  Histories kept = particle_histories(law, 0, h);
+  std::vector<Mat3> fresh = kept.c;
+  for (int s = 0; s < 20000; ++s)
+    for (int i = 0; i < 8; ++i) {
+      kept.c[i] = law.advance_log(kept.c[i], kept.basis[i], kept.kappa[i], h);
+      fresh[i] = law.advance(fresh[i], kept.kappa[i], h);
+    }
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_LT((kept.c[i] - fresh[i]).norm() / fresh[i].norm(), 1e-11) << "particle " << i;
+    const Mat3& v = kept.basis[i].vectors;
+    EXPECT_LT((v.transpose() * v - Mat3::Identity()).norm(), 1e-14) << "particle " << i;
   }
 }
 
