@@ -1,7 +1,8 @@
 // Cost of one conformation update per particle (one core), direct and log-conformation,
-// on tensors and velocity gradients of a sheared Oldroyd-B fluid at De 0.1–3: each
-// particle keeps its own κ (shear plus a random part) and c, advanced in place, so that the
-// log scheme's kept decompositions are those a run carries from step to step.
+// in two populations: a sheared Oldroyd-B fluid at De 0.1–3 (each particle keeps its own κ,
+// shear plus a random part, and c, advanced in place, so that the log scheme's kept
+// decompositions are those a run carries from step to step), and a fluid near rest (c near
+// I: nearly equal eigenvalues, the log update's costly case; the step benchmark's box).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -20,7 +21,7 @@ struct Population {
   std::vector<vesph::SymmetricEigen> basis;
 };
 
-Population sheared_population(std::size_t n, const vesph::OldroydB& law, double h) {
+Population sheared_population(std::size_t n, const vesph::OldroydB& law, double h, bool near_rest) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0), de(0.1, 3.0);
   Population p;
@@ -28,8 +29,8 @@ Population sheared_population(std::size_t n, const vesph::OldroydB& law, double 
   p.basis.assign(n, vesph::SymmetricEigen{});
   p.kappa.resize(n);
   for (auto& k : p.kappa) {
-    for (int e = 0; e < 9; ++e) k.data()[e] = 0.3 * u(rng);
-    k(0, 2) += de(rng) / law.relaxation_time;
+    for (int e = 0; e < 9; ++e) k.data()[e] = (near_rest ? 1e-3 : 0.3) * u(rng);
+    if (!near_rest) k(0, 2) += de(rng) / law.relaxation_time;
     k -= (k.trace() / 3.0) * vesph::Mat3::Identity();  // incompressible
   }
   // Two relaxation times of start-up: stretched, rotated tensors with their decompositions.
@@ -41,12 +42,12 @@ Population sheared_population(std::size_t n, const vesph::OldroydB& law, double 
 }
 
 void conformation_update(benchmark::State& state) {
-  const bool log = state.range(0) != 0;
+  const bool log = state.range(0) != 0, near_rest = state.range(1) != 0;
   const double h = 5e-4;
   const vesph::OldroydB law{.viscosity = 0.5,
                             .relaxation_time = 1.0,
                             .scheme = log ? vesph::ConformationScheme::log : vesph::ConformationScheme::direct};
-  Population p = sheared_population(kParticles, law, h);
+  Population p = sheared_population(kParticles, law, h, near_rest);
   constexpr std::size_t width = vesph::OldroydB::log_update_lanes;  // as the step takes them
   for (auto _ : state) {
     if (log) {
@@ -62,6 +63,6 @@ void conformation_update(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(conformation_update)->ArgName("log")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(conformation_update)->ArgNames({"log", "near_rest"})->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -57,6 +57,7 @@ target_include_directories(vesph_engine PRIVATE ${HDF5_C_INCLUDE_DIRS})
 # change with it). GCC 12 warns "'__Y' may be used uninitialized" inside its own
 # _mm512_sqrt_pd (the intrinsic's deliberately undefined pass-through operand), hence the -Wno.
 add_library(vesph_engine_vectorised OBJECT
+  core/near_diagonal_eigen.cpp
   fluid/log_conformation_lanes.cpp
   step/density_phase.cpp
   step/force_phase.cpp

@@ -16,27 +16,10 @@ struct SymmetricEigen {
 SymmetricEigen symmetric_eigen(const Mat3& t);
 
 // The decomposition of a symmetric tensor that is already nearly diagonal, by Jacobi
-// rotations from the identity. The log-conformation update writes log c + h dΨ/dt in the
-// eigenbasis of the c it starts from, where the off-diagonal entries are of the order of the
-// step's change: there each sweep's three rotations are small-angle, computed at once by a
-// series (a division each, no square root or trigonometric function), and two sweeps bring
-// the entries to round-off. Where two eigenvalues nearly meet it turns to exact cyclic
-// Jacobi rotations, which stay accurate there, where the closed form does not. Here
-// `vectors` is the rotation R with m = R diag(values) Rᵀ; values keep the diagonal's order
-// to within the rotations' mixing.
+// rotations from the identity: small-angle ones where they suffice, exact ones where two
+// eigenvalues nearly meet (engine/core/near_diagonal_eigen.cpp says why; it holds the lane
+// form, for eight tensors at once, that this runs with one). `vectors` is the rotation R
+// with m = R diag(values) Rᵀ; values keep the diagonal's order to within the rotations' mixing.
 SymmetricEigen near_diagonal_eigen(const Mat3& m);
-
-// near_diagonal_eigen's constants, shared with the log-conformation update's lane form
-// (engine/fluid/log_conformation_lanes.cpp):
-// - an off-diagonal entry below kNegligibleOffDiagonal·(1 + |m_pp| + |m_qq|) is round-off:
-//   m is log c, dimensionless and near 0 where c is near I, and an entry ε moves c by ≈ ℓε;
-// - a rotation is small-angle where |m_pq| < kSmallRotation·|m_qq − m_pp|, as in every
-//   sweep but where two eigenvalues nearly meet;
-// - after kMaxJacobiSweeps sweeps a tensor still not diagonal (a step far beyond the explicit
-//   limit h|κ| ≪ 1) goes to the general solver; a near-diagonal one needs two or three, as
-//   the off-diagonal part falls quadratically from one sweep to the next.
-inline constexpr double kNegligibleOffDiagonal = 0x1p-56;  // 1.4e-17
-inline constexpr double kSmallRotation = 1e-3;
-inline constexpr int kMaxJacobiSweeps = 8;
 
 }  // namespace vesph
