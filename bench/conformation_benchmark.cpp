@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -33,7 +34,8 @@ Population sheared_population(std::size_t n, const vesph::OldroydB& law, double 
     if (!near_rest) k(0, 2) += de(rng) / law.relaxation_time;
     k -= (k.trace() / 3.0) * vesph::Mat3::Identity();  // incompressible
   }
-  // Two relaxation times of start-up: stretched, rotated tensors with their decompositions.
+  // Two relaxation times of start-up: stretched, rotated tensors with their decompositions
+  // (the log update's, for either scheme: the direct update is timed on the same c's).
   const int steps = static_cast<int>(2.0 * law.relaxation_time / h);
   for (int s = 0; s < steps; ++s)
     for (std::size_t i = 0; i < n; ++i)

@@ -8,11 +8,15 @@
 
 namespace vesph {
 
-struct LaneMat3 {
-  Lanes e[3][3];
-  Lanes& operator()(int i, int j) { return e[i][j]; }
-  const Lanes& operator()(int i, int j) const { return e[i][j]; }
+// A template on the lane type for the reason LaneTriple is one (lanes.hpp): a source built
+// for another instruction set gets a distinct type, not a second definition of this one.
+template <class L>
+struct LaneMatrix3 {
+  L e[3][3];
+  L& operator()(int i, int j) { return e[i][j]; }
+  const L& operator()(int i, int j) const { return e[i][j]; }
 };
+using LaneMat3 = LaneMatrix3<Lanes>;
 
 // Lane l holds entry(l, i, j) at (i, j).
 template <class Entry>

@@ -1,7 +1,6 @@
 #include "engine/fluid/oldroyd_b.hpp"
 
 #include <Eigen/LU>
-#include <cmath>
 #include <limits>
 
 namespace vesph {

@@ -57,7 +57,7 @@ void VelocityVerlet::half_kick(System& system, double h) {
         else p.velocity[i] += h * p.acceleration[i];
       }
       law.advance_log_lanes(&p.conformation[first], &p.conformation_basis[first], &p.velocity_gradient[first], count, h);
-    }, kClusterGrain);
+    }, kParticleGrain / width);
   } else if (system.polymer) {
     const OldroydB& law = *system.polymer;
     parallel_over(p.fluid_count, [&](std::size_t i) {

@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -83,8 +85,9 @@ INSTANTIATE_TEST_SUITE_P(Schemes, ConformationScheme_,
                          [](const auto& info) { return info.param == ConformationScheme::log ? "log" : "direct"; });
 
 // The log-conformation advance (Fattal & Kupferman's rotation-stretching split, no
-// relaxation) written out independently in long double with the iterative eigensolver,
-// as the reference for the engine's closed-form decompositions.
+// relaxation) written out independently in long double with the iterative eigensolver and
+// the decomposition of log c in the lab frame, as the reference for the engine's (c met
+// afresh in closed form, the advected log c by rotations in c's eigenbasis).
 using MatL = Eigen::Matrix<long double, 3, 3>;
 MatL reference_log_advance(const MatL& c, const MatL& kappa, long double h) {
   using VecL = Eigen::Matrix<long double, 3, 1>;
@@ -113,8 +116,9 @@ MatL reference_log_advance(const MatL& c, const MatL& kappa, long double h) {
   return back.eigenvectors() * e.asDiagonal() * back.eigenvectors().transpose();
 }
 
-// The closed-form eigensolver loses its eigenvectors' accuracy where two eigenvalues meet;
-// the engine then falls back to the iterative one. Over random tensors (Tr c up to 3 + 2·100²),
+// The closed-form eigensolver loses its eigenvectors' accuracy where two eigenvalues meet
+// (the engine then falls back to the iterative one), and the rotations that re-diagonalise
+// the advected log c turn from small-angle to exact ones there. Over random tensors (Tr c up to 3 + 2·100²),
 // strongly stretched ones (eigenvalues 1e4, 1, 1e-2), ones near the identity, and ones with a
 // double or nearly double eigenvalue off the axes, the advance stays within 1e-8 of the
 // step's own update |c_new − c| (the iterative solver in double: within 4e-10; the closed
@@ -177,14 +181,16 @@ Mat3 random_rotation(std::mt19937& rng) {
 
 // near_diagonal_eigen on the tensors the log update hands it (diagonal but for a step's
 // change, with distinct, equal and nearly equal diagonal entries) and on tensors far from
-// diagonal (where it must still be right, through the general solver): R orthonormal,
+// diagonal (where it must still be right, through exact rotations): R orthonormal,
 // R diag(values) Rᵀ = m, and the eigenvalues those of Eigen's iterative solver. Every
 // operation rounds once, and a tensor takes at most a few dozen rotations, so each is
-// held to 1e-14 of the tensor's size.
+// held to 1e-14 of the tensor's size. The tensors with distinct diagonal entries take the
+// small-angle path alone, in at most three sweeps (the off-diagonal part squares each
+// time): a wrong series would leave them to the exact rotations, right but slow.
 TEST(ConformationUpdate, NearDiagonalEigenDiagonalisesTheTensorsTheLogUpdateMeets) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const char* kinds[] = {"distinct, off-diagonal 1e-3", "distinct, off-diagonal 1e-7", "double diagonal entry",
+  const char* kinds[] = {"distinct, off-diagonal 5e-4", "distinct, off-diagonal 1e-7", "double diagonal entry",
                          "diagonal entries 1e-9 apart", "all equal (near I)", "far from diagonal"};
   for (int kind = 0; kind < 6; ++kind) {
     double worst = 0.0;
@@ -193,17 +199,23 @@ TEST(ConformationUpdate, NearDiagonalEigenDiagonalisesTheTensorsTheLogUpdateMeet
       for (int k = 0; k < 9; ++k) off.data()[k] = u(rng);
       off = (0.5 * (off + off.transpose())).eval();
       off.diagonal().setZero();
-      Vec3 d(u(rng), 2.0 + u(rng), 5.0 + u(rng));
+      Vec3 d(u(rng), 3.0 + u(rng), 6.0 + u(rng));  // gaps of at least 1
       Mat3 m;
       switch (kind) {
-        case 0: m = Mat3(d.asDiagonal()) + 1e-3 * off; break;
+        case 0: m = Mat3(d.asDiagonal()) + 5e-4 * off; break;
         case 1: m = Mat3(d.asDiagonal()) + 1e-7 * off; break;
         case 2: d[1] = d[0]; m = Mat3(d.asDiagonal()) + 1e-3 * off; break;
         case 3: d[1] = d[0] + 1e-9; m = Mat3(d.asDiagonal()) + 1e-4 * off; break;
         case 4: m = 1e-6 * off; break;
         default: m = Mat3(d.asDiagonal()) + 3.0 * off; break;
       }
-      const SymmetricEigen e = near_diagonal_eigen(m);
+      NearDiagonalSweeps sweeps;
+      const SymmetricEigen e = near_diagonal_eigen(m, &sweeps);
+      if (kind <= 1) {
+        EXPECT_EQ(sweeps.exact, 0) << kinds[kind];
+        EXPECT_LE(sweeps.small_angle, 3) << kinds[kind];
+      }
+      EXPECT_FALSE(sweeps.general_solver) << kinds[kind];
       const double scale = 1.0 + m.norm();
       Vec3 sorted = e.values;
       std::sort(sorted.data(), sorted.data() + 3);
@@ -219,9 +231,9 @@ TEST(ConformationUpdate, NearDiagonalEigenDiagonalisesTheTensorsTheLogUpdateMeet
 // Particles in a stretched, rotating flow, each with its own history: c's and their kept
 // decompositions after `updates` log updates under a mixed κ (shear, extension, rotation)
 // at De up to 3. Particle 5 has a double eigenvalue 1 (c = I + a n nᵀ, relaxing at rest) and
-// a κ that splits it, so that its next update rotates at large angles (the scalar solver's
-// case); particle 6's c was changed after its last update (its kept
-// decomposition is stale); particle 7 is at rest at c = I.
+// a κ that splits it, so that its next update rotates at large angles (the exact rotations'
+// case); particle 6's c was changed after its last update (its kept decomposition is stale);
+// particle 7 is at rest at c = I.
 struct Histories {
   std::vector<Mat3> c, kappa;
   std::vector<SymmetricEigen> basis;
@@ -253,34 +265,65 @@ Histories particle_histories(const OldroydB& law, int updates, double h) {
   return p;
 }
 
+// Bit for bit (−0 and +0 differ, a NaN equals itself).
+bool same_bits(const Mat3& a, const Mat3& b) { return std::memcmp(a.data(), b.data(), sizeof(Mat3)) == 0; }
+bool same_bits(const SymmetricEigen& a, const SymmetricEigen& b) {
+  return same_bits(a.vectors, b.vectors) && std::memcmp(a.values.data(), b.values.data(), sizeof(Vec3)) == 0;
+}
+
+void reverse(Histories& p) {
+  std::reverse(p.c.begin(), p.c.end());
+  std::reverse(p.kappa.begin(), p.kappa.end());
+  std::reverse(p.basis.begin(), p.basis.end());
+}
+
 // Each lane computes what its particle computes alone: the same bits whatever shares its
 // batch, in whichever lane, and in a partly filled batch (the fluid's last).
 TEST(ConformationUpdate, LogUpdateInLanesGivesEachParticleItsOwnResult) {
   const OldroydB law{.viscosity = 1.0, .relaxation_time = 0.7, .scheme = ConformationScheme::log};
   const double h = 1e-3;
   Histories batch = particle_histories(law, 300, h);
-  Histories alone = batch, reversed = batch;
-  std::reverse(reversed.c.begin(), reversed.c.end());
-  std::reverse(reversed.kappa.begin(), reversed.kappa.end());
-  std::reverse(reversed.basis.begin(), reversed.basis.end());
-  Histories partial = batch;
+  Histories alone = batch, reversed = batch, partial = batch;
+  reverse(reversed);
   law.advance_log_lanes(batch.c.data(), batch.basis.data(), batch.kappa.data(), 8, h);
   law.advance_log_lanes(reversed.c.data(), reversed.basis.data(), reversed.kappa.data(), 8, h);
+  reverse(reversed);
   law.advance_log_lanes(partial.c.data(), partial.basis.data(), partial.kappa.data(), 5, h);
   law.advance_log_lanes(partial.c.data() + 5, partial.basis.data() + 5, partial.kappa.data() + 5, 3, h);
   for (int i = 0; i < 8; ++i) {
     alone.c[i] = law.advance_log(alone.c[i], alone.basis[i], alone.kappa[i], h);
-    for (const Histories* other : {&batch, &partial}) {
-      EXPECT_EQ(other->c[i], alone.c[i]) << "particle " << i;
-      EXPECT_EQ(other->basis[i].vectors, alone.basis[i].vectors) << "particle " << i;
-      EXPECT_EQ(other->basis[i].values, alone.basis[i].values) << "particle " << i;
+    for (const Histories* other : {&batch, &reversed, &partial}) {
+      EXPECT_TRUE(same_bits(other->c[i], alone.c[i])) << "particle " << i;
+      EXPECT_TRUE(same_bits(other->basis[i], alone.basis[i])) << "particle " << i;
     }
-    EXPECT_EQ(reversed.c[7 - i], alone.c[i]) << "particle " << i;
+  }
+}
+
+// A particle gone non-finite (an unstable run) stays non-finite, for the stability check to
+// name, and leaves the other lanes' bits alone.
+TEST(ConformationUpdate, ANonFiniteParticleLeavesItsBatchAlone) {
+  const OldroydB law{.viscosity = 1.0, .relaxation_time = 0.7, .scheme = ConformationScheme::log};
+  const double h = 1e-3;
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    Histories batch = particle_histories(law, 300, h);
+    batch.kappa[2](0, 1) = bad;
+    Histories alone = batch;
+    law.advance_log_lanes(batch.c.data(), batch.basis.data(), batch.kappa.data(), 8, h);
+    for (int i = 0; i < 8; ++i) {
+      alone.c[i] = law.advance_log(alone.c[i], alone.basis[i], alone.kappa[i], h);
+      if (i == 2) {
+        EXPECT_FALSE(batch.c[i].allFinite()) << bad;
+        continue;
+      }
+      EXPECT_TRUE(same_bits(batch.c[i], alone.c[i])) << "particle " << i << ", " << bad;
+      EXPECT_TRUE(same_bits(batch.basis[i], alone.basis[i])) << "particle " << i << ", " << bad;
+    }
   }
 }
 
 // The kept decompositions against the update that decomposes c afresh every time (what
-// OldroydB::advance does): after 20 000 updates the two agree to the accumulated round-off
+// OldroydB::advance does; both re-diagonalise the advected log c with the same rotations, which
+// the long-double reference above checks): after 20 000 updates the two agree to the accumulated round-off
 // (a few ulps per update, so 20 000 · 4 · 1.1e-16 ≈ 1e-11 at most), and the kept
 // eigenvectors are orthonormal to a few ulps (1e-14), as after one update: they do not
 // drift (without the update's polar correction they were 5e-13 off here, growing).
