@@ -46,7 +46,8 @@ struct LaneRotation {
   Mask lanes;  // where it rotates
 };
 
-// The rotation that zeroes w_pq in the lanes `use`, for small angles: t = tan θ from t = ρ(1 − t²) as the series ρ − ρ³ + 2ρ⁵, cos = 1 − t²/2 + 3t⁴/8.
+// The rotation that zeroes w_pq in the lanes `use`, for small angles: t = tan θ from
+// t = ρ(1 − t²) as the series ρ − ρ³ + 2ρ⁵, cos = 1 − t²/2 + 3t⁴/8.
 LaneRotation small_angle_rotation(const LaneMat3& w, int p, int q, const Mask& use) {
   const Lanes rho = w(p, q) / (w(q, q) - w(p, p));
   const Lanes rho2 = rho * rho;
