@@ -94,7 +94,7 @@ for m in ("tbb", "farm", "only_run"):
 print("\nThe TBB path and the farm aggregate as part of their runs column; `vesph aggregate` also "
       "draws the figures, which the other two leave to `vesph plot`. mpirun binds each of its 2 ranks "
       "to one core; the other two run unbound (the results do not depend on it: "
-      "ctest cli.results_independent_of_affinity). The farm run with `mpirun --bind-to none` differs "
+      "ctest cli.results_independent_of_affinity_and_threads). The farm run with `mpirun --bind-to none` differs "
       "from the TBB path by %.3g relative.\n" % worst["farm_unbound"])
 print("Farm overhead, from the last round's DIR/farm.json: a rank waited %.1f ms on average (at most "
       "%.1f ms) between asking for a run and getting it; the runs' own wall times sum to %.1f s over "

@@ -117,9 +117,9 @@ target_link_libraries(study_failure_test PRIVATE vesph_studies)
 add_test(NAME cli.only_run_tasks_then_aggregate
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/studies/only_run_test.py $<TARGET_FILE:vesph>)
 # Results independent of the CPUs the process may use (taskset -c 0 against the whole mask).
-add_test(NAME cli.results_independent_of_affinity
+add_test(NAME cli.results_independent_of_affinity_and_threads
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/engine/affinity_test.py $<TARGET_FILE:vesph>)
-set_tests_properties(cli.results_independent_of_affinity PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(cli.results_independent_of_affinity_and_threads PROPERTIES SKIP_RETURN_CODE 77)
 # The MPI task farm (configured with VESPH_MPI, as scripts/test.sh does): mpirun -np 3 equals
 # the TBB path to 1e-12; held, unstable, killed and signalled runs.
 if(VESPH_MPI)
