@@ -59,20 +59,20 @@ mkdir -p results/cluster
 python=$(command -v -p python3) || { echo "farm_timing.sh: no python3 on the system's default PATH (apt-get install python3)" >&2; exit 1; }
 "$python" - "$out" "$runs" "$rounds" "$(git describe --always --dirty)" "$(nproc)" \
   "$(lscpu | sed -n 's/^Model name: *//p')" "${total[tbb]}" "${total[farm]}" "${total[only_run]}" <<'EOF' > results/cluster/farm_timing.md
-import json, math, statistics, sys
+import json, math, os, statistics, sys
 out, runs, rounds, commit, cores, cpu = sys.argv[1:7]
 times = {m: [float(x) for x in sys.argv[7 + i].split()] for i, m in enumerate(("tbb", "farm", "only_run"))}
 
 sys.path.insert(0, "tests/support")
 from study_compare import largest_relative_difference, statistics as stats  # noqa: E402
 
-ref = stats(out + "/tbb/study.json")
+ref = stats(os.path.join(out, "tbb", "study.json"))
 worst = {}
 for m in ("farm", "only_run", "farm_unbound"):
-    other = stats(out + "/" + m + "/study.json")
+    other = stats(os.path.join(out, m, "study.json"))
     assert other.keys() == ref.keys(), m + ": different statistics"
     worst[m] = largest_relative_difference(ref, other)
-farm = json.load(open(out + "/farm/farm.json"))
+farm = json.load(open(os.path.join(out, "farm", "farm.json")))
 waited = [r["waited_seconds"] for r in farm["runs"]]
 busy = sum(r["seconds"] for r in farm["runs"])
 label = {"tbb": "TBB path, `vesph --threads 2 run`",

@@ -41,14 +41,14 @@ done
 
 one_run() {  # binary label scheme round: prints "label scheme seconds_per_step steps_per_strain"
   local dir=$out/run_$2_$3_$4
-  "$1" --threads 2 run "$out/box_$3.json" --out "$dir" --quiet > /dev/null
+  "$1" --threads 2 run "$out/box_$3.json" --out "$dir" --quiet > "$dir.log"
   "$python" - "$dir/summary.json" "$2" "$3" <<'EOF'
 import json, sys
 s = json.load(open(sys.argv[1]))
 steps_per_strain = 1.0 / (s["time_step"] * s["shear_rate"])
 print(sys.argv[2], sys.argv[3], "%.4f" % (s["wall_seconds"] / s["steps"]), "%.0f" % steps_per_strain)
 EOF
-  rm -rf "$dir"
+  rm -rf "$dir" "$dir.log"
 }
 
 printf '%-8s %-7s %-12s %s\n' binary scheme "s per step" "steps per strain"

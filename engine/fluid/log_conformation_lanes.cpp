@@ -4,11 +4,16 @@
 // rotations that re-diagonalise log c); eight particles side by side fill the vector units
 // that one particle leaves idle. Each lane computes exactly what it would alone, so a
 // particle's bits do not depend on which particles share its batch.
+#include <stdexcept>
+#include <string>
+
 #include "engine/core/lane_matrix.hpp"
 #include "engine/core/near_diagonal_eigen.hpp"
 #include "engine/fluid/oldroyd_b.hpp"
 
 namespace vesph {
+
+static_assert(Lanes::size() == OldroydB::log_update_lanes, "one particle per lane");
 
 namespace {
 
@@ -28,6 +33,9 @@ LaneMat3 tensor_of(const LaneMat3& u, const Lanes (&ell)[3]) {
 
 void OldroydB::advance_log_lanes(Mat3* c, SymmetricEigen* basis, const Mat3* kappa, std::size_t count,
                                  double h) const {
+  if (count > log_update_lanes)
+    throw std::logic_error("advance_log_lanes: " + std::to_string(count) + " particles for " +
+                           std::to_string(log_update_lanes) + " lanes");
   // Lanes past `count` hold the identity, at rest: their results are not stored.
   const auto vectors = [&](std::size_t l, int i, int j) { return l < count ? basis[l].vectors(i, j) : double(i == j); };
   LaneMat3 u = lane_matrix(vectors);

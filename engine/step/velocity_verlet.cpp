@@ -46,23 +46,23 @@ void VelocityVerlet::half_kick(System& system, double h) {
   Particles& p = system.particles;
   const bool drag = !p.boundary_drag.empty();
   auto kick = [&](std::size_t i) { p.velocity[i] += h * drag_filtered_acceleration(p.acceleration[i], p.boundary_drag[i], h); };
+  auto kick_either = [&](std::size_t i) {
+    if (drag) kick(i);
+    else p.velocity[i] += h * p.acceleration[i];
+  };
   if (system.polymer && !p.conformation_basis.empty()) {
     // The log update takes the particles eight at a time, one in each vector lane.
     const OldroydB& law = *system.polymer;
     constexpr std::size_t width = OldroydB::log_update_lanes;
     parallel_over((p.fluid_count + width - 1) / width, [&](std::size_t batch) {
       const std::size_t first = batch * width, count = std::min(width, p.fluid_count - first);
-      for (std::size_t i = first; i < first + count; ++i) {
-        if (drag) kick(i);
-        else p.velocity[i] += h * p.acceleration[i];
-      }
+      for (std::size_t i = first; i < first + count; ++i) kick_either(i);
       law.advance_log_lanes(&p.conformation[first], &p.conformation_basis[first], &p.velocity_gradient[first], count, h);
     }, kParticleGrain / width);
   } else if (system.polymer) {
     const OldroydB& law = *system.polymer;
     parallel_over(p.fluid_count, [&](std::size_t i) {
-      if (drag) kick(i);
-      else p.velocity[i] += h * p.acceleration[i];
+      kick_either(i);
       p.conformation[i] = law.advance(p.conformation[i], p.velocity_gradient[i], h);
     });
   } else if (drag) {

@@ -8,7 +8,7 @@ and the log update's batches of eight slots make the bits a function of the scen
 Three threads on two CPUs oversubscribe them, which changes nothing but the time.
 Skipped (exit 77) where the process may use only one CPU.
 
-Usage: /usr/bin/python3 tests/engine/affinity_test.py VESPH
+Usage: python3 tests/engine/affinity_test.py VESPH   (Debian's python3, with python3-h5py)
 """
 import json
 import os
