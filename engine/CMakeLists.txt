@@ -32,6 +32,7 @@ add_library(vesph_engine
   observe/elastic_dissipation_maps.cpp
   observe/microstructure.cpp
   core/symmetric_eigen.cpp
+  parallel/slab_domain.cpp
   observe/field_map_observer.cpp
   observe/sphere_observer.cpp
   run/simulation.cpp
@@ -73,3 +74,12 @@ target_sources(vesph_engine PRIVATE $<TARGET_OBJECTS:vesph_engine_vectorised>)
 # configure_file rewrites the file only when the commit changed: one file recompiles.
 configure_file(io/version.cpp.in ${PROJECT_BINARY_DIR}/generated/vesph_version.cpp @ONLY)
 target_sources(vesph_engine PRIVATE ${PROJECT_BINARY_DIR}/generated/vesph_version.cpp)
+# The MPI side of a run decomposed over ranks (parallel/slab_domain.hpp works through the
+# abstract parallel/rank_transport.hpp): a library of its own, so that the engine itself
+# stays MPI-free and only what links this needs mpi.h.
+if(VESPH_MPI)
+  add_library(vesph_mpi_transport parallel/mpi_transport.cpp)
+  target_include_directories(vesph_mpi_transport PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(vesph_mpi_transport PUBLIC MPI::MPI_C)
+  target_compile_definitions(vesph_mpi_transport PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+endif()

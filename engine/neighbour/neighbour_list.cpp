@@ -154,14 +154,15 @@ std::uint64_t spread_bits3(std::uint64_t v) {
 // this order (spatial_order), a cluster's partners lie in a few compact stretches of
 // memory instead of planes apart.
 NeighbourList::ClusterLayout NeighbourList::layout_clusters(const std::vector<Vec3>& x, std::size_t fluid_count,
-                                                            const Box& box) {
+                                                            const Box& box, double slab_width) {
   double z_lo = box.periodic_z ? 0.0 : std::numeric_limits<double>::max(), z_hi = box.periodic_z ? box.length.z() : -z_lo;
   if (!box.periodic_z)
     for (std::size_t i = 0; i < fluid_count; ++i) {
       z_lo = std::min(z_lo, x[i].z());
       z_hi = std::max(z_hi, x[i].z());
     }
-  const double volume = box.length.x() * box.length.y() * std::max(z_hi - z_lo, 0.0);
+  const double width = slab_width > 0.0 ? slab_width : box.length.y();
+  const double volume = box.length.x() * width * std::max(z_hi - z_lo, 0.0);
   const double spacing = fluid_count > 0 ? std::cbrt(volume / static_cast<double>(fluid_count)) : 1.0;
   std::array<int, 2> columns{};
   for (int d = 0; d < 2; ++d)
@@ -226,8 +227,8 @@ NeighbourList::ClusterLayout NeighbourList::layout_clusters(const std::vector<Ve
 }
 
 std::vector<std::uint32_t> NeighbourList::spatial_order(const std::vector<Vec3>& x, std::size_t fluid_count,
-                                                        const Box& box) {
-  const ClusterLayout layout = layout_clusters(x, fluid_count, box);
+                                                        const Box& box, double slab_width) {
+  const ClusterLayout layout = layout_clusters(x, fluid_count, box, slab_width);
   std::vector<std::uint32_t> order;
   order.reserve(fluid_count);
   for (std::size_t c = 0; c < layout.size.size(); ++c)
@@ -235,8 +236,9 @@ std::vector<std::uint32_t> NeighbourList::spatial_order(const std::vector<Vec3>&
   return order;
 }
 
-void NeighbourList::form_clusters(const std::vector<Vec3>& x, std::size_t fluid_count, const Box& box) {
-  ClusterLayout layout = layout_clusters(x, fluid_count, box);
+void NeighbourList::form_clusters(const std::vector<Vec3>& x, std::size_t fluid_count, const Box& box,
+                                  double slab_width) {
+  ClusterLayout layout = layout_clusters(x, fluid_count, box, slab_width);
   members_ = std::move(layout.members);
   cluster_size_ = std::move(layout.size);
   cluster_of_.resize(fluid_count);
@@ -245,8 +247,10 @@ void NeighbourList::form_clusters(const std::vector<Vec3>& x, std::size_t fluid_
       cluster_of_[members_[c * cluster_width + lane]] = static_cast<std::uint32_t>(c);
 }
 
-void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, const Box& box,
-                          double cutoff, double skin) {
+void NeighbourList::build(const std::vector<Vec3>& x, const FluidSlots& fluid, const Box& box, double cutoff,
+                          double skin) {
+  const std::size_t fluid_count = fluid.owned, fluid_end = fluid.owned + fluid.ghosts;
+  if (fluid_end > x.size()) throw std::logic_error("neighbour list: more fluid slots than positions");
   if (x.size() > index_mask) throw std::length_error("too many particles for the neighbour list");
   const double reach = cutoff + skin;
   for (int d = 0; d < 3; ++d)
@@ -262,13 +266,13 @@ void NeighbourList::build(const std::vector<Vec3>& x, std::size_t fluid_count, c
                                  image_along(e, 2) * period_.z());
   }
 
-  form_clusters(x, fluid_count, box);
+  form_clusters(x, fluid_count, box, fluid.slab_width);
   const std::size_t clusters = cluster_count();
   // Cells of half the reach: a query covers (extent + 2 reach) in steps of reach/2,
   // fewer candidates for the (4π/3) reach³ kept than cells of the full reach give.
-  const CellGrid fluid_grid = make_grid(x, 0, fluid_count, box, 0.5 * reach);
-  const bool boundaries = x.size() > fluid_count;
-  const CellGrid boundary_grid = boundaries ? make_grid(x, fluid_count, x.size(), box, 0.5 * reach) : CellGrid{};
+  const CellGrid fluid_grid = make_grid(x, 0, fluid_end, box, 0.5 * reach);
+  const bool boundaries = x.size() > fluid_end;
+  const CellGrid boundary_grid = boundaries ? make_grid(x, fluid_end, x.size(), box, 0.5 * reach) : CellGrid{};
   std::vector<std::size_t> fluid_entries(clusters);
   list_in_chunks(clusters, 64, cluster_offsets_, entries_, [&](std::size_t c, std::vector<std::uint32_t>& out) {
     const std::uint32_t* m = cluster_members(c);

@@ -35,17 +35,30 @@ class NeighbourList {
   [[nodiscard]] static std::uint32_t index_of(std::uint32_t entry) { return entry & index_mask; }
   [[nodiscard]] static std::uint32_t image_of(std::uint32_t entry) { return entry >> index_bits; }
 
+  // Which slots hold fluid: clusters are formed of [0, owned); [owned, owned + ghosts) are
+  // fluid partners only (a decomposed run's copies of other ranks' fluid), listed like the
+  // rest; the slots after them are boundary particles. The owned fluid fills a slab
+  // `slab_width` thick in y (0: the whole box), which sets the clusters' spacing.
+  struct FluidSlots {
+    std::size_t owned = 0, ghosts = 0;
+    double slab_width = 0.0;
+  };
+
   // `positions` must already be wrapped into the box; [0, fluid_count) are fluid
   // particles, the rest boundary particles. Throws if the reach exceeds a period.
   void build(const std::vector<Vec3>& positions, std::size_t fluid_count, const Box& box,
-             double cutoff, double skin);
+             double cutoff, double skin) {
+    build(positions, FluidSlots{fluid_count, 0, 0.0}, box, cutoff, skin);
+  }
+  void build(const std::vector<Vec3>& positions, const FluidSlots& fluid, const Box& box, double cutoff, double skin);
 
   // The fluid particles [0, fluid_count) cluster by cluster in the order build() numbers
   // the clusters: order[new slot] = current slot. Stored in this order, each cluster's
   // members are consecutive and nearby clusters are near in memory; it is a function of
   // the positions only, so particles already in it get the identity.
   [[nodiscard]] static std::vector<std::uint32_t> spatial_order(const std::vector<Vec3>& positions,
-                                                                std::size_t fluid_count, const Box& box);
+                                                                std::size_t fluid_count, const Box& box,
+                                                                double slab_width = 0.0);
 
   // True once a listed pair may have come closer than the cutoff from outside
   // the skin. Displacements are measured from the affine shear flow
@@ -89,8 +102,8 @@ class NeighbourList {
     std::vector<std::uint8_t> size;
   };
   [[nodiscard]] static ClusterLayout layout_clusters(const std::vector<Vec3>& positions, std::size_t fluid_count,
-                                                     const Box& box);
-  void form_clusters(const std::vector<Vec3>& positions, std::size_t fluid_count, const Box& box);
+                                                     const Box& box, double slab_width);
+  void form_clusters(const std::vector<Vec3>& positions, std::size_t fluid_count, const Box& box, double slab_width);
 
   std::vector<std::uint32_t> members_;       // cluster_width per cluster
   std::vector<std::uint8_t> cluster_size_;

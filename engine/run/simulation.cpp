@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "engine/io/checkpoint.hpp"
+#include "engine/parallel/slab_domain.hpp"
 #include "engine/scene/scene_error.hpp"
 #include "engine/observe/state_averages.hpp"
 #include "engine/run/run_columns.hpp"
@@ -58,7 +59,11 @@ PeakAcceleration max_acceleration(const System& s, double dt) {
 
 }  // namespace
 
-Simulation::Simulation(const SceneSpec& spec) : system_(make_system(spec)), limits_(automatic_time_step(spec)) {
+Simulation::Simulation(const SceneSpec& spec) : Simulation(spec, nullptr) {}
+
+Simulation::Simulation(const SceneSpec& spec, std::shared_ptr<RankTransport> ranks)
+    : system_(make_system(spec)), limits_(automatic_time_step(spec)) {
+  if (ranks) decompose_over_ranks(system_, std::move(ranks));
   const RunSpec& run = spec.run;
   samples_ = std::max<std::int64_t>(1, std::llround(run.duration / run.sample_interval));
   const double interval = run.duration / samples_;
@@ -74,11 +79,36 @@ Simulation::Simulation(const SceneSpec& spec) : system_(make_system(spec)), limi
   steps_per_sample_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(interval / limits_.chosen - 1e-9)));
   dt_ = interval / steps_per_sample_;
   last_wall_forces_ = integrator_.prepare(system_);
-  check_stability(system_);
+  if (!system_.domain) {
+    check_stability(system_);
+    return;
+  }
+  std::optional<InstabilityError> failure;
+  try {
+    check_stability(system_);
+  } catch (const InstabilityError& e) {
+    failure = e;
+  }
+  agree_on_instability(*system_.domain, failure ? &*failure : nullptr);
 }
 
 void Simulation::step_once() {
   last_wall_forces_ = integrator_.step(system_, dt_);
+  if (!system_.domain) {
+    check_step();
+    return;
+  }
+  // A rank's instability stops every rank, so that none waits on the others' next exchange.
+  std::optional<InstabilityError> failure;
+  try {
+    check_step();
+  } catch (const InstabilityError& e) {
+    failure = e;
+  }
+  agree_on_instability(*system_.domain, failure ? &*failure : nullptr);
+}
+
+void Simulation::check_step() const {
   check_stability(system_);
   const PeakAcceleration peak = max_acceleration(system_, dt_);
   const double limit = force_time_step_limit(system_.kernel, limits_.safety, peak.value);
@@ -102,6 +132,9 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
 }
 
 RunResult Simulation::run(const RunControl& control) {
+  if (system_.domain)
+    throw std::logic_error("a run decomposed over ranks can only be advanced: its observers, outputs and checkpoints "
+                           "are not decomposed yet");
   const auto start = std::chrono::steady_clock::now();
   const RunSpec& spec = system_.spec.run;
   const double gamma = system_.shear_rate;

@@ -63,6 +63,9 @@ class RunInterrupted : public std::runtime_error {
 class Simulation {
  public:
   explicit Simulation(const SceneSpec& spec);
+  // One rank's share of a run decomposed over `ranks` (parallel/slab_domain.hpp): every
+  // rank constructs it with the same scene and steps it together.
+  Simulation(const SceneSpec& spec, std::shared_ptr<RankTransport> ranks);
 
   // Runs to the end of the scene (resuming from control.checkpoint_file when it exists).
   RunResult run(const RunControl& control);
@@ -83,6 +86,8 @@ class Simulation {
 
  private:
   void step_once();
+  // The stability checks and the force limit after a step (InstabilityError).
+  void check_step() const;
   void finish(RunResult& result, double sample_interval);
 
   System system_;

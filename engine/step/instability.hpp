@@ -17,11 +17,20 @@ class InstabilityError : public std::runtime_error {
         quantity_(std::move(quantity)),
         particle_(particle),
         step_(step) {}
+  // The same error as another rank of a decomposed run met it, from its parts.
+  [[nodiscard]] static InstabilityError relayed(const std::string& message, std::string quantity, std::size_t particle,
+                                                std::int64_t step) {
+    return InstabilityError(Relayed{}, message, std::move(quantity), particle, step);
+  }
   [[nodiscard]] const std::string& quantity() const { return quantity_; }
   [[nodiscard]] std::size_t particle() const { return particle_; }
   [[nodiscard]] std::int64_t step() const { return step_; }
 
  private:
+  struct Relayed {};
+  InstabilityError(Relayed, const std::string& message, std::string quantity, std::size_t particle, std::int64_t step)
+      : std::runtime_error(message), quantity_(std::move(quantity)), particle_(particle), step_(step) {}
+
   std::string quantity_;
   std::size_t particle_;
   std::int64_t step_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/parallel/slab_domain.hpp"
 #include "engine/solids/rigid_motion.hpp"
 #include "engine/step/body_pair_phase.hpp"
 #include "engine/step/boundary_drag.hpp"
@@ -13,23 +14,31 @@ namespace vesph {
 
 void VelocityVerlet::refresh_neighbours(System& system) {
   Particles& p = system.particles;
-  const std::size_t moving_end = p.first_sphere_boundary();
-  for (std::size_t i = 0; i < moving_end; ++i) p.position[i] = system.box().wrap(p.position[i]);
+  SlabDomain* domain = system.domain.get();
+  // Ghosts are not wrapped: migrate drops them, and their owners send them again wrapped.
+  for (std::size_t i = 0; i < p.fluid_count; ++i) p.position[i] = system.box().wrap(p.position[i]);
+  for (std::size_t i = p.first_bottom_wall(); i < p.first_sphere_boundary(); ++i)
+    p.position[i] = system.box().wrap(p.position[i]);
   if (system.spheres) wrap_spheres(*system.spheres, p, system.box());
+  if (domain) domain->migrate(p);
   // The fluid in the list's cluster order: a cluster's members, and its partners, are
   // then near one another in memory (the passes read them once per cluster).
-  const std::vector<std::uint32_t> order = NeighbourList::spatial_order(p.position, p.fluid_count, system.box());
+  const std::vector<std::uint32_t> order =
+      NeighbourList::spatial_order(p.position, p.fluid_count, system.box(), domain ? domain->slab_width() : 0.0);
   bool reordered = false;
   for (std::size_t k = 0; k < order.size() && !reordered; ++k) reordered = order[k] != k;
   if (reordered) reorder_fluid(p, order);
+  if (domain) domain->make_ghosts(p);
   system.neighbours_built_at = system.time;
   build_neighbour_list(system, p.position);
 }
 
 VelocityVerlet::WallReactions VelocityVerlet::evaluate(System& system) {
   compute_number_density(system);
+  if (system.domain) system.domain->exchange_pair_fields(system.particles);
   WallReactions r;
   r.fluid = compute_forces(system);
+  if (system.domain) sum_fluid_reactions(*system.domain, r.fluid, system.spheres ? &*system.spheres : nullptr);
   r.fluid += add_body_pair_forces(system);
   if (system.spheres) r.contact = compute_sphere_contacts(system);
   return r;
@@ -83,8 +92,10 @@ WallForces VelocityVerlet::step(System& system, double dt) const {
   // The repulsion's wall reaction is its mean over the drift's sub-steps.
   const WallForces contact = system.spheres ? drift_spheres_with_contacts(system, dt) : WallForces{};
   system.time += dt;
-  if (system.neighbours.needs_rebuild(p.position, system.time - system.neighbours_built_at))
-    refresh_neighbours(system);
+  bool rebuild = system.neighbours.needs_rebuild(p.position, system.time - system.neighbours_built_at);
+  if (system.domain) rebuild = system.domain->any(rebuild);  // every rank rebuilds at the same step
+  if (rebuild) refresh_neighbours(system);
+  else if (system.domain) system.domain->exchange_kinematics(p);
   // The step reports the repulsion's mean over the drift, not its value at the end.
   WallForces walls = evaluate(system).fluid;
   half_kick(system, 0.5 * dt);

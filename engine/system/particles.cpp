@@ -5,10 +5,10 @@
 
 namespace vesph {
 
-// Four counts and twelve per-particle arrays. An array added to Particles changes this size:
+// Five counts and twelve per-particle arrays. An array added to Particles changes this size:
 // it must then join for_each_fluid_array (or the renumbering at list rebuilds leaves it in
 // the old slots), bytes() and, if it is state, checkpoint_fields.
-static_assert(sizeof(Particles) == 4 * sizeof(std::size_t) + 12 * sizeof(std::vector<double>),
+static_assert(sizeof(Particles) == 5 * sizeof(std::size_t) + 12 * sizeof(std::vector<double>),
               "a new Particles member: add it to for_each_fluid_array, bytes() and checkpoint_fields");
 
 std::size_t Particles::bytes() const {
@@ -20,6 +20,7 @@ std::size_t Particles::bytes() const {
 
 void reorder_fluid(Particles& p, const std::vector<std::uint32_t>& order) {
   const std::size_t n = p.fluid_count;
+  if (p.ghost_fluid_count != 0) throw std::logic_error("reorder_fluid: ghosts are present (renumber before making them)");
   if (order.size() != n) throw std::logic_error("reorder_fluid: the order does not cover the fluid");
   for_each_fluid_array(p, [&](auto& v) {
     if (v.empty()) return;  // an array this scene does not carry

@@ -1,8 +1,10 @@
 #pragma once
 // All particle data as structure-of-arrays. Fluid particles occupy [0, fluid_count);
-// wall particles follow, bottom wall first, then the spheres' boundary particles,
-// sphere by sphere: each kind is a contiguous range so the hot loop needs no
-// per-particle kind field.
+// in a run decomposed over ranks (parallel/slab_domain.hpp) these are the rank's own, and
+// read-only copies of the other ranks' fluid within reach (ghosts) follow them in
+// [fluid_count, fluid_count + ghost_fluid_count). Wall particles follow, bottom wall
+// first, then the spheres' boundary particles, sphere by sphere: each kind is a
+// contiguous range so the hot loop needs no per-particle kind field.
 #include <algorithm>
 #include <array>
 #include <concepts>
@@ -19,12 +21,13 @@ namespace vesph {
 
 struct Particles {
   std::size_t fluid_count = 0;
+  std::size_t ghost_fluid_count = 0;  // partners only: the passes and kicks never write them
   std::size_t bottom_wall_count = 0;
   std::size_t top_wall_count = 0;
   std::size_t sphere_boundary_count = 0;
 
   std::vector<Vec3> position;        // all particles
-  std::vector<Vec3> velocity;        // fluid particles (walls move rigidly, see Walls)
+  std::vector<Vec3> velocity;        // fluid particles and ghosts (walls move rigidly, see Walls)
   std::vector<Vec3> acceleration;    // fluid
   std::vector<double> number_density;  // fluid: d_i = Σ_j W_ij
   // Fluid, derived from d_i once per step so that the pair loop divides by nothing:
@@ -50,15 +53,17 @@ struct Particles {
   std::vector<std::uint32_t> fluid_id;
 
   [[nodiscard]] std::size_t size() const { return position.size(); }
-  [[nodiscard]] std::size_t first_bottom_wall() const { return fluid_count; }
-  [[nodiscard]] std::size_t first_top_wall() const { return fluid_count + bottom_wall_count; }
+  [[nodiscard]] std::size_t fluid_slots() const { return fluid_count + ghost_fluid_count; }
+  [[nodiscard]] std::size_t first_bottom_wall() const { return fluid_slots(); }
+  [[nodiscard]] std::size_t first_top_wall() const { return first_bottom_wall() + bottom_wall_count; }
   [[nodiscard]] std::size_t first_sphere_boundary() const { return first_top_wall() + top_wall_count; }
   [[nodiscard]] bool has_polymer() const { return !conformation.empty(); }
   [[nodiscard]] std::size_t bytes() const;
 };
 
 // Calls f(v) for every per-particle array that holds the fluid particles in slots
-// [0, fluid_count) (position also holds the boundary particles after them).
+// [0, fluid_slots()) (position also holds the boundary particles after them). fluid_id
+// comes last: a decomposed run's gather reads it at the end of each particle's record.
 template <class Self, class F>
   requires std::same_as<std::remove_const_t<Self>, Particles>
 void for_each_fluid_array(Self& p, F&& f) {

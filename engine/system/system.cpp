@@ -1,5 +1,9 @@
 #include "engine/system/system.hpp"
 
+#include <stdexcept>
+
+#include "engine/parallel/slab_domain.hpp"
+
 #include "engine/system/build_particles.hpp"
 #include "engine/system/build_spheres.hpp"
 
@@ -27,7 +31,8 @@ System make_system(const SceneSpec& spec) {
            .neighbour_skin = spec.numerics.neighbour_skin * spec.cutoff,
            .neighbours = {},
            .within_cutoff = {},
-           .neighbours_built_at = 0.0};
+           .neighbours_built_at = 0.0,
+           .domain = nullptr};
   if (spec.fluid.polymer)
     s.polymer = OldroydB{.viscosity = spec.fluid.polymer->viscosity,
                          .relaxation_time = spec.fluid.polymer->relaxation_time,
@@ -50,7 +55,15 @@ System make_system(const SceneSpec& spec) {
 
 void build_neighbour_list(System& s, const std::vector<Vec3>& positions) {
   s.neighbours.set_affine_shear(s.shear_rate, 0.5 * s.box().length.z());
-  s.neighbours.build(positions, s.particles.fluid_count, s.box(), s.kernel.cutoff(), s.neighbour_skin);
+  const NeighbourList::FluidSlots fluid{s.particles.fluid_count, s.particles.ghost_fluid_count,
+                                        s.domain ? s.domain->slab_width() : 0.0};
+  s.neighbours.build(positions, fluid, s.box(), s.kernel.cutoff(), s.neighbour_skin);
+}
+
+void decompose_over_ranks(System& s, std::shared_ptr<RankTransport> ranks) {
+  if (s.domain) throw std::logic_error("decompose_over_ranks: the system is decomposed already");
+  s.domain = std::make_shared<SlabDomain>(std::move(ranks), s.box(), s.kernel.cutoff() + s.neighbour_skin);
+  s.domain->keep_own_fluid(s.particles);
 }
 
 }  // namespace vesph

@@ -3,6 +3,7 @@
 // the scene asks for: no conformation or κ arrays and no polymer law for a
 // Newtonian matrix, no wall particles in a fully periodic box, no sphere data without spheres.
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "engine/boundary/no_slip_rule.hpp"
@@ -20,6 +21,8 @@
 #include "engine/system/particles.hpp"
 
 namespace vesph {
+
+class SlabDomain;  // engine/parallel/slab_domain.hpp
 
 struct System {
   SceneSpec spec;
@@ -39,6 +42,9 @@ struct System {
   NeighbourList neighbours;
   CutoffEntries within_cutoff;  // the density pass's, which the force pass of the same positions reads
   double neighbours_built_at = 0.0;  // time of the last neighbour-list build
+  // Absent ⇒ the whole box on this process. Present: this rank's slab of a run over
+  // several (decompose_over_ranks), shared by the copies a test makes of a System.
+  std::shared_ptr<SlabDomain> domain;
   double time = 0.0;
   std::int64_t step = 0;
 
@@ -46,6 +52,14 @@ struct System {
 };
 
 System make_system(const SceneSpec& spec);
+
+class RankTransport;  // engine/parallel/rank_transport.hpp
+
+// Cuts a freshly made system into slabs over `ranks` (parallel/slab_domain.hpp): this
+// rank keeps its slab's fluid. Every rank makes the same system and calls this before the
+// first step; refused, naming the numbers, where the slabs would be thinner than the
+// neighbour reach.
+void decompose_over_ranks(System& s, std::shared_ptr<RankTransport> ranks);
 
 // Builds s.neighbours from `positions` (wrapped into the box) with the cutoff, skin and
 // affine shear the system was built with.

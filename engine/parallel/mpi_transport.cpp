@@ -1,0 +1,98 @@
+#include "engine/parallel/mpi_transport.hpp"
+
+#include <mpi.h>
+
+#include <climits>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace vesph {
+namespace {
+
+constexpr int kSizeTag = 7101, kDataTag = 7102;
+
+int message_count(std::size_t bytes) {
+  if (bytes > static_cast<std::size_t>(INT_MAX))
+    throw std::length_error("a decomposed run's message of " + std::to_string(bytes) + " bytes exceeds MPI's int count");
+  return static_cast<int>(bytes);
+}
+
+class MpiTransport final : public RankTransport {
+ public:
+  explicit MpiTransport(MPI_Comm comm) {
+    MPI_Comm_dup(comm, &comm_);
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
+  }
+  ~MpiTransport() override {
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (!finalized) MPI_Comm_free(&comm_);
+  }
+  MpiTransport(const MpiTransport&) = delete;
+  MpiTransport& operator=(const MpiTransport&) = delete;
+
+  [[nodiscard]] int rank() const override { return rank_; }
+  [[nodiscard]] int size() const override { return size_; }
+
+  std::vector<Buffer> exchange(const std::vector<int>& peers, const std::vector<Buffer>& outgoing) override {
+    const std::size_t n = peers.size();
+    if (outgoing.size() != n) throw std::logic_error("exchange: one buffer per peer");
+    // Sizes first, so that each receive is posted with its length.
+    std::vector<std::uint64_t> send_size(n), recv_size(n);
+    std::vector<MPI_Request> requests(2 * n);
+    for (std::size_t k = 0; k < n; ++k)
+      MPI_Irecv(&recv_size[k], 1, MPI_UINT64_T, peers[k], kSizeTag, comm_, &requests[k]);
+    for (std::size_t k = 0; k < n; ++k) {
+      send_size[k] = outgoing[k].size();
+      MPI_Isend(&send_size[k], 1, MPI_UINT64_T, peers[k], kSizeTag, comm_, &requests[n + k]);
+    }
+    MPI_Waitall(static_cast<int>(2 * n), requests.data(), MPI_STATUSES_IGNORE);
+    std::vector<Buffer> incoming(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      incoming[k].resize(recv_size[k]);
+      MPI_Irecv(incoming[k].data(), message_count(recv_size[k]), MPI_BYTE, peers[k], kDataTag, comm_, &requests[k]);
+    }
+    for (std::size_t k = 0; k < n; ++k)
+      MPI_Isend(outgoing[k].data(), message_count(outgoing[k].size()), MPI_BYTE, peers[k], kDataTag, comm_,
+                &requests[n + k]);
+    MPI_Waitall(static_cast<int>(2 * n), requests.data(), MPI_STATUSES_IGNORE);
+    return incoming;
+  }
+
+  std::vector<Buffer> all_gather(const Buffer& mine) override {
+    const auto ranks = static_cast<std::size_t>(size_);
+    std::uint64_t my_size = mine.size();
+    std::vector<std::uint64_t> sizes(ranks);
+    MPI_Allgather(&my_size, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, comm_);
+    std::vector<int> counts(ranks), offsets(ranks);
+    std::size_t total = 0;
+    for (std::size_t r = 0; r < ranks; ++r) {
+      offsets[r] = message_count(total);
+      counts[r] = message_count(sizes[r]);
+      total += sizes[r];
+    }
+    Buffer all(total);
+    MPI_Allgatherv(mine.data(), counts[static_cast<std::size_t>(rank_)], MPI_BYTE, all.data(), counts.data(),
+                   offsets.data(), MPI_BYTE, comm_);
+    std::vector<Buffer> out(ranks);
+    for (std::size_t r = 0; r < ranks; ++r)
+      out[r].assign(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
+    return out;
+  }
+
+ private:
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  int rank_ = 0, size_ = 1;
+};
+
+}  // namespace
+
+std::shared_ptr<RankTransport> mpi_world_transport() { return std::make_shared<MpiTransport>(MPI_COMM_WORLD); }
+
+std::shared_ptr<RankTransport> mpi_transport_of(const void* mpi_comm) {
+  return std::make_shared<MpiTransport>(*static_cast<const MPI_Comm*>(mpi_comm));
+}
+
+}  // namespace vesph

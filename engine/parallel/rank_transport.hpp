@@ -1,0 +1,25 @@
+#pragma once
+// What a run decomposed over ranks needs from the processes it runs on: byte buffers
+// exchanged with a few peers, and an all-gather in rank order. Every reduction is built
+// on the all-gather and summed in rank order, so that every rank gets the same bits and a
+// fixed rank count gives the same bits run after run. The engine knows nothing of MPI:
+// parallel/mpi_transport.hpp implements this over a communicator.
+#include <cstddef>
+#include <vector>
+
+namespace vesph {
+
+class RankTransport {
+ public:
+  using Buffer = std::vector<std::byte>;
+  virtual ~RankTransport() = default;
+  [[nodiscard]] virtual int rank() const = 0;
+  [[nodiscard]] virtual int size() const = 0;
+  // Sends outgoing[k] to peers[k] and returns what peers[k] sent this rank, for every k.
+  // Each peer is listed once, and lists this rank in its own call.
+  virtual std::vector<Buffer> exchange(const std::vector<int>& peers, const std::vector<Buffer>& outgoing) = 0;
+  // Every rank's `mine`, in rank order.
+  virtual std::vector<Buffer> all_gather(const Buffer& mine) = 0;
+};
+
+}  // namespace vesph

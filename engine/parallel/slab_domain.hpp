@@ -1,0 +1,109 @@
+#pragma once
+// One run over several ranks: the box cut into slabs along y (the vorticity direction:
+// the walls move along x, so their particles never change slab, and the fluid crosses a
+// y face only by its fluctuations). Each rank integrates the fluid particles of its
+// slab. The fluid of the neighbouring slabs within the neighbour list's reach (cutoff +
+// skin) is copied after them as ghosts (Particles::ghost_fluid_count): the cluster lists
+// are full lists, so a rank only reads its ghosts and no force travels back. Between
+// list rebuilds the ghosts' slots stay fixed; two exchanges per step refresh them, their
+// positions and velocities before the density pass and 1/d with P/d² or Π/d² before the
+// force pass. At a rebuild the fluid that left a slab moves to its owner and the ghosts
+// are chosen again.
+//
+// The boundary particles (walls, sphere shells) and the spheres' rigid state are held
+// whole by every rank and moved identically by each: the fluid's forces and torques on
+// them are summed over the ranks' own fluid and reduced (sum), after which lubrication,
+// repulsion and the rigid update run alike everywhere (LAMMPS's fix rigid does the same).
+// Reductions add the ranks' shares in rank order, so every rank holds the same bits and
+// a fixed rank count repeats its run bit for bit; different rank counts add the same
+// terms in a different order and agree to round-off.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "engine/core/box.hpp"
+#include "engine/parallel/rank_transport.hpp"
+#include "engine/solids/wall_forces.hpp"
+#include "engine/system/particles.hpp"
+
+namespace vesph {
+
+struct RigidSpheres;
+class InstabilityError;
+
+class SlabDomain {
+ public:
+  // Refuses (invalid_argument, naming the numbers) slabs thinner than `reach`: a slab's
+  // ghosts must come from its two neighbours only.
+  SlabDomain(std::shared_ptr<RankTransport> transport, const Box& box, double reach);
+
+  [[nodiscard]] int rank() const { return rank_; }
+  [[nodiscard]] int ranks() const { return ranks_; }
+  [[nodiscard]] double slab_width() const { return width_; }
+  // The rank whose slab holds the wrapped height y.
+  [[nodiscard]] int owner_of(double y) const;
+
+  // Keeps this rank's fluid only, of a Particles built whole from the scene (which also
+  // tells the domain which per-particle arrays the scene carries).
+  void keep_own_fluid(Particles& p);
+  // At a list rebuild, positions wrapped: drops the ghosts, sends the fluid that left the
+  // slab to its owner (every per-particle array), takes in what arrived, in an order that
+  // depends on the positions only. Throws on a particle that skipped a slab.
+  void migrate(Particles& p);
+  // After migrate and the renumbering: ghosts of the neighbours' fluid within reach of
+  // this slab, with their positions and velocities.
+  void make_ghosts(Particles& p);
+  // The ghosts' positions and velocities (before the density pass).
+  void exchange_kinematics(Particles& p);
+  // The ghosts' 1/d and P/d² (Newtonian) or Π/d² (Oldroyd-B), after the density pass.
+  void exchange_pair_fields(Particles& p);
+
+  // Sums `values` element by element over the ranks, in rank order; every rank gets the result.
+  void sum(std::span<double> values);
+  // True on every rank when `flag` is true on any.
+  [[nodiscard]] bool any(bool flag);
+  // Every rank's bytes, in rank order.
+  [[nodiscard]] std::vector<RankTransport::Buffer> all_gather(const RankTransport::Buffer& mine) {
+    return transport_->all_gather(mine);
+  }
+  // Every rank's fluid (all per-particle arrays, ghosts left out) in one Particles on every
+  // rank, in stable-id order, boundary positions as this rank holds them: for checkpoints,
+  // outputs and tests.
+  [[nodiscard]] Particles gather_fluid(const Particles& p);
+
+  // Bytes this rank has sent to its peers (ghosts and migrating fluid), since it was made.
+  [[nodiscard]] std::size_t bytes_sent() const { return bytes_sent_; }
+
+ private:
+  std::shared_ptr<RankTransport> transport_;
+  int rank_ = 0, ranks_ = 1;
+  double length_ = 0.0, width_ = 0.0, reach_ = 0.0;
+  std::vector<int> peers_;                          // the neighbouring slabs' ranks, ascending, each once
+  std::vector<std::vector<std::uint32_t>> send_;    // per peer: the own slots it holds ghosts of
+  std::vector<std::size_t> ghost_begin_, ghost_count_;  // per peer: where its ghosts lie here
+  std::vector<bool> carried_;  // per array of for_each_fluid_array: whether the scene has it
+  bool polymer_ = false;
+  std::size_t bytes_sent_ = 0;
+
+  [[nodiscard]] double gap_to_slab(double y, int q) const;
+  [[nodiscard]] std::vector<RankTransport::Buffer> exchange(const std::vector<RankTransport::Buffer>& out);
+  // Throws everywhere (runtime_error) when any rank's `error` is not empty, naming the rank.
+  void throw_if_any(const std::string& error);
+
+  // Sends pack(slot, buffer) of each peer's ghost slots and hands the bytes of each ghost
+  // to unpack(ghost slot, bytes); bytes_each is what pack appends per particle.
+  template <class Pack, class Unpack>
+  void refresh_ghosts(std::size_t bytes_each, Pack&& pack, Unpack&& unpack);
+};
+
+// The fluid's reactions on the walls and on each sphere (its force and torque), each rank's
+// over its own fluid, summed over the ranks in one reduction.
+void sum_fluid_reactions(SlabDomain& domain, WallForces& walls, RigidSpheres* spheres);
+
+// Collective: when any rank met an instability (`local`, null where none), every rank
+// throws it, the lowest such rank's, naming its quantity, particle and step.
+void agree_on_instability(SlabDomain& domain, const InstabilityError* local);
+
+}  // namespace vesph

@@ -1,0 +1,210 @@
+// A run decomposed into slabs over the ranks of MPI_COMM_WORLD (mpirun -np 1, 2, 3)
+// against the same scene stepped whole in this process, which every rank also runs.
+// One rank must give the whole box's bits exactly (the decomposition adds nothing but
+// its exchanges); two and three ranks add each particle's partners and the spheres' and
+// walls' reactions in other orders, so they agree to round-off: 1e-12 relative after 50
+// steps, where a missed or doubled partner, a stale ghost or a lost migrant moves a
+// particle's velocity by 1e-3 or more of the wall speed within one step. Three ranks
+// matter: with two, both neighbours of a slab are the same rank.
+#include <gtest/gtest.h>
+#include <mpi.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "engine/parallel/mpi_transport.hpp"
+#include "engine/parallel/slab_domain.hpp"
+#include "engine/run/simulation.hpp"
+#include "engine/scene/scene_spec.hpp"
+
+namespace vesph {
+namespace {
+
+int world_size() {
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+// What a run is compared by: every step's sphere state and wall forces, and the fluid
+// at the end in stable-id order.
+struct Record {
+  std::vector<double> spheres;  // per step: X, V, Ω of each sphere
+  std::vector<double> walls;    // per step: bottom and top wall force
+  std::vector<Vec3> position, velocity;
+  std::vector<Mat3> conformation;
+  std::size_t rebuilds = 0, fluid = 0, ghosts = 0;
+};
+
+void append_vectors(std::vector<double>& out, const std::vector<Vec3>& v) {
+  for (const Vec3& x : v) out.insert(out.end(), x.data(), x.data() + 3);
+}
+
+Record run(const SceneSpec& spec, int steps, bool decomposed) {
+  Simulation sim = decomposed ? Simulation(spec, mpi_world_transport()) : Simulation(spec);
+  Record r;
+  for (int k = 0; k < steps; ++k) {
+    sim.advance(1);
+    const System& s = sim.system();
+    if (s.spheres) {
+      append_vectors(r.spheres, s.spheres->centre);
+      append_vectors(r.spheres, s.spheres->velocity);
+      append_vectors(r.spheres, s.spheres->spin);
+    }
+    append_vectors(r.walls, {sim.wall_forces().bottom, sim.wall_forces().top});
+  }
+  System& s = sim.system();
+  r.rebuilds = s.neighbours.builds();
+  r.fluid = s.particles.fluid_count;
+  r.ghosts = s.particles.ghost_fluid_count;
+  const Particles whole = decomposed ? s.domain->gather_fluid(s.particles) : s.particles;
+  const std::vector<std::size_t> slot = slot_of_id(whole);
+  for (std::size_t id = 0; id < whole.fluid_count; ++id) {
+    r.position.push_back(whole.position[slot[id]]);
+    r.velocity.push_back(whole.velocity[slot[id]]);
+    if (whole.has_polymer()) r.conformation.push_back(whole.conformation[slot[id]]);
+  }
+  return r;
+}
+
+int world_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+// The measured differences, for the record (rank 0 prints them).
+void report(const char* what, double difference) {
+  if (world_rank() == 0) std::printf("  %d ranks, %s: %.3g relative\n", world_size(), what, difference);
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+bool same_bits(const Record& a, const Record& b) {
+  return same_bits(a.spheres, b.spheres) && same_bits(a.walls, b.walls) && same_bits(a.position, b.position) &&
+         same_bits(a.velocity, b.velocity) && same_bits(a.conformation, b.conformation);
+}
+
+// Largest difference relative to the largest magnitude of the reference.
+template <class T>
+double relative_difference(const std::vector<T>& got, const std::vector<T>& want, const char* what = nullptr) {
+  EXPECT_EQ(got.size(), want.size());
+  double diff = 0.0, scale = 0.0;
+  for (std::size_t k = 0; k < std::min(got.size(), want.size()); ++k) {
+    if constexpr (std::is_same_v<T, double>) {
+      diff = std::max(diff, std::abs(got[k] - want[k]));
+      scale = std::max(scale, std::abs(want[k]));
+    } else {
+      diff = std::max(diff, (got[k] - want[k]).cwiseAbs().maxCoeff());
+      scale = std::max(scale, want[k].cwiseAbs().maxCoeff());
+    }
+  }
+  const double relative = scale > 0.0 ? diff / scale : diff;
+  if (what) report(what, relative);
+  return relative;
+}
+
+// The paper's matrix (η_s = 5.75, η_p = 2.71, De = 1, log scheme) between walls, a
+// = 1 spheres at dx = 0.4 (cutoff 1.6, skin 0.16: slabs of 2.0 at three ranks, thicker
+// than the reach 1.76). Sphere 0 straddles y = 3 (the face of two slabs), sphere 1 y = 2
+// (a face of three).
+SceneSpec walled_oldroyd_b() {
+  return parse_scene_text(R"({
+    "box": [4.8, 6.0, 4.8], "dx": 0.4,
+    "fluid": {"density": 1.0, "solvent_viscosity": 5.75, "sound_speed": 20.3,
+              "polymer": {"viscosity": 2.71, "deborah": 1.0}},
+    "shear_rate": 1.692, "initial_velocity": "couette",
+    "spheres": {"radius": 1.0, "placement": "explicit", "positions": [[1.2, 3.0, 2.4], [3.6, 2.0, 2.4]]},
+    "numerics": {"conformation": "log"},
+    "run": {"strain": 1.0, "sample_every_strain": 0.1}})");
+}
+
+// A Newtonian box between walls at rest, and a sphere carried across the periodic face y
+// = L_y = 0 at a prescribed velocity (the slabs of rank 0 and the last rank meet there):
+// the sphere wraps at a rebuild, and the fluid it pushes migrates across that face.
+SceneSpec sphere_crossing_the_periodic_face() {
+  return parse_scene_text(R"({
+    "box": [4.8, 6.0, 4.8], "dx": 0.4,
+    "fluid": {"density": 1.0, "solvent_viscosity": 1.0, "sound_speed": 20.0},
+    "shear_rate": 0.0,
+    "spheres": {"radius": 1.0, "placement": "explicit", "positions": [[2.4, 5.85, 2.4]],
+                "motion": "translating", "velocities": [[0.0, 1.5, 0.0]]},
+    "run": {"time": 1.0, "sample_every_time": 0.1}})");
+}
+
+constexpr int kSteps = 50;
+
+TEST(SlabDomain, WalledOldroydBWithSpheresMatchesTheWholeBox) {
+  const SceneSpec spec = walled_oldroyd_b();
+  const Record whole = run(spec, kSteps, false);
+  const Record slabs = run(spec, kSteps, true);
+  EXPECT_GT(slabs.rebuilds, 1u);
+  if (world_size() == 1) {
+    EXPECT_TRUE(same_bits(slabs, whole)) << "one rank must give the whole box's bits";
+    EXPECT_EQ(slabs.ghosts, 0u);
+  } else {
+    EXPECT_GT(slabs.ghosts, 0u);
+    EXPECT_LT(slabs.fluid, whole.fluid);
+  }
+  EXPECT_LE(relative_difference(slabs.position, whole.position, "position"), 1e-12);
+  EXPECT_LE(relative_difference(slabs.velocity, whole.velocity, "velocity"), 1e-12);
+  EXPECT_LE(relative_difference(slabs.conformation, whole.conformation, "conformation"), 1e-12);
+  EXPECT_LE(relative_difference(slabs.spheres, whole.spheres, "spheres"), 1e-12);
+  EXPECT_LE(relative_difference(slabs.walls, whole.walls, "walls"), 1e-12);
+  EXPECT_GT(relative_difference(whole.velocity, run(spec, 0, false).velocity), 1e-3) << "the run must move the fluid";
+}
+
+TEST(SlabDomain, SphereCrossingThePeriodicFaceMatchesTheWholeBox) {
+  const SceneSpec spec = sphere_crossing_the_periodic_face();
+  const Record whole = run(spec, kSteps, false);
+  const Record slabs = run(spec, kSteps, true);
+  ASSERT_FALSE(whole.spheres.empty());
+  const double start_y = spec.spheres->positions[0].y();
+  const double end_y = whole.spheres[whole.spheres.size() - 9 + 1];  // the last step's centre
+  EXPECT_LT(end_y, start_y) << "the sphere must have wrapped through y = L_y during the run";
+  if (world_size() == 1) {
+    EXPECT_TRUE(same_bits(slabs, whole));
+  }
+  EXPECT_LE(relative_difference(slabs.position, whole.position, "position"), 1e-12);
+  EXPECT_LE(relative_difference(slabs.velocity, whole.velocity, "velocity"), 1e-12);
+  EXPECT_LE(relative_difference(slabs.spheres, whole.spheres, "spheres"), 1e-12);
+  EXPECT_LE(relative_difference(slabs.walls, whole.walls, "walls"), 1e-12);
+}
+
+TEST(SlabDomain, TwoRunsOnTheSameRanksAreBitIdentical) {
+  const SceneSpec spec = walled_oldroyd_b();
+  EXPECT_TRUE(same_bits(run(spec, kSteps, true), run(spec, kSteps, true)));
+}
+
+}  // namespace
+}  // namespace vesph
+
+int main(int argc, char** argv) {
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  ::testing::InitGoogleTest(&argc, argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0) {  // one report, rank 0's; every rank checks the same gathered data
+    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  int failed = 0;
+  {
+    // Ranks oversubscribe the CI's two cores: one thread each.
+    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+    failed = RUN_ALL_TESTS();
+  }
+  int any_failed = 0;
+  MPI_Allreduce(&failed, &any_failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return any_failed;
+}
