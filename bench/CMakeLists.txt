@@ -16,3 +16,10 @@ target_include_directories(startup_couette_convergence PRIVATE ${PROJECT_SOURCE_
 add_executable(held_sphere_torque held_sphere_torque.cpp)
 target_link_libraries(held_sphere_torque PRIVATE vesph_engine)
 target_include_directories(held_sphere_torque PRIVATE ${PROJECT_SOURCE_DIR})
+
+# Whole-step timing of a run decomposed into slabs over MPI ranks (VESPH_MPI builds).
+if(VESPH_MPI)
+  add_executable(slab_domain_timing slab_domain_timing.cpp)
+  target_link_libraries(slab_domain_timing PRIVATE vesph_engine vesph_mpi_transport CLI11::CLI11 TBB::tbb)
+  target_compile_definitions(slab_domain_timing PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+endif()

@@ -1,6 +1,7 @@
 #include "engine/parallel/slab_domain.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -117,13 +118,23 @@ double SlabDomain::gap_to_slab(double y, int q) const {
 
 std::vector<Buffer> SlabDomain::exchange(const std::vector<Buffer>& out) {
   for (const Buffer& b : out) bytes_sent_ += b.size();
-  return transport_->exchange(peers_, out);
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Buffer> in = transport_->exchange(peers_, out);
+  communication_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return in;
+}
+
+std::vector<Buffer> SlabDomain::all_gather(const Buffer& mine) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Buffer> all = transport_->all_gather(mine);
+  communication_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return all;
 }
 
 void SlabDomain::throw_if_any(const std::string& error) {
   Buffer mine(error.size());
   std::memcpy(mine.data(), error.data(), error.size());
-  const std::vector<Buffer> all = transport_->all_gather(mine);
+  const std::vector<Buffer> all = all_gather(mine);
   for (std::size_t r = 0; r < all.size(); ++r)
     if (!all[r].empty())
       throw std::runtime_error("rank " + std::to_string(r) + ": " +
@@ -277,7 +288,7 @@ void SlabDomain::exchange_pair_fields(Particles& p) {
 void SlabDomain::sum(std::span<double> values) {
   Buffer mine(values.size_bytes());
   std::memcpy(mine.data(), values.data(), values.size_bytes());
-  const std::vector<Buffer> all = transport_->all_gather(mine);
+  const std::vector<Buffer> all = all_gather(mine);
   for (const Buffer& b : all)
     if (b.size() != mine.size()) throw std::logic_error("slab domain: the ranks summed arrays of different lengths");
   // Rank 0's share first, then each next one added: one rank returns its own values bit for bit.
@@ -291,7 +302,7 @@ void SlabDomain::sum(std::span<double> values) {
 }
 
 bool SlabDomain::any(bool flag) {
-  const std::vector<Buffer> all = transport_->all_gather(Buffer{flag ? std::byte{1} : std::byte{0}});
+  const std::vector<Buffer> all = all_gather(Buffer{flag ? std::byte{1} : std::byte{0}});
   return std::any_of(all.begin(), all.end(), [](const Buffer& b) { return b.at(0) != std::byte{0}; });
 }
 
@@ -300,7 +311,7 @@ Particles SlabDomain::gather_fluid(const Particles& p) {
   Buffer mine;
   mine.reserve(p.fluid_count * record);
   for (std::size_t i = 0; i < p.fluid_count; ++i) pack_particle(p, carried_, i, mine);
-  const std::vector<Buffer> all = transport_->all_gather(mine);
+  const std::vector<Buffer> all = all_gather(mine);
   std::size_t total = 0;
   for (const Buffer& b : all) total += b.size() / record;
   Particles whole;

@@ -65,9 +65,7 @@ class SlabDomain {
   // True on every rank when `flag` is true on any.
   [[nodiscard]] bool any(bool flag);
   // Every rank's bytes, in rank order.
-  [[nodiscard]] std::vector<RankTransport::Buffer> all_gather(const RankTransport::Buffer& mine) {
-    return transport_->all_gather(mine);
-  }
+  [[nodiscard]] std::vector<RankTransport::Buffer> all_gather(const RankTransport::Buffer& mine);
   // Every rank's fluid (all per-particle arrays, ghosts left out) in one Particles on every
   // rank, in stable-id order, boundary positions as this rank holds them: for checkpoints,
   // outputs and tests.
@@ -75,6 +73,9 @@ class SlabDomain {
 
   // Bytes this rank has sent to its peers (ghosts and migrating fluid), since it was made.
   [[nodiscard]] std::size_t bytes_sent() const { return bytes_sent_; }
+  // Wall-clock seconds this rank has spent in its transport's calls (waiting for the
+  // others included), since it was made.
+  [[nodiscard]] double communication_seconds() const { return communication_seconds_; }
 
  private:
   std::shared_ptr<RankTransport> transport_;
@@ -86,6 +87,7 @@ class SlabDomain {
   std::vector<bool> carried_;  // per array of for_each_fluid_array: whether the scene has it
   bool polymer_ = false;
   std::size_t bytes_sent_ = 0;
+  double communication_seconds_ = 0.0;
 
   [[nodiscard]] double gap_to_slab(double y, int q) const;
   [[nodiscard]] std::vector<RankTransport::Buffer> exchange(const std::vector<RankTransport::Buffer>& out);
