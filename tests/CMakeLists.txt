@@ -144,14 +144,14 @@ target_link_libraries(convergence_study_test PRIVATE vesph_studies)
 # study.json, the error-vs-wall-time figure drawn.
 add_test(NAME cli.convergence_study_and_plot
          COMMAND sh -c "rm -rf conv_out && $<TARGET_FILE:vesph> run ${PROJECT_SOURCE_DIR}/tests/studies/data/tiny_exact_convergence.json --out conv_out --quiet && grep -q '\"pareto\"' conv_out/study.json && $<TARGET_FILE:vesph> plot conv_out && test -s conv_out/figures/convergence.png")
-# A run decomposed into slabs over MPI ranks (engine/parallel/): 1, 2 and 3 ranks against
+# A run decomposed into slabs over MPI ranks (engine/parallel/): 1 to 4 ranks against
 # the whole box in the same process, and two runs on the same ranks bit for bit. Open
 # MPI's run-as-root variables are set for these tests alone (CI runs as root).
 if(VESPH_MPI)
   add_executable(slab_domain_mpi_test parallel/slab_domain_mpi_test.cpp)
   target_link_libraries(slab_domain_mpi_test PRIVATE vesph_engine vesph_mpi_transport GTest::gtest TBB::tbb)
   target_compile_definitions(slab_domain_mpi_test PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
-  foreach(ranks 1 2 3)
+  foreach(ranks 1 2 3 4)
     add_test(NAME parallel.slab_domain_${ranks}_ranks
              COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none -np ${ranks} $<TARGET_FILE:slab_domain_mpi_test>)
     set_tests_properties(parallel.slab_domain_${ranks}_ranks PROPERTIES TIMEOUT 600

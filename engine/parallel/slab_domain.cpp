@@ -168,6 +168,10 @@ void SlabDomain::migrate(Particles& p) {
     resize_carried(p, carried_, p.fluid_count);  // the ghosts go
     p.ghost_fluid_count = 0;
     for (std::size_t i = 0; i < p.fluid_count; ++i) {
+      if (!std::isfinite(p.position[i].y())) {
+        if (error.empty()) error = "fluid particle " + std::to_string(p.fluid_id[i]) + " has a non-finite position";
+        continue;
+      }
       const int owner = owner_of(p.position[i].y());
       if (owner == rank_) {
         stay.push_back(i);

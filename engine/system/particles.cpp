@@ -34,6 +34,9 @@ void reorder_fluid(Particles& p, const std::vector<std::uint32_t>& order) {
 }
 
 std::vector<std::size_t> slot_of_id(const Particles& p) {
+  // A decomposed rank holds part of the fluid under global ids (SlabDomain::gather_fluid
+  // gives the whole of it).
+  if (p.ghost_fluid_count != 0) throw std::logic_error("slot_of_id: a decomposed rank's particles (gather them first)");
   std::vector<std::size_t> slot(p.fluid_count);
   for (std::size_t i = 0; i < p.fluid_count; ++i) slot[p.fluid_id[i]] = i;
   return slot;

@@ -1,11 +1,12 @@
-// A run decomposed into slabs over the ranks of MPI_COMM_WORLD (mpirun -np 1, 2, 3)
+// A run decomposed into slabs over the ranks of MPI_COMM_WORLD (mpirun -np 1, 2, 3, 4)
 // against the same scene stepped whole in this process, which every rank also runs.
 // One rank must give the whole box's bits exactly (the decomposition adds nothing but
-// its exchanges); two and three ranks add each particle's partners and the spheres' and
-// walls' reactions in other orders, so they agree to round-off: 1e-12 relative after 50
-// steps, where a missed or doubled partner, a stale ghost or a lost migrant moves a
-// particle's velocity by 1e-3 or more of the wall speed within one step. Three ranks
-// matter: with two, both neighbours of a slab are the same rank.
+// its exchanges); more ranks add each particle's partners and the spheres' and walls'
+// reactions in other orders, so they agree to round-off: 1e-12 relative after 50 steps,
+// where a missed or doubled partner, a stale ghost or a lost migrant moves a particle's
+// velocity by 1e-3 or more of the wall speed within one step. Three and four ranks
+// matter: with two, both neighbours of a slab are the same rank, and with three every
+// rank neighbours every other.
 #include <gtest/gtest.h>
 #include <mpi.h>
 #include <tbb/global_control.h>
@@ -113,16 +114,17 @@ double relative_difference(const std::vector<T>& got, const std::vector<T>& want
 }
 
 // The paper's matrix (η_s = 5.75, η_p = 2.71, De = 1, log scheme) between walls, a
-// = 1 spheres at dx = 0.4 (cutoff 1.6, skin 0.16: slabs of 2.0 at three ranks, thicker
-// than the reach 1.76). Sphere 0 straddles y = 3 (the face of two slabs), sphere 1 y = 2
-// (a face of three).
+// = 1 spheres at dx = 0.4 (cutoff 1.6, skin 0.16: L_y = 8 gives slabs of 2.0 at four
+// ranks, thicker than the reach 1.76). Sphere 0 straddles y = 4 (a face of two and of
+// four slabs), sphere 1 y = 8/3 (a face of three). At four ranks a slab's two
+// neighbours are not each other's, so a ghost sent to a non-neighbour would show.
 SceneSpec walled_oldroyd_b() {
   return parse_scene_text(R"({
-    "box": [4.8, 6.0, 4.8], "dx": 0.4,
+    "box": [4.8, 8.0, 4.8], "dx": 0.4,
     "fluid": {"density": 1.0, "solvent_viscosity": 5.75, "sound_speed": 20.3,
               "polymer": {"viscosity": 2.71, "deborah": 1.0}},
     "shear_rate": 1.692, "initial_velocity": "couette",
-    "spheres": {"radius": 1.0, "placement": "explicit", "positions": [[1.2, 3.0, 2.4], [3.6, 2.0, 2.4]]},
+    "spheres": {"radius": 1.0, "placement": "explicit", "positions": [[1.2, 4.0, 2.4], [3.6, 2.6667, 2.4]]},
     "numerics": {"conformation": "log"},
     "run": {"strain": 1.0, "sample_every_strain": 0.1}})");
 }
@@ -132,10 +134,10 @@ SceneSpec walled_oldroyd_b() {
 // the sphere wraps at a rebuild, and the fluid it pushes migrates across that face.
 SceneSpec sphere_crossing_the_periodic_face() {
   return parse_scene_text(R"({
-    "box": [4.8, 6.0, 4.8], "dx": 0.4,
+    "box": [4.8, 8.0, 4.8], "dx": 0.4,
     "fluid": {"density": 1.0, "solvent_viscosity": 1.0, "sound_speed": 20.0},
     "shear_rate": 0.0,
-    "spheres": {"radius": 1.0, "placement": "explicit", "positions": [[2.4, 5.85, 2.4]],
+    "spheres": {"radius": 1.0, "placement": "explicit", "positions": [[2.4, 7.85, 2.4]],
                 "motion": "translating", "velocities": [[0.0, 1.5, 0.0]]},
     "run": {"time": 1.0, "sample_every_time": 0.1}})");
 }
