@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/fluid/oldroyd_b.hpp"
+#include "engine/parallel/slab_domain.hpp"
 #include "engine/step/body_pair_phase.hpp"
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
@@ -131,7 +132,8 @@ template <bool Polymer, bool Spheres>
 template <bool Polymer, bool Spheres>
 Totals fluid_totals(const System& system) {
   const Particles& p = system.particles;
-  const std::size_t n = p.fluid_count;
+  // Ghosts too: the pair sums read their Π/d² and τ (SlabDomain::exchange_sample_fields).
+  const std::size_t n = p.fluid_slots();
   const EquationOfState& eos = system.equation_of_state;
   const double m = eos.particle_mass;
   const double n0 = eos.rest_number_density();
@@ -205,8 +207,9 @@ Totals fluid_totals(const System& system) {
 
 EnergyBudget compute_energy_budget(const System& system, const FlowFields& fields) {
   const bool polymer = system.polymer.has_value(), spheres = system.spheres.has_value();
-  const Totals t = polymer ? (spheres ? fluid_totals<true, true>(system) : fluid_totals<true, false>(system))
-                           : (spheres ? fluid_totals<false, true>(system) : fluid_totals<false, false>(system));
+  Totals t = polymer ? (spheres ? fluid_totals<true, true>(system) : fluid_totals<true, false>(system))
+                     : (spheres ? fluid_totals<false, true>(system) : fluid_totals<false, false>(system));
+  if (system.domain) t = reduce_in_rank_order(*system.domain, t);  // each rank's own fluid
   const double volume = system.box().volume();
   EnergyBudget b;
   double kinetic = t.kinetic, kinetic_rate = t.kinetic_rate + t.free_sphere_power;

@@ -1,8 +1,10 @@
 #include "engine/observe/field_map_observer.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include "engine/io/binary_stream.hpp"
+#include "engine/parallel/slab_domain.hpp"
 
 namespace vesph {
 
@@ -32,6 +34,25 @@ void FieldMapObserver::sample(const SampleState& state, std::vector<double>&) {
     values.push_back(&f.elastic_dissipation);
   }
   maps_.add(p.position, values);
+}
+
+void FieldMapObserver::finish(const System& s, double) {
+  if (!s.domain) return;
+  BinaryWriter mine;
+  save(mine);
+  RankTransport::Buffer bytes(mine.bytes().size());
+  std::memcpy(bytes.data(), mine.bytes().data(), bytes.size());
+  const std::vector<RankTransport::Buffer> all = s.domain->all_gather(bytes);
+  FieldMapObserver total = *this, share = *this;
+  for (std::size_t r = 0; r < all.size(); ++r) {
+    BinaryReader in(std::vector<char>(reinterpret_cast<const char*>(all[r].data()),
+                                      reinterpret_cast<const char*>(all[r].data()) + all[r].size()));
+    (r == 0 ? total : share).load(in);
+    if (r == 0) continue;
+    total.trace_c_pdf_.merge(share.trace_c_pdf_);
+    total.maps_.merge(share.maps_);
+  }
+  *this = std::move(total);
 }
 
 void FieldMapObserver::save(BinaryWriter& out) const {

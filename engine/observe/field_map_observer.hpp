@@ -12,6 +12,8 @@ class FieldMapObserver final : public Observer {
   explicit FieldMapObserver(const System& system);
 
   void sample(const SampleState& state, std::vector<double>& row) override;
+  // A decomposed run: each rank binned its own fluid; the ranks' shares are added here.
+  void finish(const System& system, double window_begin) override;
   void save(BinaryWriter& out) const override;
   void load(BinaryReader& in) override;
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/fluid/oldroyd_b.hpp"
+#include "engine/parallel/slab_domain.hpp"
 #include "engine/step/body_pair_phase.hpp"
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
@@ -76,7 +77,7 @@ FlowFields flow_fields(const System& system) {
   f.extension_rate.resize(n);
   if (system.polymer) f.elastic_dissipation.resize(n);
 
-  const Totals t = parallel_accumulate_over<Totals>(list.cluster_count(), [&](std::size_t c, Totals& out) {
+  Totals t = parallel_accumulate_over<Totals>(list.cluster_count(), [&](std::size_t c, Totals& out) {
     const ClusterFlowSums s = cluster_flow_sums<Spheres>(list, p.position.data(), p.velocity.data()->data(),
                                                          p.inverse_density.data(), system.kernel, boundary, c);
     const std::uint32_t* members = list.cluster_members(c);
@@ -99,6 +100,7 @@ FlowFields flow_fields(const System& system) {
       }
     }
   }, kClusterGrain);
+  if (system.domain) t = reduce_in_rank_order(*system.domain, t);  // each rank's own fluid
   const double volume = system.box().volume();
   // The pairs between different bodies' boundary particles dissipate too (they stand in
   // for the fluid a narrow gap has lost).

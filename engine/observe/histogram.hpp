@@ -5,6 +5,7 @@
 #include <concepts>
 #include <cstdint>
 #include <type_traits>
+#include <stdexcept>
 #include <vector>
 
 namespace vesph {
@@ -42,6 +43,14 @@ class Histogram {
   [[nodiscard]] std::uint64_t below() const { return below_; }
   [[nodiscard]] const std::vector<std::uint64_t>& counts() const { return counts_; }
   [[nodiscard]] std::uint64_t above() const { return above_; }
+
+  // Adds another histogram's counts over the same bins (another rank's share).
+  void merge(const Histogram& other) {
+    if (other.counts_.size() != counts_.size()) throw std::logic_error("Histogram::merge: different bins");
+    for (std::size_t k = 0; k < counts_.size(); ++k) counts_[k] += other.counts_[k];
+    below_ += other.below_;
+    above_ += other.above_;
+  }
 
   // The counts a checkpoint carries (io/binary_stream.hpp's archives); the bins are the scene's.
   template <class Archive, class Self>

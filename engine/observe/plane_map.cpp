@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace vesph {
 
@@ -32,6 +33,14 @@ std::vector<double> PlaneMap::mean(std::size_t f) const {
   for (std::size_t b = 0; b < m.size(); ++b)
     m[b] = count_[b] > 0 ? sum_[f][b] / count_[b] : std::numeric_limits<double>::quiet_NaN();
   return m;
+}
+
+void PlaneMap::merge(const PlaneMap& other) {
+  if (other.count_.size() != count_.size() || other.sum_.size() != sum_.size())
+    throw std::logic_error("PlaneMap::merge: maps of different bins");
+  for (std::size_t b = 0; b < count_.size(); ++b) count_[b] += other.count_[b];
+  for (std::size_t f = 0; f < sum_.size(); ++f)
+    for (std::size_t b = 0; b < sum_[f].size(); ++b) sum_[f][b] += other.sum_[f][b];
 }
 
 }  // namespace vesph

@@ -26,6 +26,9 @@ class PlaneMap {
   [[nodiscard]] std::size_t samples() const { return samples_; }
   [[nodiscard]] const Box& box() const { return box_; }
 
+  // Adds another map's bins of the same scene (another rank's share of the same samples).
+  void merge(const PlaneMap& other);
+
   // The sums a checkpoint carries (io/binary_stream.hpp's archives); the bins are the scene's.
   template <class Archive, class Self>
     requires std::same_as<std::remove_const_t<Self>, PlaneMap>

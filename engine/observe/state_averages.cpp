@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "engine/parallel/slab_domain.hpp"
 #include "engine/step/parallel_loops.hpp"
 
 namespace vesph {
@@ -35,7 +36,7 @@ StateAverages average_state(const System& system, bool with_eigenvalues) {
   const Particles& p = system.particles;
   const double m = system.equation_of_state.particle_mass;
   const bool polymer = p.has_polymer();
-  const Sums s = parallel_sum_over<Sums>(p.fluid_count, [&](std::size_t i) {
+  Sums s = parallel_sum_over<Sums>(p.fluid_count, [&](std::size_t i) {
     Sums a;
     const double vol = 1.0 / p.number_density[i];
     a.volume = vol;
@@ -50,6 +51,7 @@ StateAverages average_state(const System& system, bool with_eigenvalues) {
     }
     return a;
   });
+  if (system.domain) s = reduce_in_rank_order(*system.domain, s);  // each rank's own fluid
   StateAverages out;
   out.kinetic_energy = s.kinetic;
   out.fluid_volume = s.volume;

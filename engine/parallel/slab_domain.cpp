@@ -289,6 +289,21 @@ void SlabDomain::exchange_pair_fields(Particles& p) {
         [&](std::size_t g, const std::byte* at) { return take(take(at, p.inverse_density[g]), p.pressure_over_density2[g]); });
 }
 
+void SlabDomain::exchange_sample_fields(Particles& p) {
+  const std::size_t bytes = sizeof(Vec3) + sizeof(double) + (polymer_ ? sizeof(Mat3) : 0);
+  refresh_ghosts(
+      bytes,
+      [&](std::size_t i, Buffer& out) {
+        put(out, p.velocity[i]);
+        put(out, p.number_density[i]);
+        if (polymer_) put(out, p.conformation[i]);
+      },
+      [&](std::size_t g, const std::byte* at) {
+        at = take(take(at, p.velocity[g]), p.number_density[g]);
+        return polymer_ ? take(at, p.conformation[g]) : at;
+      });
+}
+
 void SlabDomain::sum(std::span<double> values) {
   Buffer mine(values.size_bytes());
   std::memcpy(mine.data(), values.data(), values.size_bytes());

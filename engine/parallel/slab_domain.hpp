@@ -18,6 +18,7 @@
 // a fixed rank count repeats its run bit for bit; different rank counts add the same
 // terms in a different order and agree to round-off.
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <span>
 #include <string>
@@ -59,6 +60,9 @@ class SlabDomain {
   void exchange_kinematics(Particles& p);
   // The ghosts' 1/d and P/d² (Newtonian) or Π/d² (Oldroyd-B), after the density pass.
   void exchange_pair_fields(Particles& p);
+  // What the observers' pair sums read of a ghost at a sample, after the step's last
+  // half kick: velocity, number density and, for Oldroyd-B, c.
+  void exchange_sample_fields(Particles& p);
 
   // Sums `values` element by element over the ranks, in rank order; every rank gets the result.
   void sum(std::span<double> values);
@@ -99,6 +103,24 @@ class SlabDomain {
   template <class Pack, class Unpack>
   void refresh_ghosts(std::size_t bytes_each, Pack&& pack, Unpack&& unpack);
 };
+
+// Every rank's `mine` folded with += in rank order (rank 0's first), the same bits on every
+// rank; one rank gets its own back. T is a plain aggregate of numbers (Eigen's fixed
+// sizes among them), as the observers' partial sums are.
+template <class T>
+[[nodiscard]] T reduce_in_rank_order(SlabDomain& domain, const T& mine) {
+  RankTransport::Buffer bytes(sizeof(T));
+  std::memcpy(static_cast<void*>(bytes.data()), static_cast<const void*>(&mine), sizeof(T));
+  const std::vector<RankTransport::Buffer> all = domain.all_gather(bytes);
+  T out = mine;
+  for (std::size_t r = 0; r < all.size(); ++r) {
+    T share = mine;
+    std::memcpy(static_cast<void*>(&share), all[r].data(), sizeof(T));
+    if (r == 0) out = share;
+    else out += share;
+  }
+  return out;
+}
 
 // The fluid's reactions on the walls and on each sphere (its force and torque), each rank's
 // over its own fluid, summed over the ranks in one reduction.

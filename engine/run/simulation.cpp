@@ -132,9 +132,8 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
 }
 
 RunResult Simulation::run(const RunControl& control) {
-  if (system_.domain)
-    throw std::logic_error("a run decomposed over ranks can only be advanced: its observers, outputs and checkpoints "
-                           "are not decomposed yet");
+  if (system_.domain && (!control.checkpoint_file.empty() || control.snapshot))
+    throw std::logic_error("a run decomposed over ranks takes no checkpoints or snapshots yet");
   const auto start = std::chrono::steady_clock::now();
   const RunSpec& spec = system_.spec.run;
   const double gamma = system_.shear_rate;
@@ -181,6 +180,8 @@ RunResult Simulation::run(const RunControl& control) {
     }
     mean_forces.bottom /= static_cast<double>(steps_per_sample_);
     mean_forces.top /= static_cast<double>(steps_per_sample_);
+    // The observers' pair sums read the ghosts as the step's last half kick left them.
+    if (system_.domain) system_.domain->exchange_sample_fields(system_.particles);
     const StateAverages averages = average_state(system_, true);
     micro.evaluate(system_);
     const SampleState state{system_,
@@ -220,8 +221,14 @@ void Simulation::finish(RunResult& result, double sample_interval) {
     result.steady[name] = block_average(std::vector<double>(col.begin() + first, col.end()));
   }
   result.steps = system_.step;
-  result.particles = system_.particles.size();
-  result.fluid_particles = system_.particles.fluid_count;
+  const Particles& p = system_.particles;
+  result.fluid_particles = p.fluid_count;
+  if (system_.domain) {  // the ranks' own fluid together
+    double fluid = static_cast<double>(p.fluid_count);
+    system_.domain->sum(std::span<double>(&fluid, 1));
+    result.fluid_particles = static_cast<std::size_t>(fluid);
+  }
+  result.particles = result.fluid_particles + (p.size() - p.first_bottom_wall());
   result.bytes_per_fluid_particle = (system_.particles.bytes() + (system_.spheres ? system_.spheres->bytes() : 0)) /
                                     std::max<std::size_t>(1, result.fluid_particles);
   result.neighbour_builds = system_.neighbours.builds();

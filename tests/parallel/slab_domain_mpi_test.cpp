@@ -186,6 +186,31 @@ TEST(SlabDomain, TwoRunsOnTheSameRanksAreBitIdentical) {
   EXPECT_TRUE(same_bits(run(spec, kSteps, true), run(spec, kSteps, true)));
 }
 
+// A whole run with its observers: every column of the time series on the ranks against
+// the whole box's, each relative to the largest magnitude in that column.
+TEST(SlabDomain, RunObserversMatchTheWholeBox) {
+  SceneSpec spec = walled_oldroyd_b();
+  spec.run.duration = 0.2 / spec.shear_rate;  // strain 0.2 in ten samples
+  spec.run.sample_interval = 0.02 / spec.shear_rate;
+  spec.run.average_from = 0.0;
+  const RunResult whole = Simulation(spec).run();
+  const RunResult slabs = Simulation(spec, mpi_world_transport()).run();
+  ASSERT_EQ(slabs.series.names(), whole.series.names());
+  EXPECT_EQ(slabs.fluid_particles, whole.fluid_particles);
+  EXPECT_EQ(slabs.particles, whole.particles);
+  double worst = 0.0;
+  std::string worst_column;
+  for (const std::string& name : whole.series.names()) {
+    const double d = relative_difference(slabs.series.column(name), whole.series.column(name));
+    if (world_size() == 1) {
+      EXPECT_EQ(d, 0.0) << name;
+    }
+    if (d > worst) worst = d, worst_column = name;
+    EXPECT_LE(d, 1e-12) << name;
+  }
+  report(("series, worst column " + worst_column).c_str(), worst);
+}
+
 }  // namespace
 }  // namespace vesph
 
