@@ -33,6 +33,7 @@ add_library(vesph_engine
   observe/microstructure.cpp
   core/symmetric_eigen.cpp
   parallel/slab_domain.cpp
+  parallel/decomposed_checkpoint.cpp
   observe/field_map_observer.cpp
   observe/sphere_observer.cpp
   run/simulation.cpp

@@ -157,4 +157,17 @@ if(VESPH_MPI)
     set_tests_properties(parallel.slab_domain_${ranks}_ranks PROPERTIES TIMEOUT 600
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_mpi_yield_when_idle=1")
   endforeach()
+  # A checkpoint written on 2 ranks and resumed on 3 ends as the whole box's uninterrupted run.
+  set(slab_checkpoint ${CMAKE_CURRENT_BINARY_DIR}/slab_checkpoint_2_ranks.bin)
+  set(slab_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_mpi_yield_when_idle=1")
+  add_test(NAME parallel.slab_checkpoint_written_on_2_ranks
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none -np 2 $<TARGET_FILE:slab_domain_mpi_test>
+                   --gtest_filter=SlabDomain.CheckpointWrittenOnSomeRanks)
+  set_tests_properties(parallel.slab_checkpoint_written_on_2_ranks PROPERTIES FIXTURES_SETUP slab_checkpoint
+    ENVIRONMENT "${slab_env};VESPH_SLAB_CHECKPOINT_WRITE=${slab_checkpoint}")
+  add_test(NAME parallel.slab_checkpoint_resumed_on_3_ranks
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none -np 3 $<TARGET_FILE:slab_domain_mpi_test>
+                   --gtest_filter=SlabDomain.CheckpointResumedOnOtherRanksMatchesTheWholeBox)
+  set_tests_properties(parallel.slab_checkpoint_resumed_on_3_ranks PROPERTIES FIXTURES_REQUIRED slab_checkpoint
+    ENVIRONMENT "${slab_env};VESPH_SLAB_CHECKPOINT_RESUME=${slab_checkpoint}")
 endif()

@@ -38,6 +38,15 @@ std::uint32_t crc_of(const char* data, std::size_t n) {
 
 void save_checkpoint(const std::string& path, const System& s, const CheckpointProgress& progress,
                      const TimeSeries& series, const Microstructure& micro) {
+  save_checkpoint(path,
+                  CheckpointState{s.spec, s.time, s.step, s.neighbours_built_at, s.neighbours.reference_positions(),
+                                  s.particles, s.spheres ? &*s.spheres : nullptr},
+                  progress, series, micro);
+}
+
+void save_checkpoint(const std::string& path, const CheckpointState& s, const CheckpointProgress& progress,
+                     const TimeSeries& series, const Microstructure& micro) {
+  if (s.particles.ghost_fluid_count != 0) throw std::logic_error("save_checkpoint: a decomposed rank's particles");
   BinaryWriter out;
   out.value(kMagic);
   out.string(resolved_scene_json(s.spec));
@@ -48,7 +57,7 @@ void save_checkpoint(const std::string& path, const System& s, const CheckpointP
   out.value(s.time);
   out.value(s.step);
   out.value(s.neighbours_built_at);
-  out.eigen_vector(s.neighbours.reference_positions());
+  out.eigen_vector(s.reference_positions);
   checkpoint_fields(out, s.particles);
   out.value<std::uint8_t>(s.spheres ? 1 : 0);
   if (s.spheres) checkpoint_fields(out, *s.spheres);
@@ -66,7 +75,7 @@ void save_checkpoint(const std::string& path, const System& s, const CheckpointP
 }
 
 bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& progress, TimeSeries& series,
-                     Microstructure& micro) {
+                     Microstructure& micro, std::vector<Vec3>* reference_out) {
   if (!std::filesystem::exists(path)) return false;
   std::ifstream f(path, std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
@@ -152,7 +161,10 @@ bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& pro
   }
   // The list the run had: built from the saved reference positions at the saved time (a
   // format-04 checkpoint was taken right after a rebuild from the current positions).
-  if (reference.empty()) {
+  if (reference_out) {
+    *reference_out = reference.empty() ? p.position : reference;
+    if (reference_out->size() != p.position.size()) throw std::runtime_error(path + " does not match the scene's particles");
+  } else if (reference.empty()) {
     VelocityVerlet::refresh_neighbours(s);
   } else {
     if (reference.size() != p.position.size()) throw std::runtime_error(path + " does not match the scene's particles");

@@ -22,7 +22,21 @@ struct CheckpointProgress {
   Vec3 partial_force_bottom = Vec3::Zero(), partial_force_top = Vec3::Zero();
 };
 
+// What a checkpoint holds of a System: a view, so that a run decomposed over ranks can
+// write its gathered fluid without a System of the whole (parallel/decomposed_checkpoint.hpp).
+struct CheckpointState {
+  const SceneSpec& spec;
+  double time;
+  std::int64_t step;
+  double neighbours_built_at;
+  const std::vector<Vec3>& reference_positions;  // the list's, one per particle
+  const Particles& particles;
+  const RigidSpheres* spheres;
+};
+
 // Written atomically (no partial checkpoint is ever visible under `path`).
+void save_checkpoint(const std::string& path, const CheckpointState& state, const CheckpointProgress& progress,
+                     const TimeSeries& series, const Microstructure& micro);
 void save_checkpoint(const std::string& path, const System& system, const CheckpointProgress& progress,
                      const TimeSeries& series, const Microstructure& micro);
 
@@ -36,7 +50,9 @@ class DamagedCheckpoint : public std::runtime_error {
 // False when there is no checkpoint at `path`; throws DamagedCheckpoint when the file
 // is damaged or of another format, std::runtime_error when it belongs to another scene.
 // The file ends in the CRC-32 (zlib) of everything before it.
+// reference_out: the list is not built; the positions it was built from are returned
+// there instead (a decomposed run builds each rank's own).
 bool load_checkpoint(const std::string& path, System& system, CheckpointProgress& progress, TimeSeries& series,
-                     Microstructure& micro);
+                     Microstructure& micro, std::vector<Vec3>* reference_out = nullptr);
 
 }  // namespace vesph

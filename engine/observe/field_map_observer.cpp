@@ -37,12 +37,15 @@ void FieldMapObserver::sample(const SampleState& state, std::vector<double>&) {
 }
 
 void FieldMapObserver::finish(const System& s, double) {
-  if (!s.domain) return;
+  if (s.domain) merge_over_ranks(*s.domain);
+}
+
+void FieldMapObserver::merge_over_ranks(SlabDomain& domain) {
   BinaryWriter mine;
   save(mine);
   RankTransport::Buffer bytes(mine.bytes().size());
   std::memcpy(bytes.data(), mine.bytes().data(), bytes.size());
-  const std::vector<RankTransport::Buffer> all = s.domain->all_gather(bytes);
+  const std::vector<RankTransport::Buffer> all = domain.all_gather(bytes);
   FieldMapObserver total = *this, share = *this;
   for (std::size_t r = 0; r < all.size(); ++r) {
     BinaryReader in(std::vector<char>(reinterpret_cast<const char*>(all[r].data()),

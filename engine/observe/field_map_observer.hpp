@@ -14,6 +14,10 @@ class FieldMapObserver final : public Observer {
   void sample(const SampleState& state, std::vector<double>& row) override;
   // A decomposed run: each rank binned its own fluid; the ranks' shares are added here.
   void finish(const System& system, double window_begin) override;
+  // Every rank's share added in rank order, the total on every rank (finish; checkpoints).
+  void merge_over_ranks(SlabDomain& domain);
+  // Back to nothing binned (a rank other than 0 after a checkpoint: rank 0 keeps the total).
+  void clear(const System& system) { *this = FieldMapObserver(system); }
   void save(BinaryWriter& out) const override;
   void load(BinaryReader& in) override;
 

@@ -33,6 +33,7 @@ class Microstructure {
   [[nodiscard]] const SphereRecord* spheres() const { return spheres_ ? &spheres_->record() : nullptr; }
   [[nodiscard]] const Histogram& trace_c_pdf() const { return field_maps_->trace_c_pdf(); }  // of log10 Tr c
   [[nodiscard]] const PlaneMap& maps() const { return field_maps_->maps(); }
+  [[nodiscard]] FieldMapObserver& field_maps() { return *field_maps_; }
   [[nodiscard]] const FlowFields& last_fields() const { return fields_; }
   [[nodiscard]] const EnergyBudget& last_budget() const { return budget_; }
 

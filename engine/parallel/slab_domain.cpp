@@ -325,7 +325,35 @@ bool SlabDomain::any(bool flag) {
   return std::any_of(all.begin(), all.end(), [](const Buffer& b) { return b.at(0) != std::byte{0}; });
 }
 
-Particles SlabDomain::gather_fluid(const Particles& p) {
+std::vector<Vec3> SlabDomain::gather_own(const std::vector<Vec3>& own) {
+  Buffer mine(own.size() * sizeof(Vec3));
+  std::memcpy(static_cast<void*>(mine.data()), static_cast<const void*>(own.data()), mine.size());
+  std::vector<Vec3> out;
+  for (const Buffer& b : all_gather(mine))
+    for (const std::byte* at = b.data(); at != b.data() + b.size();) at = take(at, out.emplace_back());
+  return out;
+}
+
+std::vector<Vec3> SlabDomain::adopt_own_fluid(Particles& p, const Particles& whole, const std::vector<Vec3>& reference) {
+  if (reference.size() != whole.size()) throw std::logic_error("adopt_own_fluid: a reference position per particle");
+  std::vector<std::size_t> own;
+  for (std::size_t i = 0; i < whole.fluid_count; ++i)
+    if (owner_of(reference[i].y()) == rank_) own.push_back(i);
+  p = whole;
+  with_boundary_detached(p, [&] {
+    for_each_carried(p, carried_, [&](auto& v) {
+      for (std::size_t k = 0; k < own.size(); ++k) v[k] = v[own[k]];
+    });
+    resize_carried(p, carried_, own.size());
+    p.fluid_count = own.size();
+  });
+  std::vector<Vec3> built_from;
+  for (const std::size_t i : own) built_from.push_back(reference[i]);
+  built_from.insert(built_from.end(), reference.begin() + static_cast<std::ptrdiff_t>(whole.fluid_count), reference.end());
+  return built_from;
+}
+
+Particles SlabDomain::gather_fluid(const Particles& p, GatherOrder order) {
   const std::size_t record = particle_bytes(p, carried_);
   Buffer mine;
   mine.reserve(p.fluid_count * record);
@@ -338,15 +366,17 @@ Particles SlabDomain::gather_fluid(const Particles& p) {
   whole.top_wall_count = p.top_wall_count;
   whole.sphere_boundary_count = p.sphere_boundary_count;
   resize_carried(whole, carried_, total);
-  // fluid_id is the last array of a record: each record goes to the slot of its id.
+  // fluid_id is the last array of a record: by id, each record goes to the slot of its id.
   std::vector<bool> seen(total, false);
+  std::size_t next = 0;
   for (const Buffer& b : all)
     for (const std::byte* at = b.data(); at != b.data() + b.size(); at += record) {
       std::uint32_t id;
       std::memcpy(&id, at + record - sizeof id, sizeof id);
       if (id >= total || seen[id]) throw std::runtime_error("slab domain: the ranks' fluid ids do not cover the fluid once");
+      const std::size_t slot = order == GatherOrder::stable_id ? id : next++;
       seen[id] = true;
-      (void)unpack_particle(whole, carried_, id, at);
+      (void)unpack_particle(whole, carried_, slot, at);
     }
   whole.fluid_count = total;
   whole.position.insert(whole.position.end(), p.position.begin() + static_cast<std::ptrdiff_t>(p.first_bottom_wall()),

@@ -71,9 +71,19 @@ class SlabDomain {
   // Every rank's bytes, in rank order.
   [[nodiscard]] std::vector<RankTransport::Buffer> all_gather(const RankTransport::Buffer& mine);
   // Every rank's fluid (all per-particle arrays, ghosts left out) in one Particles on every
-  // rank, in stable-id order, boundary positions as this rank holds them: for checkpoints,
-  // outputs and tests.
-  [[nodiscard]] Particles gather_fluid(const Particles& p);
+  // rank, boundary positions as this rank holds them: in stable-id order (outputs, tests),
+  // or rank by rank in each rank's slot order (checkpoints: resumed on as many ranks, each
+  // takes its particles back in the order it had them).
+  enum class GatherOrder { stable_id, rank_then_slot };
+  [[nodiscard]] Particles gather_fluid(const Particles& p, GatherOrder order = GatherOrder::stable_id);
+  // Each rank's `own` (one value per own fluid slot) concatenated in rank order.
+  [[nodiscard]] std::vector<Vec3> gather_own(const std::vector<Vec3>& own);
+  // Replaces p's fluid by the fluid of `whole` (the whole scene, as a checkpoint holds it)
+  // whose position at the list's last build, reference[i], lies in this slab, in whole's
+  // order, with every array and the boundary positions. Returns the positions the list was
+  // built from, of p's slots (the own fluid's reference, then the boundary's).
+  [[nodiscard]] std::vector<Vec3> adopt_own_fluid(Particles& p, const Particles& whole,
+                                                  const std::vector<Vec3>& reference);
 
   // Bytes this rank has sent to its peers (ghosts and migrating fluid), since it was made.
   [[nodiscard]] std::size_t bytes_sent() const { return bytes_sent_; }

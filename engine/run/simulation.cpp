@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "engine/io/checkpoint.hpp"
+#include "engine/parallel/decomposed_checkpoint.hpp"
 #include "engine/parallel/slab_domain.hpp"
 #include "engine/scene/scene_error.hpp"
 #include "engine/observe/state_averages.hpp"
@@ -121,6 +122,21 @@ void Simulation::check_step() const {
                            peak.sphere ? "sphere" : "fluid particle");
 }
 
+int Simulation::stop_signal(const RunControl& control) {
+  int signal = control.stop_requested ? control.stop_requested() : 0;
+  if (!system_.domain) return signal;
+  // A signal may reach one rank only (or each at another step): every rank stops at the
+  // same step, with the largest signal number any rank saw.
+  struct Largest {
+    int value;
+    Largest& operator+=(const Largest& o) {
+      value = std::max(value, o.value);
+      return *this;
+    }
+  };
+  return reduce_in_rank_order(*system_.domain, Largest{signal}).value;
+}
+
 void Simulation::advance(std::int64_t steps) {
   for (std::int64_t k = 0; k < steps; ++k) step_once();
 }
@@ -132,8 +148,7 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
 }
 
 RunResult Simulation::run(const RunControl& control) {
-  if (system_.domain && (!control.checkpoint_file.empty() || control.snapshot))
-    throw std::logic_error("a run decomposed over ranks takes no checkpoints or snapshots yet");
+  if (system_.domain && control.snapshot) throw std::logic_error("a run decomposed over ranks takes no snapshots yet");
   const auto start = std::chrono::steady_clock::now();
   const RunSpec& spec = system_.spec.run;
   const double gamma = system_.shear_rate;
@@ -153,9 +168,15 @@ RunResult Simulation::run(const RunControl& control) {
   const std::int64_t snapshot_every = control.snapshot ? every(spec.snapshot_interval) : 0;
 
   CheckpointProgress resumed;
-  if (!control.checkpoint_file.empty() &&
-      load_checkpoint(control.checkpoint_file, system_, resumed, result.series, micro))  // rebuilds the run's list
-    result.resumed_from_sample = resumed.next_sample;
+  auto load = [&] {  // rebuilds the run's list
+    return system_.domain ? load_decomposed_checkpoint(control.checkpoint_file, system_, resumed, result.series, micro)
+                          : load_checkpoint(control.checkpoint_file, system_, resumed, result.series, micro);
+  };
+  auto save = [&](const CheckpointProgress& progress) {
+    if (system_.domain) save_decomposed_checkpoint(control.checkpoint_file, system_, progress, result.series, micro);
+    else save_checkpoint(control.checkpoint_file, system_, progress, result.series, micro);
+  };
+  if (!control.checkpoint_file.empty() && load()) result.resumed_from_sample = resumed.next_sample;
   auto spent = [&] {
     return resumed.wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
@@ -171,10 +192,8 @@ RunResult Simulation::run(const RunControl& control) {
     for (std::int64_t k = first_step; k < steps_per_sample_; ++k) {
       step_once();
       mean_forces += last_wall_forces_;
-      if (const int signal = control.stop_requested ? control.stop_requested() : 0) {
-        if (!control.checkpoint_file.empty())
-          save_checkpoint(control.checkpoint_file, system_, {sample, spent(), k + 1, mean_forces.bottom, mean_forces.top},
-                          result.series, micro);
+      if (const int signal = stop_signal(control)) {
+        if (!control.checkpoint_file.empty()) save({sample, spent(), k + 1, mean_forces.bottom, mean_forces.top});
         throw RunInterrupted(signal, system_.step, control.checkpoint_file);
       }
     }
@@ -198,7 +217,7 @@ RunResult Simulation::run(const RunControl& control) {
     if (snapshot_every > 0 && (sample + 1) % snapshot_every == 0)
       control.snapshot(system_, micro, static_cast<std::size_t>((sample + 1) / snapshot_every - 1));
     if (checkpoint_every > 0 && (sample + 1) % checkpoint_every == 0 && sample + 1 < samples_)
-      save_checkpoint(control.checkpoint_file, system_, {sample + 1, spent()}, result.series, micro);
+      save({sample + 1, spent()});
   }
   finish(result, sample_interval);
   result.wall_seconds = spent();

@@ -88,6 +88,8 @@ class Simulation {
   void step_once();
   // The stability checks and the force limit after a step (InstabilityError).
   void check_step() const;
+  // The signal that asks the run to stop after this step, 0 for none (agreed by the ranks).
+  int stop_signal(const RunControl& control);
   void finish(RunResult& result, double sample_interval);
 
   System system_;

@@ -10,11 +10,14 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 #include <tbb/global_control.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -186,29 +189,101 @@ TEST(SlabDomain, TwoRunsOnTheSameRanksAreBitIdentical) {
   EXPECT_TRUE(same_bits(run(spec, kSteps, true), run(spec, kSteps, true)));
 }
 
-// A whole run with its observers: every column of the time series on the ranks against
-// the whole box's, each relative to the largest magnitude in that column.
-TEST(SlabDomain, RunObserversMatchTheWholeBox) {
+// The walled scene's whole run with its observers: strain 0.2 in ten samples.
+SceneSpec walled_run() {
   SceneSpec spec = walled_oldroyd_b();
-  spec.run.duration = 0.2 / spec.shear_rate;  // strain 0.2 in ten samples
+  spec.run.duration = 0.2 / spec.shear_rate;
   spec.run.sample_interval = 0.02 / spec.shear_rate;
   spec.run.average_from = 0.0;
-  const RunResult whole = Simulation(spec).run();
-  const RunResult slabs = Simulation(spec, mpi_world_transport()).run();
-  ASSERT_EQ(slabs.series.names(), whole.series.names());
-  EXPECT_EQ(slabs.fluid_particles, whole.fluid_particles);
-  EXPECT_EQ(slabs.particles, whole.particles);
+  return spec;
+}
+
+// Every column of a run's time series against the whole box's, each relative to the
+// largest magnitude in that column; the worst reported.
+void expect_same_series(const RunResult& got, const RunResult& want, double tolerance, const std::string& what) {
+  ASSERT_EQ(got.series.names(), want.series.names());
   double worst = 0.0;
   std::string worst_column;
-  for (const std::string& name : whole.series.names()) {
-    const double d = relative_difference(slabs.series.column(name), whole.series.column(name));
-    if (world_size() == 1) {
-      EXPECT_EQ(d, 0.0) << name;
-    }
-    if (d > worst) worst = d, worst_column = name;
-    EXPECT_LE(d, 1e-12) << name;
+  for (const std::string& name : want.series.names()) {
+    const double d = relative_difference(got.series.column(name), want.series.column(name));
+    if (d > worst || worst_column.empty()) worst = d, worst_column = name;
+    EXPECT_LE(d, tolerance) << name;
   }
-  report(("series, worst column " + worst_column).c_str(), worst);
+  report((what + ", worst column " + worst_column).c_str(), worst);
+}
+
+TEST(SlabDomain, RunObserversMatchTheWholeBox) {
+  const SceneSpec spec = walled_run();
+  const RunResult whole = Simulation(spec).run();
+  const RunResult slabs = Simulation(spec, mpi_world_transport()).run();
+  EXPECT_EQ(slabs.fluid_particles, whole.fluid_particles);
+  EXPECT_EQ(slabs.particles, whole.particles);
+  expect_same_series(slabs, whole, world_size() == 1 ? 0.0 : 1e-12, "series");
+}
+
+// A checkpoint path every rank of this job agrees on (the ranks share mpirun as parent).
+std::string checkpoint_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("vesph_slab_" + name + "_" + std::to_string(::getppid()) + "_" + std::to_string(world_size()) + ".bin"))
+      .string();
+}
+
+// Stops the run (as SIGTERM would) at the given call of stop_requested, which the run polls
+// after every step; on rank 0 only, so the ranks must agree on it.
+RunControl stopping_after(const std::string& file, int steps) {
+  RunControl control;
+  control.checkpoint_file = file;
+  auto calls = std::make_shared<int>(0);
+  control.stop_requested = [calls, steps] { return ++*calls == steps && world_rank() == 0 ? 15 : 0; };
+  return control;
+}
+
+TEST(SlabDomain, InterruptedRunResumesBitForBitOnAsManyRanks) {
+  const SceneSpec spec = walled_run();
+  const RunResult uninterrupted = Simulation(spec, mpi_world_transport()).run();
+  const std::string file = checkpoint_path("resume");
+  ASSERT_GT(uninterrupted.steps, 10);  // stopped inside samples, and between list rebuilds
+  if (world_rank() == 0)
+    std::printf("  %lld steps, %zu list builds uninterrupted\n", static_cast<long long>(uninterrupted.steps),
+                uninterrupted.neighbour_builds);
+  for (const int stop : {3, 7, 11, 16}) {
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (world_rank() == 0) std::filesystem::remove(file);  // the last one's, which a run would resume
+    MPI_Barrier(MPI_COMM_WORLD);
+    EXPECT_THROW(Simulation(spec, mpi_world_transport()).run(stopping_after(file, stop)), RunInterrupted);
+    RunControl resume;
+    resume.checkpoint_file = file;
+    const RunResult resumed = Simulation(spec, mpi_world_transport()).run(resume);
+    EXPECT_GE(resumed.resumed_from_sample, 0);
+    expect_same_series(resumed, uninterrupted, 0.0, "resumed after step " + std::to_string(stop) + " on as many ranks");
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (world_rank() == 0) std::filesystem::remove(file);
+}
+
+// Across rank counts (two mpirun jobs, ctest's fixture): the job named by
+// VESPH_SLAB_CHECKPOINT_WRITE stops the run into that file; the job named by
+// VESPH_SLAB_CHECKPOINT_RESUME resumes it on its own rank count and must end as the
+// whole box's uninterrupted run does.
+TEST(SlabDomain, CheckpointWrittenOnSomeRanks) {
+  const char* file = std::getenv("VESPH_SLAB_CHECKPOINT_WRITE");
+  if (!file) GTEST_SKIP() << "only as the first job of the checkpoint fixture";
+  EXPECT_THROW(Simulation(walled_run(), mpi_world_transport()).run(stopping_after(file, 9)), RunInterrupted);
+  EXPECT_TRUE(std::filesystem::exists(file));
+}
+
+TEST(SlabDomain, CheckpointResumedOnOtherRanksMatchesTheWholeBox) {
+  const char* file = std::getenv("VESPH_SLAB_CHECKPOINT_RESUME");
+  if (!file) GTEST_SKIP() << "only as the second job of the checkpoint fixture";
+  ASSERT_TRUE(std::filesystem::exists(file));
+  const SceneSpec spec = walled_run();
+  RunControl resume;
+  resume.checkpoint_file = file;
+  const RunResult resumed = Simulation(spec, mpi_world_transport()).run(resume);
+  EXPECT_GE(resumed.resumed_from_sample, 0);
+  expect_same_series(resumed, Simulation(spec).run(), 1e-12, "resumed on other ranks");
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (world_rank() == 0) std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -1,0 +1,85 @@
+#include "engine/parallel/decomposed_checkpoint.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "engine/parallel/slab_domain.hpp"
+
+namespace vesph {
+namespace {
+
+// The lowest rank's error (a rank without one gives an empty string), thrown on every rank.
+void agree_on(SlabDomain& domain, const std::string& error) {
+  RankTransport::Buffer mine(error.size());
+  for (std::size_t k = 0; k < error.size(); ++k) mine[k] = static_cast<std::byte>(error[k]);
+  for (const RankTransport::Buffer& b : domain.all_gather(mine))
+    if (!b.empty()) throw std::runtime_error(std::string(reinterpret_cast<const char*>(b.data()), b.size()));
+}
+
+}  // namespace
+
+void save_decomposed_checkpoint(const std::string& path, System& s, const CheckpointProgress& progress,
+                                const TimeSeries& series, Microstructure& micro) {
+  SlabDomain& domain = *s.domain;
+  const Particles& p = s.particles;
+  const Particles whole = domain.gather_fluid(p, SlabDomain::GatherOrder::rank_then_slot);
+  const std::vector<Vec3>& built_from = s.neighbours.reference_positions();
+  std::vector<Vec3> reference =
+      domain.gather_own(std::vector<Vec3>(built_from.begin(), built_from.begin() + static_cast<std::ptrdiff_t>(p.fluid_count)));
+  reference.insert(reference.end(), built_from.begin() + static_cast<std::ptrdiff_t>(p.first_bottom_wall()),
+                   built_from.end());
+  FieldMapObserver& maps = micro.field_maps();
+  maps.merge_over_ranks(domain);
+  std::string error;
+  if (domain.rank() == 0) {
+    try {
+      save_checkpoint(path,
+                      CheckpointState{s.spec, s.time, s.step, s.neighbours_built_at, reference, whole,
+                                      s.spheres ? &*s.spheres : nullptr},
+                      progress, series, micro);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  } else {
+    maps.clear(s);
+  }
+  agree_on(domain, error);
+}
+
+bool load_decomposed_checkpoint(const std::string& path, System& s, CheckpointProgress& progress, TimeSeries& series,
+                                Microstructure& micro) {
+  SlabDomain& domain = *s.domain;
+  if (!domain.any(std::filesystem::exists(path))) return false;
+  System whole = make_system(s.spec);
+  std::vector<Vec3> reference;
+  std::string error;
+  try {
+    if (!load_checkpoint(path, whole, progress, series, micro, &reference))
+      error = path + " is not visible from every rank (a file system the ranks share is needed)";
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  agree_on(domain, error);
+  s.time = whole.time;
+  s.step = whole.step;
+  s.neighbours_built_at = whole.neighbours_built_at;
+  if (s.spheres) s.spheres = whole.spheres;
+  Particles& p = s.particles;
+  const std::vector<Vec3> built_from = domain.adopt_own_fluid(p, whole.particles, reference);
+  if (domain.rank() != 0) micro.field_maps().clear(s);
+  // The list as the last build made it: positions back to those it was built from, the
+  // same ghosts sent from them, the list built; then the current positions, and the
+  // ghosts' current positions, velocities and 1/d.
+  const std::vector<Vec3> now = p.position;
+  p.position = built_from;
+  domain.make_ghosts(p);
+  build_neighbour_list(s, p.position);
+  std::copy(now.begin(), now.begin() + static_cast<std::ptrdiff_t>(p.fluid_count), p.position.begin());
+  std::copy(now.begin() + static_cast<std::ptrdiff_t>(p.fluid_count), now.end(),
+            p.position.begin() + static_cast<std::ptrdiff_t>(p.first_bottom_wall()));
+  domain.exchange_kinematics(p);
+  domain.exchange_pair_fields(p);
+  return true;
+}
+
+}  // namespace vesph
