@@ -8,7 +8,7 @@ target_compile_definitions(vesph PRIVATE VESPH_DEFAULT_SCRIPTS_DIR="${PROJECT_SO
 # (app/mpi_farm.hpp). Only the command line links MPI; engine, studies and fitting stay MPI-free.
 if(VESPH_MPI)
   target_sources(vesph PRIVATE mpi_farm.cpp)
-  target_link_libraries(vesph PRIVATE MPI::MPI_C)
+  target_link_libraries(vesph PRIVATE MPI::MPI_C vesph_mpi_transport)
   # The C API from C++: without the long-removed C++ bindings that mpi.h would pull in.
   target_compile_definitions(vesph PRIVATE VESPH_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 endif()

@@ -250,6 +250,18 @@ int default_threads() {
 
 }  // namespace
 
+MpiSession::MpiSession(int threads) {
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  if (threads == 0)
+    thread_cap_ = std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism, default_threads());
+}
+
+MpiSession::~MpiSession() {
+  thread_cap_.reset();
+  MPI_Finalize();
+}
+
 bool started_by_mpi_launcher() {
   for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
     if (std::getenv(variable) != nullptr) return true;

@@ -12,6 +12,7 @@
 // study.json and study.h5, as the TBB path does. Exit codes as for the TBB path.
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <string>
 
 namespace vesph::cli {
@@ -20,6 +21,20 @@ namespace vesph::cli {
 // such as srun --mpi=pmix): only then does vesph initialise MPI, so that the MPI build run
 // on its own behaves as the single-machine build.
 bool started_by_mpi_launcher();
+
+// MPI for this object's life (MPI_THREAD_FUNNELED: only main threads call MPI), for a scene
+// run decomposed over the ranks (`mpirun -np P vesph run SCENE`). threads: the --threads cap
+// given; 0: each rank takes the cores its launcher bound it to, as a farm's rank does.
+class MpiSession {
+ public:
+  explicit MpiSession(int threads);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+
+ private:
+  std::shared_ptr<void> thread_cap_;
+};
 
 // threads: the --threads cap given (0: none; then each rank takes the cores its launcher
 // bound it to, or, unbound, its node's cores divided by the ranks on that node).

@@ -3,10 +3,12 @@
 #include <tbb/global_control.h>
 
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <unistd.h>
 
 #include "app/cli_checks.hpp"
@@ -26,6 +28,11 @@
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_error.hpp"
 #include "engine/io/snapshot.hpp"
+#include "engine/parallel/decomposed_output.hpp"
+#include "engine/parallel/rank_transport.hpp"
+#ifdef VESPH_MPI
+#include "engine/parallel/mpi_transport.hpp"
+#endif
 #include "engine/io/write_error.hpp"
 #include "engine/scene/resource_estimate.hpp"
 #include "engine/scene/scene_warnings.hpp"
@@ -96,11 +103,34 @@ void print_value(const vesph::RunResult& r, const char* name, const char* label,
   std::printf("\n");
 }
 
-int run_scene(const std::string& scene_file, const std::string& out_dir, bool quiet, bool allow_large) {
+// ranks: the ranks of `mpirun -np P vesph run SCENE` the run is decomposed over (rank 0
+// locks the directory, prints and writes; every rank computes), null for one process.
+int run_scene(const std::string& scene_file, const std::string& out_dir, bool quiet_asked, bool allow_large,
+              const std::shared_ptr<vesph::RankTransport>& ranks) {
   const vesph::SceneSpec spec = vesph::parse_scene_file(scene_file);
+  const bool lead = !ranks || ranks->rank() == 0;
+  const bool quiet = quiet_asked || !lead;
   if (!quiet) print_scene(spec, allow_large);
   else vesph::check_resources(vesph::estimate_resources(spec), allow_large, "--allow-large");
-  const vesph::DirectoryLock lock(out_dir);  // one writer per run directory
+  if (!quiet && ranks) std::printf("decomposed into %d slabs along y over %d MPI ranks\n", ranks->size(), ranks->size());
+  std::optional<vesph::DirectoryLock> lock;  // one writer per run directory
+  {
+    std::string refused;
+    if (lead) {
+      try {
+        lock.emplace(out_dir);
+      } catch (const std::exception& e) {
+        refused = e.what();
+      }
+    }
+    if (ranks) {  // the other ranks stop with rank 0 when it could not lock the directory
+      vesph::RankTransport::Buffer mine(refused.size());
+      std::memcpy(mine.data(), refused.data(), refused.size());
+      for (const auto& b : ranks->all_gather(mine))
+        if (!b.empty()) refused.assign(reinterpret_cast<const char*>(b.data()), b.size());
+    }
+    if (!refused.empty()) throw std::runtime_error(refused);
+  }
   // The pure-matrix companion first (cached under DIR/matrix/<key>/): a failure stops here,
   // before the suspension's run, and names it.
   std::optional<nlohmann::json> matrix;
@@ -109,7 +139,7 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
     matrix_run = "matrix/" + vesph::studies::companion_key(*companion);
     if (!quiet) std::printf("matrix companion (the pure matrix at this dx, L_z, shear rate): %s/%s\n", out_dir.c_str(), matrix_run.c_str());
     try {
-      matrix = vesph::studies::run_matrix_companion(*companion, out_dir + "/" + matrix_run, vesph::cli::stop_signal);
+      matrix = vesph::studies::run_matrix_companion(*companion, out_dir + "/" + matrix_run, vesph::cli::stop_signal, ranks);
     } catch (const vesph::RunInterrupted&) {
       throw;  // stopped at its checkpoint: the same command resumes it
     } catch (const vesph::WriteError&) {
@@ -118,7 +148,7 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
       throw std::runtime_error("the matrix companion " + out_dir + "/" + matrix_run + " failed: " + e.what());
     }
   }
-  vesph::Simulation sim(spec);
+  vesph::Simulation sim = ranks ? vesph::Simulation(spec, ranks) : vesph::Simulation(spec);
   const bool tty = !quiet && ::isatty(STDERR_FILENO);
   vesph::RunControl control;
   control.checkpoint_file = out_dir + "/checkpoint.bin";
@@ -141,15 +171,21 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
     }
   };
   control.snapshot = [&](const vesph::System& s, const vesph::Microstructure& m, std::size_t index) {
-    vesph::write_snapshot(out_dir, s, m, index);  // DIR/snapshots/ and DIR/snapshots.xdmf, as a study run's
+    // DIR/snapshots/ and DIR/snapshots.xdmf, as a study run's
+    vesph::write_whole_snapshot(s, m.last_fields(), [&](const vesph::System& whole, const vesph::FlowFields& fields) {
+      vesph::write_snapshot(out_dir, whole, fields, index);
+    });
   };
-  const auto result = sim.run(control);
+  auto result = sim.run(control);
   if (tty) std::fprintf(stderr, "\n");
-  vesph::write_run_file(out_dir + "/run.h5", sim.system(), result);
-  nlohmann::json summary = nlohmann::json::parse(vesph::summary_json(sim.system(), result));
-  if (matrix) vesph::studies::normalise_by_matrix(summary, *matrix, matrix_run);
-  vesph::write_text_atomically(out_dir + "/summary.json", summary.dump(2) + "\n");
-  std::filesystem::remove(control.checkpoint_file);
+  nlohmann::json summary;
+  vesph::write_whole_run(sim.system(), result, [&](const vesph::System& whole, const vesph::RunResult& r) {
+    vesph::write_run_file(out_dir + "/run.h5", whole, r);
+    summary = nlohmann::json::parse(vesph::summary_json(whole, r));
+    if (matrix) vesph::studies::normalise_by_matrix(summary, *matrix, matrix_run);
+    vesph::write_text_atomically(out_dir + "/summary.json", summary.dump(2) + "\n");
+    std::filesystem::remove(control.checkpoint_file);
+  });
   if (!quiet && result.resumed_from_sample >= 0)
     std::printf("resumed from the checkpoint at sample %lld\n", static_cast<long long>(result.resumed_from_sample));
 
@@ -309,7 +345,13 @@ int main(int argc, char** argv) {
       std::printf("valid\n");
       return 0;
     }
-    return run_scene(scene_file, out_dir, quiet, allow_large);
+#ifdef VESPH_MPI
+    if (vesph::cli::started_by_mpi_launcher()) {  // one scene over the ranks
+      const vesph::cli::MpiSession mpi(threads);
+      return run_scene(scene_file, out_dir, quiet, allow_large, vesph::mpi_world_transport());
+    }
+#endif
+    return run_scene(scene_file, out_dir, quiet, allow_large, nullptr);
   } catch (const vesph::SceneError& e) {
     std::fprintf(stderr, "vesph: invalid scene %s: %s\n", scene_file.c_str(), e.what());
     return 2;

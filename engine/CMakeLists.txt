@@ -34,6 +34,7 @@ add_library(vesph_engine
   core/symmetric_eigen.cpp
   parallel/slab_domain.cpp
   parallel/decomposed_checkpoint.cpp
+  parallel/decomposed_output.cpp
   observe/field_map_observer.cpp
   observe/sphere_observer.cpp
   run/simulation.cpp

@@ -48,6 +48,10 @@ std::string xdmf(const std::vector<double>& times, std::size_t particles) {
 }  // namespace
 
 void write_snapshot(const std::string& dir, const System& s, const Microstructure& micro, std::size_t index) {
+  write_snapshot(dir, s, micro.last_fields(), index);
+}
+
+void write_snapshot(const std::string& dir, const System& s, const FlowFields& f, std::size_t index) {
   const Particles& p = s.particles;
   const std::size_t n = p.size(), nf = p.fluid_count;
   std::vector<double> x(3 * n), v(3 * n, 0.0), trace(n, 0.0), theta(n, 0.0), q(n, 0.0);
@@ -71,7 +75,6 @@ void write_snapshot(const std::string& dir, const System& s, const Microstructur
     }
     for (int d = 0; d < 3; ++d) v[3 * row + d] = vel[d];
   }
-  const FlowFields& f = micro.last_fields();
   for (std::size_t row = 0; row < nf; ++row) {
     const std::size_t i = slots[row];
     if (p.has_polymer()) trace[row] = p.conformation[i].trace();

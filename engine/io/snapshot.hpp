@@ -14,5 +14,8 @@ namespace vesph {
 
 void write_snapshot(const std::string& run_directory, const System& system, const Microstructure& micro,
                     std::size_t index);
+// The same with the flow fields given (a decomposed run's, gathered: parallel/decomposed_output.hpp).
+void write_snapshot(const std::string& run_directory, const System& system, const FlowFields& fields,
+                    std::size_t index);
 
 }  // namespace vesph

@@ -6,6 +6,7 @@
 // when the scene has what it observes.
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/observe/energy_budget.hpp"
@@ -35,6 +36,8 @@ class Microstructure {
   [[nodiscard]] const PlaneMap& maps() const { return field_maps_->maps(); }
   [[nodiscard]] FieldMapObserver& field_maps() { return *field_maps_; }
   [[nodiscard]] const FlowFields& last_fields() const { return fields_; }
+  // A decomposed run's fields of the whole fluid (parallel/decomposed_output.hpp), for its writers.
+  void set_last_fields(FlowFields fields) { fields_ = std::move(fields); }
   [[nodiscard]] const EnergyBudget& last_budget() const { return budget_; }
 
   // Accumulated state for a checkpoint (the layout follows from the scene).

@@ -82,6 +82,15 @@ class MpiTransport final : public RankTransport {
     return out;
   }
 
+  std::shared_ptr<RankTransport> first(int count) override {
+    MPI_Comm part = MPI_COMM_NULL;
+    MPI_Comm_split(comm_, rank_ < count ? 0 : MPI_UNDEFINED, rank_, &part);
+    if (part == MPI_COMM_NULL) return nullptr;
+    auto transport = std::make_shared<MpiTransport>(part);  // duplicates it
+    MPI_Comm_free(&part);
+    return transport;
+  }
+
  private:
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1;

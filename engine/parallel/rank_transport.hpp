@@ -5,6 +5,7 @@
 // fixed rank count gives the same bits run after run. The engine knows nothing of MPI:
 // parallel/mpi_transport.hpp implements this over a communicator.
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace vesph {
@@ -20,6 +21,9 @@ class RankTransport {
   virtual std::vector<Buffer> exchange(const std::vector<int>& peers, const std::vector<Buffer>& outgoing) = 0;
   // Every rank's `mine`, in rank order.
   virtual std::vector<Buffer> all_gather(const Buffer& mine) = 0;
+  // Collective: ranks [0, count) as a transport of their own, on those ranks; null on the
+  // others (a run that fits fewer ranks, such as a thin matrix companion).
+  virtual std::shared_ptr<RankTransport> first(int count) = 0;
 };
 
 }  // namespace vesph

@@ -93,8 +93,7 @@ SlabDomain::SlabDomain(std::shared_ptr<RankTransport> transport, const Box& box,
     throw std::invalid_argument("the box cannot be cut into " + std::to_string(ranks_) + " slabs along y: each would be " +
                                 std::to_string(width_) + " thick (L_y = " + std::to_string(length_) +
                                 "), not more than the neighbour reach cutoff + skin = " + std::to_string(reach) +
-                                "; use at most " +
-                                std::to_string(std::max(1, static_cast<int>(std::ceil(length_ / reach)) - 1)) + " ranks");
+                                "; use at most " + std::to_string(most_ranks(box, reach)) + " ranks");
   if (ranks_ == 2) peers_ = {1 - rank_};
   if (ranks_ > 2) {
     peers_ = {(rank_ + ranks_ - 1) % ranks_, (rank_ + 1) % ranks_};
@@ -103,6 +102,11 @@ SlabDomain::SlabDomain(std::shared_ptr<RankTransport> transport, const Box& box,
   send_.resize(peers_.size());
   ghost_begin_.assign(peers_.size(), 0);
   ghost_count_.assign(peers_.size(), 0);
+}
+
+int SlabDomain::most_ranks(const Box& box, double reach) {
+  // Slabs must be thicker than the reach: L_y / R > reach.
+  return std::max(1, static_cast<int>(std::ceil(box.length.y() / reach)) - 1);
 }
 
 int SlabDomain::owner_of(double y) const {

@@ -40,6 +40,9 @@ class SlabDomain {
   // ghosts must come from its two neighbours only.
   SlabDomain(std::shared_ptr<RankTransport> transport, const Box& box, double reach);
 
+  // The most slabs a box can be cut into along y for this reach (at least 1).
+  [[nodiscard]] static int most_ranks(const Box& box, double reach);
+
   [[nodiscard]] int rank() const { return rank_; }
   [[nodiscard]] int ranks() const { return ranks_; }
   [[nodiscard]] double slab_width() const { return width_; }

@@ -148,7 +148,6 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
 }
 
 RunResult Simulation::run(const RunControl& control) {
-  if (system_.domain && control.snapshot) throw std::logic_error("a run decomposed over ranks takes no snapshots yet");
   const auto start = std::chrono::steady_clock::now();
   const RunSpec& spec = system_.spec.run;
   const double gamma = system_.shear_rate;

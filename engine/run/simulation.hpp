@@ -36,7 +36,8 @@ struct RunControl {
   // Checkpoint file: resumed from when present, written every run.checkpoint_every_*,
   // removed when the run completes. Empty: no checkpoints.
   std::string checkpoint_file;
-  // Called every run.snapshot_every_* with the snapshot's index (0, 1, …).
+  // Called every run.snapshot_every_* with the snapshot's index (0, 1, …); on every rank of
+  // a decomposed run (parallel/decomposed_output.hpp gathers what one rank then writes).
   std::function<void(const System&, const Microstructure&, std::size_t index)> snapshot;
   // Polled after every step: a non-zero value (the signal that asked, e.g. SIGTERM) stops
   // the run there, writing a checkpoint first when there is a checkpoint file.

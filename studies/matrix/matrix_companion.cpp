@@ -2,11 +2,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/run_file.hpp"
+#include "engine/parallel/decomposed_output.hpp"
+#include "engine/parallel/slab_domain.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_json.hpp"
 
@@ -61,7 +64,7 @@ std::string companion_key(const SceneSpec& companion) {
 }
 
 nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& directory,
-                                    const std::function<int()>& stop_requested) {
+                                    const std::function<int()>& stop_requested, std::shared_ptr<RankTransport> ranks) {
   const nlohmann::json scene = nlohmann::json::parse(resolved_scene_json(companion));
   const fs::path scene_file = directory / "scene.json", summary_file = directory / "summary.json";
   if (fs::exists(scene_file) && read_json_file(scene_file) != scene)
@@ -73,16 +76,54 @@ nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& 
     (void)viscosity_of(summary, summary_file.string());
     return summary;
   }
-  fs::create_directories(directory);
-  write_text_atomically(scene_file.string(), scene.dump(2) + "\n");
-  Simulation sim(companion);
-  RunControl control;
-  control.checkpoint_file = (directory / "checkpoint.bin").string();
-  control.stop_requested = stop_requested;
-  const RunResult result = sim.run(control);
-  write_run_file((directory / "run.h5").string(), sim.system(), result);
-  write_summary_file(summary_file.string(), sim.system(), result);  // last: marks it finished
-  fs::remove(control.checkpoint_file);
+  const bool lead = !ranks || ranks->rank() == 0;  // the one writer of a decomposed run
+  if (lead) {
+    fs::create_directories(directory);
+    write_text_atomically(scene_file.string(), scene.dump(2) + "\n");
+  }
+  // The companion's box is often thinner than the suspension's: it takes the ranks it fits
+  // (one of them: the whole box in one process), while the others wait for its summary.
+  std::shared_ptr<RankTransport> part;
+  if (ranks) {
+    const int fits = SlabDomain::most_ranks(companion.box, companion.cutoff * (1.0 + companion.numerics.neighbour_skin));
+    part = ranks->first(std::min(fits, ranks->size()));
+  }
+  std::string error;
+  int interrupted = 0;  // the signal that stopped it
+  if (!ranks || part) {
+    try {
+      const bool decomposed = part && part->size() > 1;
+      Simulation sim = decomposed ? Simulation(companion, part) : Simulation(companion);
+      RunControl control;
+      control.checkpoint_file = (directory / "checkpoint.bin").string();
+      control.stop_requested = stop_requested;
+      RunResult result = sim.run(control);
+      write_whole_run(sim.system(), result, [&](const System& system, const RunResult& r) {
+        write_run_file((directory / "run.h5").string(), system, r);
+        write_summary_file(summary_file.string(), system, r);  // last: marks it finished
+        fs::remove(control.checkpoint_file);
+      });
+    } catch (const RunInterrupted& e) {
+      if (!ranks) throw;
+      interrupted = e.signal();
+      error = e.what();
+    } catch (const std::exception& e) {
+      if (!ranks) throw;
+      error = e.what();
+    }
+  }
+  if (ranks) {  // every rank waits for the companion, and stops or fails with it
+    RankTransport::Buffer mine(sizeof interrupted + error.size());
+    std::memcpy(mine.data(), &interrupted, sizeof interrupted);
+    std::memcpy(mine.data() + sizeof interrupted, error.data(), error.size());
+    for (const RankTransport::Buffer& b : ranks->all_gather(mine)) {
+      if (b.size() == sizeof interrupted) continue;
+      int signal = 0;
+      std::memcpy(&signal, b.data(), sizeof signal);
+      if (signal != 0) throw RunInterrupted(signal, -1, (directory / "checkpoint.bin").string());
+      throw std::runtime_error(std::string(reinterpret_cast<const char*>(b.data()) + sizeof signal, b.size() - sizeof signal));
+    }
+  }
   return read_json_file(summary_file);
 }
 

@@ -11,9 +11,11 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "engine/parallel/rank_transport.hpp"
 #include "engine/scene/scene_spec.hpp"
 
 namespace vesph::studies {
@@ -29,8 +31,10 @@ std::string companion_key(const SceneSpec& companion);
 // summary.json), or reads its summary if a finished one for the same scene is there. A
 // directory holding another scene, or an unreadable summary, is an error naming the file.
 // stop_requested: as RunControl's (the companion stops at a checkpoint, RunInterrupted).
+// ranks: decomposed over them as the suspension's run is (rank 0 writes); null: one process.
 nlohmann::json run_matrix_companion(const SceneSpec& companion, const std::filesystem::path& directory,
-                                    const std::function<int()>& stop_requested = {});
+                                    const std::function<int()>& stop_requested = {},
+                                    std::shared_ptr<RankTransport> ranks = nullptr);
 
 // Rewrites a suspension's summary: `relative_viscosity` becomes η_wall / η_wall(matrix)
 // (errors combined in quadrature), the value relative to η_t moves to
