@@ -253,8 +253,17 @@ int default_threads() {
 MpiSession::MpiSession(int threads) {
   int provided = 0;
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  if (provided < MPI_THREAD_FUNNELED) {
+    std::fprintf(stderr, "vesph: this MPI offers no MPI_THREAD_FUNNELED (only the main thread calling MPI)\n");
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
   if (threads == 0)
     thread_cap_ = std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism, default_threads());
+}
+
+void MpiSession::abort_job(int code) const {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::_Exit(code);  // MPI_Abort does not return; should it, nothing more is to be done
 }
 
 MpiSession::~MpiSession() {

@@ -29,6 +29,9 @@ class MpiSession {
  public:
   explicit MpiSession(int threads);
   ~MpiSession();
+  // Ends every rank of the job (MPI_Abort): for an error this rank met alone, which would
+  // leave the others waiting in their next exchange.
+  [[noreturn]] void abort_job(int code) const;
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
 

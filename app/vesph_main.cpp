@@ -3,7 +3,6 @@
 #include <tbb/global_control.h>
 
 #include <chrono>
-#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -28,8 +27,10 @@
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_error.hpp"
 #include "engine/io/snapshot.hpp"
+#include "engine/parallel/agreed_error.hpp"
 #include "engine/parallel/decomposed_output.hpp"
 #include "engine/parallel/rank_transport.hpp"
+#include "engine/parallel/slab_domain.hpp"
 #ifdef VESPH_MPI
 #include "engine/parallel/mpi_transport.hpp"
 #endif
@@ -112,7 +113,10 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
   const bool quiet = quiet_asked || !lead;
   if (!quiet) print_scene(spec, allow_large);
   else vesph::check_resources(vesph::estimate_resources(spec), allow_large, "--allow-large");
-  if (!quiet && ranks) std::printf("decomposed into %d slabs along y over %d MPI ranks\n", ranks->size(), ranks->size());
+  if (ranks) {  // before the matrix companion: a rank count the suspension's box refuses
+    vesph::SlabDomain::check_ranks(spec.box, vesph::neighbour_reach(spec), ranks->size());
+    if (!quiet) std::printf("decomposed into %d slabs along y over %d MPI ranks\n", ranks->size(), ranks->size());
+  }
   std::optional<vesph::DirectoryLock> lock;  // one writer per run directory
   {
     std::string refused;
@@ -123,13 +127,9 @@ int run_scene(const std::string& scene_file, const std::string& out_dir, bool qu
         refused = e.what();
       }
     }
-    if (ranks) {  // the other ranks stop with rank 0 when it could not lock the directory
-      vesph::RankTransport::Buffer mine(refused.size());
-      std::memcpy(mine.data(), refused.data(), refused.size());
-      for (const auto& b : ranks->all_gather(mine))
-        if (!b.empty()) refused.assign(reinterpret_cast<const char*>(b.data()), b.size());
-    }
-    if (!refused.empty()) throw std::runtime_error(refused);
+    // The other ranks stop with rank 0 when it could not lock the directory.
+    if (ranks) vesph::throw_if_any_rank_failed(*ranks, refused);
+    else if (!refused.empty()) throw std::runtime_error(refused);
   }
   // The pure-matrix companion first (cached under DIR/matrix/<key>/): a failure stops here,
   // before the suspension's run, and names it.
@@ -348,7 +348,20 @@ int main(int argc, char** argv) {
 #ifdef VESPH_MPI
     if (vesph::cli::started_by_mpi_launcher()) {  // one scene over the ranks
       const vesph::cli::MpiSession mpi(threads);
-      return run_scene(scene_file, out_dir, quiet, allow_large, vesph::mpi_world_transport());
+      try {
+        return run_scene(scene_file, out_dir, quiet, allow_large, vesph::mpi_world_transport());
+      } catch (const vesph::SceneError&) {  // these every rank meets alike: they end it as one process
+        throw;
+      } catch (const vesph::InstabilityError&) {
+        throw;
+      } catch (const vesph::RunInterrupted&) {
+        throw;
+      } catch (const vesph::AgreedError&) {
+        throw;
+      } catch (const std::exception& e) {  // this rank's alone: the others would wait for it
+        std::fprintf(stderr, "vesph: error on this rank alone, ending every rank: %s\n", e.what());
+        mpi.abort_job(1);
+      }
     }
 #endif
     return run_scene(scene_file, out_dir, quiet, allow_large, nullptr);

@@ -32,6 +32,7 @@ add_library(vesph_engine
   observe/elastic_dissipation_maps.cpp
   observe/microstructure.cpp
   core/symmetric_eigen.cpp
+  parallel/agreed_error.cpp
   parallel/slab_domain.cpp
   parallel/decomposed_checkpoint.cpp
   parallel/decomposed_output.cpp

@@ -6,17 +6,6 @@
 #include "engine/parallel/slab_domain.hpp"
 
 namespace vesph {
-namespace {
-
-// The lowest rank's error (a rank without one gives an empty string), thrown on every rank.
-void agree_on(SlabDomain& domain, const std::string& error) {
-  RankTransport::Buffer mine(error.size());
-  for (std::size_t k = 0; k < error.size(); ++k) mine[k] = static_cast<std::byte>(error[k]);
-  for (const RankTransport::Buffer& b : domain.all_gather(mine))
-    if (!b.empty()) throw std::runtime_error(std::string(reinterpret_cast<const char*>(b.data()), b.size()));
-}
-
-}  // namespace
 
 void save_decomposed_checkpoint(const std::string& path, System& s, const CheckpointProgress& progress,
                                 const TimeSeries& series, Microstructure& micro) {
@@ -43,7 +32,7 @@ void save_decomposed_checkpoint(const std::string& path, System& s, const Checkp
   } else {
     maps.clear(s);
   }
-  agree_on(domain, error);
+  domain.throw_if_any(error);
 }
 
 bool load_decomposed_checkpoint(const std::string& path, System& s, CheckpointProgress& progress, TimeSeries& series,
@@ -59,7 +48,7 @@ bool load_decomposed_checkpoint(const std::string& path, System& s, CheckpointPr
   } catch (const std::exception& e) {
     error = e.what();
   }
-  agree_on(domain, error);
+  domain.throw_if_any(error);
   s.time = whole.time;
   s.step = whole.step;
   s.neighbours_built_at = whole.neighbours_built_at;

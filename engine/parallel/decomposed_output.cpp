@@ -48,9 +48,11 @@ WholeState gather_whole(const System& s, const FlowFields& fields) {
   FlowFields& f = whole.fields;
   f.mean_viscous_dissipation = fields.mean_viscous_dissipation;
   f.mean_elastic_dissipation = fields.mean_elastic_dissipation;
-  if (fields.viscous_dissipation.size() != s.particles.fluid_count) return whole;  // no sample taken yet
+  // Decided alike on every rank (a rank may hold no fluid): whether a sample was taken.
+  if (!domain.any(!fields.viscous_dissipation.empty() && fields.viscous_dissipation.size() == s.particles.fluid_count))
+    return whole;
   std::vector<const std::vector<double>*> in = {&fields.viscous_dissipation, &fields.flow_type, &fields.extension_rate};
-  if (!fields.elastic_dissipation.empty()) in.push_back(&fields.elastic_dissipation);
+  if (s.polymer) in.push_back(&fields.elastic_dissipation);
   std::vector<std::vector<double>> out = gather_by_id(domain, s.particles, in, total);
   f.viscous_dissipation = std::move(out[0]);
   f.flow_type = std::move(out[1]);
@@ -71,10 +73,7 @@ void on_rank_zero(SlabDomain& domain, const std::function<void()>& write) {
       error = e.what();
     }
   }
-  RankTransport::Buffer mine(error.size());
-  std::memcpy(mine.data(), error.data(), error.size());
-  for (const RankTransport::Buffer& b : domain.all_gather(mine))
-    if (!b.empty()) throw std::runtime_error(std::string(reinterpret_cast<const char*>(b.data()), b.size()));
+  domain.throw_if_any(error);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <climits>
 #include <cstdint>
 #include <stdexcept>
@@ -20,7 +21,7 @@ int message_count(std::size_t bytes) {
 
 class MpiTransport final : public RankTransport {
  public:
-  explicit MpiTransport(MPI_Comm comm) {
+  explicit MpiTransport(MPI_Comm comm, std::size_t round_bytes = INT_MAX) : round_bytes_(round_bytes) {
     MPI_Comm_dup(comm, &comm_);
     MPI_Comm_rank(comm_, &rank_);
     MPI_Comm_size(comm_, &size_);
@@ -66,19 +67,30 @@ class MpiTransport final : public RankTransport {
     std::uint64_t my_size = mine.size();
     std::vector<std::uint64_t> sizes(ranks);
     MPI_Allgather(&my_size, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, comm_);
-    std::vector<int> counts(ranks), offsets(ranks);
-    std::size_t total = 0;
-    for (std::size_t r = 0; r < ranks; ++r) {
-      offsets[r] = message_count(total);
-      counts[r] = message_count(sizes[r]);
-      total += sizes[r];
-    }
-    Buffer all(total);
-    MPI_Allgatherv(mine.data(), counts[static_cast<std::size_t>(rank_)], MPI_BYTE, all.data(), counts.data(),
-                   offsets.data(), MPI_BYTE, comm_);
     std::vector<Buffer> out(ranks);
-    for (std::size_t r = 0; r < ranks; ++r)
-      out[r].assign(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
+    std::uint64_t longest = 0;
+    for (std::size_t r = 0; r < ranks; ++r) {
+      out[r].resize(sizes[r]);
+      longest = std::max(longest, sizes[r]);
+    }
+    // Rounds of at most `piece` bytes from each rank, so that Allgatherv's int counts and
+    // offsets hold however much is gathered (a whole run's fluid can pass 2 GiB).
+    const std::uint64_t piece = std::max<std::uint64_t>(1, round_bytes_ / ranks);
+    std::vector<int> counts(ranks), offsets(ranks);
+    Buffer round;
+    for (std::uint64_t from = 0; from < longest; from += piece) {
+      std::size_t total = 0;
+      for (std::size_t r = 0; r < ranks; ++r) {
+        offsets[r] = static_cast<int>(total);
+        counts[r] = static_cast<int>(sizes[r] > from ? std::min(piece, sizes[r] - from) : 0);
+        total += static_cast<std::size_t>(counts[r]);
+      }
+      round.resize(total);
+      MPI_Allgatherv(mine.data() + std::min<std::uint64_t>(from, my_size), counts[static_cast<std::size_t>(rank_)], MPI_BYTE,
+                     round.data(), counts.data(), offsets.data(), MPI_BYTE, comm_);
+      for (std::size_t r = 0; r < ranks; ++r)
+        std::copy(round.begin() + offsets[r], round.begin() + offsets[r] + counts[r], out[r].begin() + static_cast<std::ptrdiff_t>(from));
+    }
     return out;
   }
 
@@ -86,7 +98,7 @@ class MpiTransport final : public RankTransport {
     MPI_Comm part = MPI_COMM_NULL;
     MPI_Comm_split(comm_, rank_ < count ? 0 : MPI_UNDEFINED, rank_, &part);
     if (part == MPI_COMM_NULL) return nullptr;
-    auto transport = std::make_shared<MpiTransport>(part);  // duplicates it
+    auto transport = std::make_shared<MpiTransport>(part, round_bytes_);  // duplicates it
     MPI_Comm_free(&part);
     return transport;
   }
@@ -94,11 +106,14 @@ class MpiTransport final : public RankTransport {
  private:
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1;
+  std::size_t round_bytes_;  // the most an all-gather moves in one Allgatherv
 };
 
 }  // namespace
 
-std::shared_ptr<RankTransport> mpi_world_transport() { return std::make_shared<MpiTransport>(MPI_COMM_WORLD); }
+std::shared_ptr<RankTransport> mpi_world_transport(std::size_t round_bytes) {
+  return std::make_shared<MpiTransport>(MPI_COMM_WORLD, round_bytes > 0 ? std::min<std::size_t>(round_bytes, INT_MAX) : INT_MAX);
+}
 
 std::shared_ptr<RankTransport> mpi_transport_of(const void* mpi_comm) {
   return std::make_shared<MpiTransport>(*static_cast<const MPI_Comm*>(mpi_comm));

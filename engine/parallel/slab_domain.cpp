@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "engine/parallel/agreed_error.hpp"
 #include "engine/solids/rigid_spheres.hpp"
 #include "engine/step/instability.hpp"
 
@@ -89,11 +90,7 @@ SlabDomain::SlabDomain(std::shared_ptr<RankTransport> transport, const Box& box,
   ranks_ = transport_->size();
   length_ = box.length.y();
   width_ = length_ / ranks_;
-  if (ranks_ > 1 && !(width_ > reach))
-    throw std::invalid_argument("the box cannot be cut into " + std::to_string(ranks_) + " slabs along y: each would be " +
-                                std::to_string(width_) + " thick (L_y = " + std::to_string(length_) +
-                                "), not more than the neighbour reach cutoff + skin = " + std::to_string(reach) +
-                                "; use at most " + std::to_string(most_ranks(box, reach)) + " ranks");
+  check_ranks(box, reach, ranks_);
   if (ranks_ == 2) peers_ = {1 - rank_};
   if (ranks_ > 2) {
     peers_ = {(rank_ + ranks_ - 1) % ranks_, (rank_ + 1) % ranks_};
@@ -106,7 +103,18 @@ SlabDomain::SlabDomain(std::shared_ptr<RankTransport> transport, const Box& box,
 
 int SlabDomain::most_ranks(const Box& box, double reach) {
   // Slabs must be thicker than the reach: L_y / R > reach.
-  return std::max(1, static_cast<int>(std::ceil(box.length.y() / reach)) - 1);
+  int most = std::max(1, static_cast<int>(std::ceil(box.length.y() / reach)) - 1);
+  while (most > 1 && !(box.length.y() / most > reach)) --most;
+  return most;
+}
+
+void SlabDomain::check_ranks(const Box& box, double reach, int ranks) {
+  const double width = box.length.y() / ranks;
+  if (ranks > 1 && !(width > reach))
+    throw AgreedError("the box cannot be cut into " + std::to_string(ranks) + " slabs along y: each would be " +
+                                std::to_string(width) + " thick (L_y = " + std::to_string(box.length.y()) +
+                                "), not more than the neighbour reach cutoff + skin = " + std::to_string(reach) +
+                                "; use at most " + std::to_string(most_ranks(box, reach)) + " ranks");
 }
 
 int SlabDomain::owner_of(double y) const {
@@ -136,13 +144,9 @@ std::vector<Buffer> SlabDomain::all_gather(const Buffer& mine) {
 }
 
 void SlabDomain::throw_if_any(const std::string& error) {
-  Buffer mine(error.size());
-  std::memcpy(mine.data(), error.data(), error.size());
-  const std::vector<Buffer> all = all_gather(mine);
-  for (std::size_t r = 0; r < all.size(); ++r)
-    if (!all[r].empty())
-      throw std::runtime_error("rank " + std::to_string(r) + ": " +
-                               std::string(reinterpret_cast<const char*>(all[r].data()), all[r].size()));
+  const auto start = std::chrono::steady_clock::now();
+  throw_if_any_rank_failed(*transport_, error);
+  communication_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void SlabDomain::keep_own_fluid(Particles& p) {

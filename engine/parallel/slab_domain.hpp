@@ -36,12 +36,14 @@ class InstabilityError;
 
 class SlabDomain {
  public:
-  // Refuses (invalid_argument, naming the numbers) slabs thinner than `reach`: a slab's
-  // ghosts must come from its two neighbours only.
+  // Refuses (AgreedError, naming the numbers: every rank refuses alike) slabs thinner than
+  // `reach`: a slab's ghosts must come from its two neighbours only.
   SlabDomain(std::shared_ptr<RankTransport> transport, const Box& box, double reach);
 
-  // The most slabs a box can be cut into along y for this reach (at least 1).
+  // The most slabs a box can be cut into along y for this reach (at least 1), and the
+  // refusal of more (as the constructor's).
   [[nodiscard]] static int most_ranks(const Box& box, double reach);
+  static void check_ranks(const Box& box, double reach, int ranks);
 
   [[nodiscard]] int rank() const { return rank_; }
   [[nodiscard]] int ranks() const { return ranks_; }
@@ -69,6 +71,8 @@ class SlabDomain {
 
   // Sums `values` element by element over the ranks, in rank order; every rank gets the result.
   void sum(std::span<double> values);
+  // Throws everywhere (AgreedError) when any rank's `error` is not empty, naming the rank.
+  void throw_if_any(const std::string& error);
   // True on every rank when `flag` is true on any.
   [[nodiscard]] bool any(bool flag);
   // Every rank's bytes, in rank order.
@@ -108,8 +112,6 @@ class SlabDomain {
 
   [[nodiscard]] double gap_to_slab(double y, int q) const;
   [[nodiscard]] std::vector<RankTransport::Buffer> exchange(const std::vector<RankTransport::Buffer>& out);
-  // Throws everywhere (runtime_error) when any rank's `error` is not empty, naming the rank.
-  void throw_if_any(const std::string& error);
 
   // Sends pack(slot, buffer) of each peer's ghost slots and hands the bytes of each ghost
   // to unpack(ghost slot, bytes); bytes_each is what pack appends per particle.

@@ -1,6 +1,7 @@
 #include "engine/run/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -240,15 +241,13 @@ void Simulation::finish(RunResult& result, double sample_interval) {
   }
   result.steps = system_.step;
   const Particles& p = system_.particles;
-  result.fluid_particles = p.fluid_count;
-  if (system_.domain) {  // the ranks' own fluid together
-    double fluid = static_cast<double>(p.fluid_count);
-    system_.domain->sum(std::span<double>(&fluid, 1));
-    result.fluid_particles = static_cast<std::size_t>(fluid);
-  }
+  // A decomposed run's: the ranks' own fluid and their stores together.
+  std::array<double, 2> counts{static_cast<double>(p.fluid_count),
+                               static_cast<double>(p.bytes() + (system_.spheres ? system_.spheres->bytes() : 0))};
+  if (system_.domain) system_.domain->sum(counts);
+  result.fluid_particles = static_cast<std::size_t>(counts[0]);
   result.particles = result.fluid_particles + (p.size() - p.first_bottom_wall());
-  result.bytes_per_fluid_particle = (system_.particles.bytes() + (system_.spheres ? system_.spheres->bytes() : 0)) /
-                                    std::max<std::size_t>(1, result.fluid_particles);
+  result.bytes_per_fluid_particle = static_cast<std::size_t>(counts[1]) / std::max<std::size_t>(1, result.fluid_particles);
   result.neighbour_builds = system_.neighbours.builds();
 }
 

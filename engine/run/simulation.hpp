@@ -52,12 +52,14 @@ class RunInterrupted : public std::runtime_error {
       : std::runtime_error("stopped by signal " + std::to_string(signal) + " after step " + std::to_string(step) +
                            (checkpoint.empty() ? std::string(", without a checkpoint")
                                                : ", checkpoint written to " + checkpoint)),
-        signal_(signal), checkpoint_(std::move(checkpoint)) {}
+        signal_(signal), step_(step), checkpoint_(std::move(checkpoint)) {}
   [[nodiscard]] int signal() const { return signal_; }
+  [[nodiscard]] std::int64_t step() const { return step_; }
   [[nodiscard]] const std::string& checkpoint() const { return checkpoint_; }
 
  private:
   int signal_;
+  std::int64_t step_;
   std::string checkpoint_;
 };
 

@@ -62,7 +62,7 @@ void build_neighbour_list(System& s, const std::vector<Vec3>& positions) {
 
 void decompose_over_ranks(System& s, std::shared_ptr<RankTransport> ranks) {
   if (s.domain) throw std::logic_error("decompose_over_ranks: the system is decomposed already");
-  s.domain = std::make_shared<SlabDomain>(std::move(ranks), s.box(), s.kernel.cutoff() + s.neighbour_skin);
+  s.domain = std::make_shared<SlabDomain>(std::move(ranks), s.box(), neighbour_reach(s.spec));
   s.domain->keep_own_fluid(s.particles);
 }
 

@@ -57,9 +57,14 @@ class RankTransport;  // engine/parallel/rank_transport.hpp
 
 // Cuts a freshly made system into slabs over `ranks` (parallel/slab_domain.hpp): this
 // rank keeps its slab's fluid. Every rank makes the same system and calls this before the
-// first step; refused, naming the numbers, where the slabs would be thinner than the
-// neighbour reach.
+// first step; refused (AgreedError), naming the numbers, where the slabs would be thinner
+// than the neighbour reach (neighbour_reach).
 void decompose_over_ranks(System& s, std::shared_ptr<RankTransport> ranks);
+
+// cutoff + skin: how far the neighbour list reaches, and how thick a slab must be at least.
+[[nodiscard]] inline double neighbour_reach(const SceneSpec& spec) {
+  return spec.cutoff + spec.numerics.neighbour_skin * spec.cutoff;
+}
 
 // Builds s.neighbours from `positions` (wrapped into the box) with the cutoff, skin and
 // affine shear the system was built with.

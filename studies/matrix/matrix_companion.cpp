@@ -8,6 +8,7 @@
 
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/run_file.hpp"
+#include "engine/parallel/agreed_error.hpp"
 #include "engine/parallel/decomposed_output.hpp"
 #include "engine/parallel/slab_domain.hpp"
 #include "engine/run/simulation.hpp"
@@ -63,33 +64,67 @@ std::string companion_key(const SceneSpec& companion) {
   return text;
 }
 
+namespace {
+
+// Rank 0's text, on every rank (a decomposed run's other ranks never touch the files).
+std::string from_rank_zero(RankTransport& ranks, const std::string& text) {
+  RankTransport::Buffer mine;
+  if (ranks.rank() == 0) {
+    mine.resize(text.size());
+    std::memcpy(mine.data(), text.data(), text.size());
+  }
+  const RankTransport::Buffer first = ranks.all_gather(mine).at(0);
+  return std::string(reinterpret_cast<const char*>(first.data()), first.size());
+}
+
+}  // namespace
+
 nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& directory,
                                     const std::function<int()>& stop_requested, std::shared_ptr<RankTransport> ranks) {
   const nlohmann::json scene = nlohmann::json::parse(resolved_scene_json(companion));
   const fs::path scene_file = directory / "scene.json", summary_file = directory / "summary.json";
-  if (fs::exists(scene_file) && read_json_file(scene_file) != scene)
-    throw std::runtime_error(scene_file.string() + " holds another scene than this matrix companion; remove the directory");
-  if (fs::exists(summary_file)) {
-    if (!fs::exists(scene_file))
-      throw std::runtime_error(summary_file.string() + " has no scene.json beside it, so what it ran is unknown; remove the directory");
-    const nlohmann::json summary = read_json_file(summary_file);
-    (void)viscosity_of(summary, summary_file.string());
-    return summary;
-  }
-  const bool lead = !ranks || ranks->rank() == 0;  // the one writer of a decomposed run
-  if (lead) {
+  // The finished companion's summary, if the directory holds one; else the directory made
+  // ready for the run. A decomposed run's rank 0 alone looks, and tells the others.
+  auto look = [&]() -> std::string {
+    if (fs::exists(scene_file) && read_json_file(scene_file) != scene)
+      throw std::runtime_error(scene_file.string() + " holds another scene than this matrix companion; remove the directory");
+    if (fs::exists(summary_file)) {
+      if (!fs::exists(scene_file))
+        throw std::runtime_error(summary_file.string() + " has no scene.json beside it, so what it ran is unknown; remove the directory");
+      const nlohmann::json summary = read_json_file(summary_file);
+      (void)viscosity_of(summary, summary_file.string());
+      return summary.dump();
+    }
     fs::create_directories(directory);
     write_text_atomically(scene_file.string(), scene.dump(2) + "\n");
+    return {};
+  };
+  std::string finished;
+  if (!ranks) {
+    finished = look();
+  } else {
+    std::string error;
+    if (ranks->rank() == 0) {
+      try {
+        finished = look();
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    throw_if_any_rank_failed(*ranks, error);
+    finished = from_rank_zero(*ranks, finished);
   }
+  if (!finished.empty()) return nlohmann::json::parse(finished);
+
   // The companion's box is often thinner than the suspension's: it takes the ranks it fits
   // (one of them: the whole box in one process), while the others wait for its summary.
   std::shared_ptr<RankTransport> part;
   if (ranks) {
-    const int fits = SlabDomain::most_ranks(companion.box, companion.cutoff * (1.0 + companion.numerics.neighbour_skin));
-    part = ranks->first(std::min(fits, ranks->size()));
+    part = ranks->first(std::min(SlabDomain::most_ranks(companion.box, neighbour_reach(companion)), ranks->size()));
   }
   std::string error;
   int interrupted = 0;  // the signal that stopped it
+  std::int64_t step = 0;
   if (!ranks || part) {
     try {
       const bool decomposed = part && part->size() > 1;
@@ -106,25 +141,41 @@ nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& 
     } catch (const RunInterrupted& e) {
       if (!ranks) throw;
       interrupted = e.signal();
+      step = e.step();
       error = e.what();
     } catch (const std::exception& e) {
       if (!ranks) throw;
       error = e.what();
     }
   }
-  if (ranks) {  // every rank waits for the companion, and stops or fails with it
-    RankTransport::Buffer mine(sizeof interrupted + error.size());
-    std::memcpy(mine.data(), &interrupted, sizeof interrupted);
-    std::memcpy(mine.data() + sizeof interrupted, error.data(), error.size());
-    for (const RankTransport::Buffer& b : ranks->all_gather(mine)) {
-      if (b.size() == sizeof interrupted) continue;
-      int signal = 0;
-      std::memcpy(&signal, b.data(), sizeof signal);
-      if (signal != 0) throw RunInterrupted(signal, -1, (directory / "checkpoint.bin").string());
-      throw std::runtime_error(std::string(reinterpret_cast<const char*>(b.data()) + sizeof signal, b.size() - sizeof signal));
+  if (!ranks) return read_json_file(summary_file);
+  // Every rank waits for the companion, and stops or fails with it (the lowest rank's word).
+  RankTransport::Buffer mine(sizeof interrupted + sizeof step + error.size());
+  std::memcpy(mine.data(), &interrupted, sizeof interrupted);
+  std::memcpy(mine.data() + sizeof interrupted, &step, sizeof step);
+  std::memcpy(mine.data() + sizeof interrupted + sizeof step, error.data(), error.size());
+  constexpr std::size_t head = sizeof interrupted + sizeof step;
+  for (const RankTransport::Buffer& b : ranks->all_gather(mine)) {
+    if (b.size() == head) continue;
+    int signal = 0;
+    std::int64_t stopped_after = 0;
+    std::memcpy(&signal, b.data(), sizeof signal);
+    std::memcpy(&stopped_after, b.data() + sizeof signal, sizeof stopped_after);
+    const std::string message(reinterpret_cast<const char*>(b.data()) + head, b.size() - head);
+    if (signal != 0) throw RunInterrupted(signal, stopped_after, (directory / "checkpoint.bin").string());
+    throw AgreedError(message);
+  }
+  std::string summary;
+  error.clear();
+  if (ranks->rank() == 0) {
+    try {
+      summary = read_json_file(summary_file).dump();
+    } catch (const std::exception& e) {
+      error = e.what();
     }
   }
-  return read_json_file(summary_file);
+  throw_if_any_rank_failed(*ranks, error);
+  return nlohmann::json::parse(from_rank_zero(*ranks, summary));
 }
 
 void normalise_by_matrix(nlohmann::json& summary, const nlohmann::json& matrix_summary, const std::string& matrix_run) {

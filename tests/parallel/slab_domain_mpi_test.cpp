@@ -219,6 +219,17 @@ TEST(SlabDomain, RunObserversMatchTheWholeBox) {
   EXPECT_EQ(slabs.fluid_particles, whole.fluid_particles);
   EXPECT_EQ(slabs.particles, whole.particles);
   expect_same_series(slabs, whole, world_size() == 1 ? 0.0 : 1e-12, "series");
+  // All-gathers split into rounds of 1 000 bytes (as 2 GiB ones are): the same bits, and the
+  // gathered fluid the same.
+  Simulation split(spec, mpi_world_transport(1000));
+  const RunResult in_rounds = split.run();
+  expect_same_series(in_rounds, slabs, 0.0, "all-gathers in rounds of 1000 bytes");
+  Simulation plain(spec, mpi_world_transport());
+  (void)plain.run();
+  const Particles a = split.system().domain->gather_fluid(split.system().particles);
+  const Particles b = plain.system().domain->gather_fluid(plain.system().particles);
+  EXPECT_TRUE(same_bits(a.position, b.position) && same_bits(a.velocity, b.velocity) &&
+              same_bits(a.conformation, b.conformation) && same_bits(a.fluid_id, b.fluid_id));
 }
 
 // A checkpoint path every rank of this job agrees on (the ranks share mpirun as parent).

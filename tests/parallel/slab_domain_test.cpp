@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/parallel/agreed_error.hpp"
 #include "engine/parallel/rank_transport.hpp"
 #include "engine/parallel/slab_domain.hpp"
 #include "engine/run/simulation.hpp"
@@ -32,7 +33,7 @@ class SilentRanks final : public RankTransport {
 std::string refusal(const SceneSpec& spec, int ranks) {
   try {
     Simulation sim(spec, std::make_shared<SilentRanks>(0, ranks));
-  } catch (const std::invalid_argument& e) {
+  } catch (const AgreedError& e) {
     return e.what();
   }
   return {};
