@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@
 #include "engine/parallel/slab_domain.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_spec.hpp"
+#include "engine/step/instability.hpp"
 
 namespace vesph {
 namespace {
@@ -230,6 +232,37 @@ TEST(SlabDomain, RunObserversMatchTheWholeBox) {
   const Particles b = plain.system().domain->gather_fluid(plain.system().particles);
   EXPECT_TRUE(same_bits(a.position, b.position) && same_bits(a.velocity, b.velocity) &&
               same_bits(a.conformation, b.conformation) && same_bits(a.fluid_id, b.fluid_id));
+}
+
+// An instability one rank meets (a non-finite velocity in its slab) stops every rank at
+// the same step with that rank's error, naming the particle; none waits for the others.
+TEST(SlabDomain, InstabilityOnOneRankStopsEveryRankNamingTheParticle) {
+  Simulation sim(walled_oldroyd_b(), mpi_world_transport());
+  sim.advance(2);
+  Particles& p = sim.system().particles;
+  const int last = world_size() - 1;
+  std::uint32_t poisoned = 0;
+  if (world_rank() == last && p.fluid_count > 0) {
+    p.velocity[0] = Vec3(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
+    poisoned = p.fluid_id[0];
+  }
+  struct Largest {
+    std::uint32_t value;
+    Largest& operator+=(const Largest& o) {
+      value = std::max(value, o.value);
+      return *this;
+    }
+  };
+  poisoned = reduce_in_rank_order(*sim.system().domain, Largest{poisoned}).value;
+  std::string message;
+  try {
+    sim.advance(1);
+  } catch (const InstabilityError& e) {
+    message = e.what();
+    EXPECT_EQ(e.particle(), poisoned);
+    EXPECT_EQ(e.step(), 3);
+  }
+  EXPECT_NE(message.find("fluid particle " + std::to_string(poisoned)), std::string::npos) << message;
 }
 
 // A checkpoint path every rank of this job agrees on (the ranks share mpirun as parent).
