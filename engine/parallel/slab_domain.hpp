@@ -55,8 +55,9 @@ class SlabDomain {
   // tells the domain which per-particle arrays the scene carries).
   void keep_own_fluid(Particles& p);
   // At a list rebuild, positions wrapped: drops the ghosts, sends the fluid that left the
-  // slab to its owner (every per-particle array), takes in what arrived, in an order that
-  // depends on the positions only. Throws on a particle that skipped a slab.
+  // slab to its owner (every per-particle array) and appends what arrived, peer by peer in
+  // the sender's slot order (the renumbering that follows puts it in spatial order).
+  // Throws on every rank (AgreedError) when a particle skipped a slab or is not finite.
   void migrate(Particles& p);
   // After migrate and the renumbering: ghosts of the neighbours' fluid within reach of
   // this slab, with their positions and velocities.

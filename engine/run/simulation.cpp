@@ -59,6 +59,20 @@ PeakAcceleration max_acceleration(const System& s, double dt) {
   return peak;
 }
 
+// Runs check(); on a decomposed run a rank's InstabilityError is then every rank's (the
+// lowest failing rank's), so that none waits for the others in its next exchange.
+template <class Check>
+void checked_on_every_rank(System& s, Check&& check) {
+  if (!s.domain) return check();
+  std::optional<InstabilityError> failure;
+  try {
+    check();
+  } catch (const InstabilityError& e) {
+    failure = e;
+  }
+  agree_on_instability(*s.domain, failure ? &*failure : nullptr);
+}
+
 }  // namespace
 
 Simulation::Simulation(const SceneSpec& spec) : Simulation(spec, nullptr) {}
@@ -81,33 +95,12 @@ Simulation::Simulation(const SceneSpec& spec, std::shared_ptr<RankTransport> ran
   steps_per_sample_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(interval / limits_.chosen - 1e-9)));
   dt_ = interval / steps_per_sample_;
   last_wall_forces_ = integrator_.prepare(system_);
-  if (!system_.domain) {
-    check_stability(system_);
-    return;
-  }
-  std::optional<InstabilityError> failure;
-  try {
-    check_stability(system_);
-  } catch (const InstabilityError& e) {
-    failure = e;
-  }
-  agree_on_instability(*system_.domain, failure ? &*failure : nullptr);
+  checked_on_every_rank(system_, [&] { check_stability(system_); });
 }
 
 void Simulation::step_once() {
   last_wall_forces_ = integrator_.step(system_, dt_);
-  if (!system_.domain) {
-    check_step();
-    return;
-  }
-  // A rank's instability stops every rank, so that none waits on the others' next exchange.
-  std::optional<InstabilityError> failure;
-  try {
-    check_step();
-  } catch (const InstabilityError& e) {
-    failure = e;
-  }
-  agree_on_instability(*system_.domain, failure ? &*failure : nullptr);
+  checked_on_every_rank(system_, [&] { check_step(); });
 }
 
 void Simulation::check_step() const {
