@@ -11,10 +11,11 @@ void save_decomposed_checkpoint(const std::string& path, System& s, const Checkp
                                 const TimeSeries& series, Microstructure& micro) {
   SlabDomain& domain = *s.domain;
   const Particles& p = s.particles;
-  const Particles whole = domain.gather_fluid(p, SlabDomain::GatherOrder::rank_then_slot);
+  const Particles whole = domain.gather_fluid(p, SlabDomain::GatherOrder::rank_then_slot, SlabDomain::GatherTo::rank_zero);
   const std::vector<Vec3>& built_from = s.neighbours.reference_positions();
   std::vector<Vec3> reference =
-      domain.gather_own(std::vector<Vec3>(built_from.begin(), built_from.begin() + static_cast<std::ptrdiff_t>(p.fluid_count)));
+      domain.gather_own(std::vector<Vec3>(built_from.begin(), built_from.begin() + static_cast<std::ptrdiff_t>(p.fluid_count)),
+                        SlabDomain::GatherTo::rank_zero);
   reference.insert(reference.end(), built_from.begin() + static_cast<std::ptrdiff_t>(p.first_bottom_wall()),
                    built_from.end());
   FieldMapObserver& maps = micro.field_maps();

@@ -94,6 +94,36 @@ class MpiTransport final : public RankTransport {
     return out;
   }
 
+  std::vector<Buffer> gather_to_first(const Buffer& mine) override {
+    const auto ranks = static_cast<std::size_t>(size_);
+    std::uint64_t my_size = mine.size();
+    std::vector<std::uint64_t> sizes(ranks);
+    MPI_Gather(&my_size, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, 0, comm_);
+    std::uint64_t longest = my_size;
+    MPI_Allreduce(MPI_IN_PLACE, &longest, 1, MPI_UINT64_T, MPI_MAX, comm_);  // the rounds, alike on every rank
+    std::vector<Buffer> out(rank_ == 0 ? ranks : 0);
+    for (std::size_t r = 0; r < out.size(); ++r) out[r].resize(sizes[r]);
+    const std::uint64_t piece = std::max<std::uint64_t>(1, round_bytes_ / ranks);
+    std::vector<int> counts(ranks), offsets(ranks);
+    Buffer round;
+    for (std::uint64_t from = 0; from < longest; from += piece) {
+      std::size_t total = 0;
+      if (rank_ == 0)
+        for (std::size_t r = 0; r < ranks; ++r) {
+          offsets[r] = static_cast<int>(total);
+          counts[r] = static_cast<int>(sizes[r] > from ? std::min(piece, sizes[r] - from) : 0);
+          total += static_cast<std::size_t>(counts[r]);
+        }
+      round.resize(total);
+      const int mine_now = static_cast<int>(my_size > from ? std::min(piece, my_size - from) : 0);
+      MPI_Gatherv(mine.data() + std::min<std::uint64_t>(from, my_size), mine_now, MPI_BYTE, round.data(), counts.data(),
+                  offsets.data(), MPI_BYTE, 0, comm_);
+      for (std::size_t r = 0; r < out.size(); ++r)
+        std::copy(round.begin() + offsets[r], round.begin() + offsets[r] + counts[r], out[r].begin() + static_cast<std::ptrdiff_t>(from));
+    }
+    return out;
+  }
+
   std::shared_ptr<RankTransport> first(int count) override {
     MPI_Comm part = MPI_COMM_NULL;
     MPI_Comm_split(comm_, rank_ < count ? 0 : MPI_UNDEFINED, rank_, &part);

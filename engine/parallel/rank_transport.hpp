@@ -21,6 +21,8 @@ class RankTransport {
   virtual std::vector<Buffer> exchange(const std::vector<int>& peers, const std::vector<Buffer>& outgoing) = 0;
   // Every rank's `mine`, in rank order.
   virtual std::vector<Buffer> all_gather(const Buffer& mine) = 0;
+  // The same on rank 0 alone (the others get nothing): for what only rank 0 writes.
+  virtual std::vector<Buffer> gather_to_first(const Buffer& mine) = 0;
   // Collective: ranks [0, count) as a transport of their own, on those ranks; null on the
   // others (a run that fits fewer ranks, such as a thin matrix companion).
   virtual std::shared_ptr<RankTransport> first(int count) = 0;

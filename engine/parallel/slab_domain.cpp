@@ -136,6 +136,14 @@ std::vector<Buffer> SlabDomain::exchange(const std::vector<Buffer>& out) {
   return in;
 }
 
+std::vector<Buffer> SlabDomain::gather(const Buffer& mine, GatherTo to) {
+  if (to == GatherTo::every_rank) return all_gather(mine);
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Buffer> all = transport_->gather_to_first(mine);
+  communication_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return all;
+}
+
 std::vector<Buffer> SlabDomain::all_gather(const Buffer& mine) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<Buffer> all = transport_->all_gather(mine);
@@ -333,11 +341,11 @@ bool SlabDomain::any(bool flag) {
   return std::any_of(all.begin(), all.end(), [](const Buffer& b) { return b.at(0) != std::byte{0}; });
 }
 
-std::vector<Vec3> SlabDomain::gather_own(const std::vector<Vec3>& own) {
+std::vector<Vec3> SlabDomain::gather_own(const std::vector<Vec3>& own, GatherTo to) {
   Buffer mine(own.size() * sizeof(Vec3));
   std::memcpy(static_cast<void*>(mine.data()), static_cast<const void*>(own.data()), mine.size());
   std::vector<Vec3> out;
-  for (const Buffer& b : all_gather(mine))
+  for (const Buffer& b : gather(mine, to))
     for (const std::byte* at = b.data(); at != b.data() + b.size();) at = take(at, out.emplace_back());
   return out;
 }
@@ -361,12 +369,13 @@ std::vector<Vec3> SlabDomain::adopt_own_fluid(Particles& p, const Particles& who
   return built_from;
 }
 
-Particles SlabDomain::gather_fluid(const Particles& p, GatherOrder order) {
+Particles SlabDomain::gather_fluid(const Particles& p, GatherOrder order, GatherTo to) {
   const std::size_t record = particle_bytes(p, carried_);
   Buffer mine;
   mine.reserve(p.fluid_count * record);
   for (std::size_t i = 0; i < p.fluid_count; ++i) pack_particle(p, carried_, i, mine);
-  const std::vector<Buffer> all = all_gather(mine);
+  const std::vector<Buffer> all = gather(mine, to);
+  if (all.empty()) return Particles{};  // not rank 0
   std::size_t total = 0;
   for (const Buffer& b : all) total += b.size() / record;
   Particles whole;

@@ -76,16 +76,22 @@ class SlabDomain {
   void throw_if_any(const std::string& error);
   // True on every rank when `flag` is true on any.
   [[nodiscard]] bool any(bool flag);
-  // Every rank's bytes, in rank order.
-  [[nodiscard]] std::vector<RankTransport::Buffer> all_gather(const RankTransport::Buffer& mine);
+
   // Every rank's fluid (all per-particle arrays, ghosts left out) in one Particles on every
   // rank, boundary positions as this rank holds them: in stable-id order (outputs, tests),
   // or rank by rank in each rank's slot order (checkpoints: resumed on as many ranks, each
   // takes its particles back in the order it had them).
+  // To rank 0 alone, the others get an empty Particles (what only rank 0 writes: a whole
+  // copy on every rank would multiply the memory of a node's ranks).
   enum class GatherOrder { stable_id, rank_then_slot };
-  [[nodiscard]] Particles gather_fluid(const Particles& p, GatherOrder order = GatherOrder::stable_id);
+  enum class GatherTo { every_rank, rank_zero };
+  [[nodiscard]] Particles gather_fluid(const Particles& p, GatherOrder order = GatherOrder::stable_id,
+                                       GatherTo to = GatherTo::every_rank);
+  // Every rank's bytes, in rank order (on rank 0 alone with GatherTo::rank_zero).
+  [[nodiscard]] std::vector<RankTransport::Buffer> all_gather(const RankTransport::Buffer& mine);
+  [[nodiscard]] std::vector<RankTransport::Buffer> gather(const RankTransport::Buffer& mine, GatherTo to);
   // Each rank's `own` (one value per own fluid slot) concatenated in rank order.
-  [[nodiscard]] std::vector<Vec3> gather_own(const std::vector<Vec3>& own);
+  [[nodiscard]] std::vector<Vec3> gather_own(const std::vector<Vec3>& own, GatherTo to = GatherTo::every_rank);
   // Replaces p's fluid by the fluid of `whole` (the whole scene, as a checkpoint holds it)
   // whose position at the list's last build, reference[i], lies in this slab, in whole's
   // order, with every array and the boundary positions. Returns the positions the list was

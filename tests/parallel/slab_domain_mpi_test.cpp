@@ -232,6 +232,15 @@ TEST(SlabDomain, RunObserversMatchTheWholeBox) {
   const Particles b = plain.system().domain->gather_fluid(plain.system().particles);
   EXPECT_TRUE(same_bits(a.position, b.position) && same_bits(a.velocity, b.velocity) &&
               same_bits(a.conformation, b.conformation) && same_bits(a.fluid_id, b.fluid_id));
+  // Gathered to rank 0 alone (checkpoints, outputs), in rounds too: the same there, nothing elsewhere.
+  const Particles c = split.system().domain->gather_fluid(split.system().particles, SlabDomain::GatherOrder::stable_id,
+                                                          SlabDomain::GatherTo::rank_zero);
+  if (world_rank() == 0) {
+    EXPECT_TRUE(same_bits(c.position, b.position) && same_bits(c.velocity, b.velocity) &&
+                same_bits(c.conformation, b.conformation) && same_bits(c.fluid_id, b.fluid_id));
+  } else {
+    EXPECT_EQ(c.fluid_count, 0u);
+  }
 }
 
 // An instability one rank meets (a non-finite velocity in its slab) stops every rank at

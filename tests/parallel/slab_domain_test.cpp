@@ -25,6 +25,9 @@ class SilentRanks final : public RankTransport {
   }
   std::vector<Buffer> all_gather(const Buffer&) override { throw std::logic_error("a refused decomposition communicated"); }
   std::shared_ptr<RankTransport> first(int) override { throw std::logic_error("a refused decomposition communicated"); }
+  std::vector<Buffer> gather_to_first(const Buffer&) override {
+    throw std::logic_error("a refused decomposition communicated");
+  }
 
  private:
   int rank_, size_;
