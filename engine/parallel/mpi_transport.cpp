@@ -145,8 +145,4 @@ std::shared_ptr<RankTransport> mpi_world_transport(std::size_t round_bytes) {
   return std::make_shared<MpiTransport>(MPI_COMM_WORLD, round_bytes > 0 ? std::min<std::size_t>(round_bytes, INT_MAX) : INT_MAX);
 }
 
-std::shared_ptr<RankTransport> mpi_transport_of(const void* mpi_comm) {
-  return std::make_shared<MpiTransport>(*static_cast<const MPI_Comm*>(mpi_comm));
-}
-
 }  // namespace vesph

@@ -1,6 +1,6 @@
 #pragma once
-// The ranks of an MPI communicator as a RankTransport (built with VESPH_MPI only). The
-// header needs no mpi.h: the communicator is handed over by address.
+// The ranks of an MPI communicator as a RankTransport (built with VESPH_MPI only); the
+// header needs no mpi.h. Parts of it (RankTransport::first) are made from the world's.
 #include <cstddef>
 #include <memory>
 
@@ -12,8 +12,5 @@ namespace vesph {
 // calling thread communicates, the TBB workers never do). round_bytes: the most one
 // all-gather round moves (0: MPI's int limit, 2 GiB; tests set it small to split them).
 [[nodiscard]] std::shared_ptr<RankTransport> mpi_world_transport(std::size_t round_bytes = 0);
-// The communicator `*mpi_comm` (an MPI_Comm), duplicated, so that the run's messages
-// cannot meet anyone else's on it.
-[[nodiscard]] std::shared_ptr<RankTransport> mpi_transport_of(const void* mpi_comm);
 
 }  // namespace vesph

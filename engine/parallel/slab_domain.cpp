@@ -287,22 +287,18 @@ void SlabDomain::exchange_kinematics(Particles& p) {
 }
 
 void SlabDomain::exchange_pair_fields(Particles& p) {
-  if (polymer_)
+  // 1/d and the stress over d² the force pass reads of a partner: P/d² or Π/d².
+  auto send = [&](auto& stress) {
     refresh_ghosts(
-        sizeof(double) + sizeof(std::array<double, 6>),
+        sizeof(double) + sizeof(stress[0]),
         [&](std::size_t i, Buffer& out) {
           put(out, p.inverse_density[i]);
-          put(out, p.stress_over_density2[i]);
+          put(out, stress[i]);
         },
-        [&](std::size_t g, const std::byte* at) { return take(take(at, p.inverse_density[g]), p.stress_over_density2[g]); });
-  else
-    refresh_ghosts(
-        2 * sizeof(double),
-        [&](std::size_t i, Buffer& out) {
-          put(out, p.inverse_density[i]);
-          put(out, p.pressure_over_density2[i]);
-        },
-        [&](std::size_t g, const std::byte* at) { return take(take(at, p.inverse_density[g]), p.pressure_over_density2[g]); });
+        [&](std::size_t g, const std::byte* at) { return take(take(at, p.inverse_density[g]), stress[g]); });
+  };
+  if (polymer_) send(p.stress_over_density2);
+  else send(p.pressure_over_density2);
 }
 
 void SlabDomain::exchange_sample_fields(Particles& p) {
