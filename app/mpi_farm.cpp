@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
@@ -21,6 +22,12 @@
 #include "app/study_file_record.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/directory_lock.hpp"
+#include "engine/parallel/agreed_error.hpp"
+#include "engine/parallel/mpi_transport.hpp"
+#include "engine/parallel/rank_agreement.hpp"
+#include "engine/parallel/slab_domain.hpp"
+#include "engine/scene/scene_error.hpp"
+#include "engine/system/system.hpp"
 #include "studies/matrix/matrix_companion.hpp"
 #include "studies/study/study_plan.hpp"
 #include "studies/study/study_runner.hpp"
@@ -180,35 +187,55 @@ class Dispatcher {
   bool stopping_ = false;
 };
 
-// One rank's share: asks for a run, runs it, reports it with the next request, until told
-// there are no more. `ask` is the MPI exchange on ranks > 0 and the dispatcher itself on rank 0.
+// Who runs a run: one rank, or a partition of `--ranks-per-run` ranks that runs each of its
+// runs decomposed over them (its first rank, the leader, asks and writes).
+struct Runner {
+  int world_rank = 0;
+  std::shared_ptr<RankTransport> partition;  // null: the rank alone
+  [[nodiscard]] bool leads() const { return !partition || partition->rank() == 0; }
+  [[nodiscard]] std::string name() const {
+    if (!partition) return "rank " + std::to_string(world_rank);
+    return "ranks " + std::to_string(world_rank) + "-" + std::to_string(world_rank + partition->size() - 1);
+  }
+};
+
+// One runner's share: asks for a run, runs it, reports it with the next request, until told
+// there are no more. `ask` is the MPI exchange with rank 0 on the other leaders and the
+// dispatcher itself on rank 0; a partition's leader tells its other ranks what it was given.
 template <class Ask>
-void work(int rank, const studies::StudyPlan& plan, const std::string& out_dir, bool quiet, bool retry_failed,
-          Ask&& ask) {
+void work(const Runner& runner, const studies::StudyPlan& plan, const std::string& out_dir, bool quiet,
+          bool retry_failed, Ask&& ask) {
+  const bool lead = runner.leads();
+  const std::string name = lead ? runner.name() : std::string();
   Finished previous;
   for (;;) {
     const auto asked = Clock::now();
-    const std::optional<std::size_t> k = ask(previous);
+    std::optional<std::size_t> k;
+    if (lead) k = ask(previous);
+    if (runner.partition) {
+      const std::int64_t told = number_from_rank_zero(*runner.partition, k ? std::int64_t(*k) : kNoMoreRuns);
+      k = told == kNoMoreRuns ? std::nullopt : std::optional<std::size_t>(std::size_t(told));
+    }
     const double waited = seconds_since(asked);
     if (!k) return;
     const std::string& id = plan.runs[*k].id;
-    if (!quiet) {
-      std::printf("rank %d: run %s started\n", rank, id.c_str());
+    if (lead && !quiet) {
+      std::printf("%s: run %s started\n", name.c_str(), id.c_str());
       std::fflush(stdout);
     }
-    const SingleRunResult r = run_single_of_plan(plan, *k, out_dir, retry_failed);
-    if (!quiet || !r.message.empty())
-      std::fprintf(r.message.empty() ? stdout : stderr, "rank %d: run %s %s (%.1f s)%s%s\n", rank, id.c_str(),
+    const SingleRunResult r = run_single_of_plan(plan, *k, out_dir, retry_failed, runner.partition);
+    if (lead && (!quiet || !r.message.empty()))
+      std::fprintf(r.message.empty() ? stdout : stderr, "%s: run %s %s (%.1f s)%s%s\n", name.c_str(), id.c_str(),
                    outcome_name(r.outcome), r.seconds, r.message.empty() ? "" : ": ", r.message.c_str());
     std::fflush(stdout);
     previous = {int(*k), r.outcome, r.seconds, waited};
   }
 }
 
-// Answers the other ranks until each has been told there are no more runs (rank 0's main
-// thread; it polls, so that it takes no core from the runs while it waits).
-void dispatch(Dispatcher& dispatcher, int ranks) {
-  int asking = ranks - 1;
+// Answers the other runners' leaders until each has been told there are no more runs (rank
+// 0's main thread; it polls, so that it takes no core from the runs while it waits).
+void dispatch(Dispatcher& dispatcher, int runners) {
+  int asking = runners - 1;
   while (asking > 0) {
     int pending = 0;
     MPI_Status status;
@@ -278,44 +305,77 @@ bool started_by_mpi_launcher() {
 }
 
 int run_study_farm(const nlohmann::json& document, const std::string& file, const std::string& out_dir, bool quiet,
-                   bool retry_failed, bool allow_large, int threads) {
-  // Every rank plans the same study, before MPI starts, so that a bad study file is the same
-  // clear error (exit 2) on every rank.
+                   bool retry_failed, bool allow_large, int threads, int ranks_per_run) {
+  // Every rank plans the same study, before MPI starts, so that a bad study file, or a run
+  // whose box cannot be cut into ranks_per_run slabs, is the same clear error (exit 2) on
+  // every rank.
   const studies::StudyPlan plan = plan_for(document, file, allow_large);
+  if (ranks_per_run > 1)
+    for (const studies::PlannedRun& run : plan.runs) {
+      try {
+        SlabDomain::check_ranks(run.spec.box, neighbour_reach(run.spec), ranks_per_run);
+      } catch (const AgreedError& e) {
+        throw SceneError("--ranks-per-run", "run " + run.id + ": " + e.what());
+      }
+    }
+  // Partitions: rank 0's own thread then communicates within its partition while its main
+  // thread answers the other partitions, so MPI must allow calls from several threads.
+  const int required = ranks_per_run > 1 ? MPI_THREAD_MULTIPLE : MPI_THREAD_FUNNELED;
   int provided = 0;
-  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);  // only main threads call MPI
+  MPI_Init_thread(nullptr, nullptr, required, &provided);
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  std::string refusal;
+  if (provided < required)
+    refusal = "this MPI does not offer MPI_THREAD_MULTIPLE, which --ranks-per-run needs (rank 0 runs a partition "
+              "and hands out the runs at once)";
+  else if (ranks % ranks_per_run != 0)
+    refusal = "--ranks-per-run " + std::to_string(ranks_per_run) + " does not divide the " + std::to_string(ranks) +
+              " ranks into partitions; start a multiple of it (mpirun -np " + std::to_string(ranks_per_run) + "·N)";
+  if (!refusal.empty()) {
+    if (rank == 0) std::fprintf(stderr, "vesph: invalid command: %s\n", refusal.c_str());
+    MPI_Finalize();
+    return 2;
+  }
   int code = 0;
   try {
     std::unique_ptr<tbb::global_control> cap;
     if (threads == 0)
       cap = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, default_threads());
+    const int runners = ranks / ranks_per_run;
+    const Runner runner{rank, ranks_per_run > 1 ? mpi_group_transport(ranks_per_run) : nullptr};
     const auto start = Clock::now();
     // Beside other farms and single runs (each run's own lock decides), never beside a whole study.
     const DirectoryLock study_lock(out_dir, LockMode::shared);
     if (rank == 0) {
       note_study_file(out_dir, file);
-      if (!quiet)
-        std::printf("study '%s': %zu runs over %d ranks, longest first, output %s\n", plan.study.name.c_str(),
-                    plan.runs.size(), ranks, out_dir.c_str());
+      if (!quiet) {
+        if (ranks_per_run > 1)
+          std::printf("study '%s': %zu runs over %d partitions of %d ranks (each run cut into %d slabs along y), "
+                      "longest first, output %s\n",
+                      plan.study.name.c_str(), plan.runs.size(), runners, ranks_per_run, ranks_per_run, out_dir.c_str());
+        else
+          std::printf("study '%s': %zu runs over %d ranks, longest first, output %s\n", plan.study.name.c_str(),
+                      plan.runs.size(), ranks, out_dir.c_str());
+      }
       Dispatcher dispatcher(plan);
       std::thread own([&] {
         try {
-          work(0, plan, out_dir, quiet, retry_failed, [&](const Finished& f) { return dispatcher.next(0, f); });
+          work(runner, plan, out_dir, quiet, retry_failed, [&](const Finished& f) { return dispatcher.next(0, f); });
         } catch (const std::exception& e) {  // as below; mpirun then ends the other ranks
           std::fprintf(stderr, "vesph: error on rank 0: %s\n", e.what());
           std::_Exit(1);
         }
       });
-      dispatch(dispatcher, ranks);
+      dispatch(dispatcher, runners);
       own.join();
       std::size_t refused = 0;
       studies::RunnerReport report = dispatcher.report(refused);
       report.wall_seconds = seconds_since(start);
       write_text_atomically(out_dir + "/farm.json",
                             nlohmann::json{{"ranks", ranks},
+                                           {"ranks_per_run", ranks_per_run},
                                            {"threads_per_rank", tbb::global_control::active_value(
                                                                     tbb::global_control::max_allowed_parallelism)},
                                            {"wall_seconds", report.wall_seconds},
@@ -331,7 +391,7 @@ int run_study_farm(const nlohmann::json& document, const std::string& file, cons
         if (code == 0) code = 3;
       }
     } else {
-      work(rank, plan, out_dir, quiet, retry_failed, [&](const Finished& f) -> std::optional<std::size_t> {
+      work(runner, plan, out_dir, quiet, retry_failed, [&](const Finished& f) -> std::optional<std::size_t> {
         Report report = Report::of(f);
         MPI_Send(report.fields, 4, MPI_DOUBLE, 0, kTagReport, MPI_COMM_WORLD);
         int task = kNoMoreRuns;

@@ -10,6 +10,7 @@
 // run at its checkpoint and hands out no more. At the end rank 0 writes DIR/farm.json (which
 // rank ran what, how long it took and waited for it) and aggregates the finished runs into
 // study.json and study.h5, as the TBB path does. Exit codes as for the TBB path.
+// With --ranks-per-run R, the runners are partitions of R ranks instead of single ranks.
 #include <nlohmann/json.hpp>
 
 #include <memory>
@@ -41,7 +42,11 @@ class MpiSession {
 
 // threads: the --threads cap given (0: none; then each rank takes the cores its launcher
 // bound it to, or, unbound, its node's cores divided by the ranks on that node).
+// ranks_per_run (`--ranks-per-run R`): the world cut into partitions of R consecutive ranks,
+// each running its runs decomposed over its R ranks (slabs along y, as `mpirun -np R vesph
+// run SCENE`); the partition's first rank asks for its runs and writes. A world that is not a
+// multiple of R, or a run whose box cannot take R slabs, is refused before any run starts.
 int run_study_farm(const nlohmann::json& document, const std::string& file, const std::string& out_dir, bool quiet,
-                   bool retry_failed, bool allow_large, int threads);
+                   bool retry_failed, bool allow_large, int threads, int ranks_per_run = 1);
 
 }  // namespace vesph::cli

@@ -14,6 +14,7 @@
 #include "app/this_executable.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/directory_lock.hpp"
+#include "engine/parallel/agreed_error.hpp"
 #include "engine/scene/resource_estimate.hpp"
 #include "engine/scene/json_reader.hpp"
 #include "engine/scene/scene_error.hpp"
@@ -177,14 +178,18 @@ int run_one_of_study(const nlohmann::json& document, const std::string& file, co
 }
 
 SingleRunResult run_single_of_plan(const studies::StudyPlan& plan, std::size_t index, const std::string& out_dir,
-                                   bool retry_failed) {
+                                   bool retry_failed, const std::shared_ptr<RankTransport>& ranks) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path dir = fs::path(out_dir) / "runs" / plan.runs.at(index).id;
+  const bool lead = !ranks || ranks->rank() == 0;
   SingleRunResult result;
   try {
-    const DirectoryLock run_lock(dir.string());  // one process per run
+    std::optional<DirectoryLock> run_lock;  // one process (one partition's rank 0) per run
+    if (ranks) on_rank_zero(*ranks, [&] { run_lock.emplace(dir.string()); });
+    else run_lock.emplace(dir.string());
     studies::RunnerOptions options{true, retry_failed, stop_signal};
     options.only_run = index;
+    options.ranks = ranks;
     const auto report = studies::run_study(plan, out_dir, options);
     if (!report.write_error.empty()) {
       result = {SingleRunOutcome::not_written, report.write_error};
@@ -192,15 +197,20 @@ SingleRunResult run_single_of_plan(const studies::StudyPlan& plan, std::size_t i
       result.outcome = SingleRunOutcome::interrupted;
     } else if (report.failed > 0) {
       result.outcome = SingleRunOutcome::failed;
-      try {
-        result.message = read_json_file((dir / "error.json").string()).at("error").get<std::string>();
-      } catch (const std::exception& e) {
-        result.message = std::string("its error.json does not read back: ") + e.what();
+      if (lead) {
+        try {
+          result.message = read_json_file((dir / "error.json").string()).at("error").get<std::string>();
+        } catch (const std::exception& e) {
+          result.message = std::string("its error.json does not read back: ") + e.what();
+        }
       }
     } else if (report.skipped > 0) {
       result.outcome = SingleRunOutcome::already_done;
     }
+  } catch (const AgreedError& e) {  // as below, met by every rank of the partition
+    result = {SingleRunOutcome::refused, e.what()};
   } catch (const std::exception& e) {  // the run's lock is held, or DIR holds another study's run
+    if (ranks) throw;  // this rank's alone: its partition's others would wait for it
     result = {SingleRunOutcome::refused, e.what()};
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

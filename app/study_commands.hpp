@@ -5,6 +5,7 @@
 #include "studies/study/study_plan.hpp"
 #include "studies/study/study_runner.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,8 +39,10 @@ struct SingleRunResult {
 // plan.runs[index] into DIR/runs/<id>/, as the whole study would run it, holding that run
 // directory's lock exclusively; the caller holds DIR's lock shared. Never throws for the run's
 // own sake: every way it can end is an outcome.
+// ranks: the run decomposed over them (a farm's partition; every rank of it calls this,
+// rank 0 holds the lock, and rank 0's result is the one with the message); null: this process.
 SingleRunResult run_single_of_plan(const studies::StudyPlan& plan, std::size_t index, const std::string& out_dir,
-                                   bool retry_failed);
+                                   bool retry_failed, const std::shared_ptr<RankTransport>& ranks = nullptr);
 // Exactly one run of the study (`--only-run`: its id, e.g. p003-m01, or its index in the
 // plan, from 0), into DIR/runs/<id>/ as the whole study would, without aggregating. Exit
 // codes as for a single run.

@@ -252,6 +252,11 @@ int main(int argc, char** argv) {
   run->add_option("--only-run", only_run,
                   "study: run only this run (its id, e.g. p003-m01, or its index from 0), as a Slurm array task "
                   "would; no aggregation (vesph aggregate does it)");
+  int ranks_per_run = 1;
+  run->add_option("--ranks-per-run", ranks_per_run,
+                  "study under mpirun: cut the ranks into partitions of R, each running its runs decomposed over "
+                  "its R ranks (slabs along y); default 1, a run per rank")
+      ->check(vesph::cli::kPositive);
   run->description("run a scene (writes DIR/summary.json, DIR/run.h5) or a study (DIR/study.json, DIR/study.h5, DIR/runs/); "
                    "an interrupted run or study resumes when the same command is given again");
 
@@ -328,6 +333,18 @@ int main(int argc, char** argv) {
       throw vesph::SceneError("", "'" + scene_file + "' is a scene, not a study: there is nothing to aggregate");
     if (!only_run.empty() && !vesph::studies::is_study(document))
       throw vesph::SceneError("--only-run", "applies to a study file; '" + scene_file + "' is a scene");
+    if (ranks_per_run > 1) {
+      if (!vesph::studies::is_study(document))
+        throw vesph::SceneError("--ranks-per-run", "applies to a study file; a scene under mpirun -np P is cut over all P ranks");
+      if (!only_run.empty())
+        throw vesph::SceneError("--ranks-per-run", "applies to a farm of the whole study, not to --only-run");
+#ifdef VESPH_MPI
+      if (!vesph::cli::started_by_mpi_launcher())
+        throw vesph::SceneError("--ranks-per-run", "needs mpirun (or srun): this process was not started by an MPI launcher");
+#else
+      throw vesph::SceneError("--ranks-per-run", "this vesph was built without MPI (configure with -DVESPH_MPI=ON)");
+#endif
+    }
     if (vesph::studies::is_study(document)) {
       if (*aggregate) return vesph::cli::aggregate_study_file(document, scene_file, aggregate_out);
       if (*submit) return vesph::cli::submit_study(document, scene_file, submit_out, submit_options);
@@ -336,7 +353,8 @@ int main(int argc, char** argv) {
         return vesph::cli::run_one_of_study(document, scene_file, out_dir, only_run, quiet, retry_failed, allow_large);
 #ifdef VESPH_MPI
       if (vesph::cli::started_by_mpi_launcher())
-        return vesph::cli::run_study_farm(document, scene_file, out_dir, quiet, retry_failed, allow_large, threads);
+        return vesph::cli::run_study_farm(document, scene_file, out_dir, quiet, retry_failed, allow_large, threads,
+                                          ranks_per_run);
 #endif
       return vesph::cli::run_study_file(document, scene_file, out_dir, quiet, retry_failed, allow_large);
     }

@@ -33,6 +33,7 @@ add_library(vesph_engine
   observe/microstructure.cpp
   core/symmetric_eigen.cpp
   parallel/agreed_error.cpp
+  parallel/rank_agreement.cpp
   parallel/slab_domain.cpp
   parallel/decomposed_checkpoint.cpp
   parallel/decomposed_output.cpp

@@ -126,6 +126,10 @@ set_tests_properties(cli.results_independent_of_affinity_and_threads PROPERTIES 
 if(VESPH_MPI)
   add_test(NAME cli.mpi_task_farm
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/studies/mpi_farm_test.py $<TARGET_FILE:vesph> ${MPIEXEC_EXECUTABLE})
+  # Partitions (--ranks-per-run 2 on 4 ranks): each run decomposed over its partition; the study
+  # equals the TBB path to 1e-12, also stopped by SIGUSR1 and resumed; bad partitions refused.
+  add_test(NAME cli.mpi_farm_partitions
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/studies/mpi_farm_partitions_test.py $<TARGET_FILE:vesph> ${MPIEXEC_EXECUTABLE})
   # One scene over 3 ranks equals one process to 1e-12 (summary.json, run.h5, snapshots); stopped on
   # 2 ranks by SIGUSR1, resumed on 3; more ranks than slabs refused.
   add_test(NAME cli.mpi_scene_over_ranks

@@ -2,16 +2,48 @@
 
 #include <cstring>
 
+#include "engine/io/checkpoint.hpp"
+#include "engine/io/write_error.hpp"
+
 namespace vesph {
 
-void throw_if_any_rank_failed(RankTransport& ranks, const std::string& error) {
-  RankTransport::Buffer mine(error.size());
-  std::memcpy(mine.data(), error.data(), error.size());
+RankFailure RankFailure::of(const std::exception& e) {
+  using Kind = AgreedError::Kind;
+  Kind kind = Kind::error;
+  if (const auto* agreed = dynamic_cast<const AgreedError*>(&e)) kind = agreed->kind();
+  else if (dynamic_cast<const WriteError*>(&e) != nullptr) kind = Kind::write;
+  else if (dynamic_cast<const DamagedCheckpoint*>(&e) != nullptr) kind = Kind::damaged_checkpoint;
+  std::string message = e.what();
+  if (message.empty()) message = "an error without a message";
+  return {std::move(message), kind};
+}
+
+// On the wire: the kind's byte, then the message (nothing at all: no failure).
+void throw_if_any_rank_failed(RankTransport& ranks, const RankFailure& failure) {
+  RankTransport::Buffer mine;
+  if (!failure.message.empty()) {
+    mine.resize(1 + failure.message.size());
+    mine[0] = static_cast<std::byte>(failure.kind);
+    std::memcpy(mine.data() + 1, failure.message.data(), failure.message.size());
+  }
   const std::vector<RankTransport::Buffer> all = ranks.all_gather(mine);
   for (std::size_t r = 0; r < all.size(); ++r)
     if (!all[r].empty())
       throw AgreedError("rank " + std::to_string(r) + ": " +
-                        std::string(reinterpret_cast<const char*>(all[r].data()), all[r].size()));
+                            std::string(reinterpret_cast<const char*>(all[r].data()) + 1, all[r].size() - 1),
+                        static_cast<AgreedError::Kind>(all[r][0]));
+}
+
+void on_rank_zero(RankTransport& ranks, const std::function<void()>& work) {
+  RankFailure failure;
+  if (ranks.rank() == 0) {
+    try {
+      work();
+    } catch (const std::exception& e) {
+      failure = RankFailure::of(e);
+    }
+  }
+  throw_if_any_rank_failed(ranks, failure);
 }
 
 }  // namespace vesph

@@ -20,7 +20,7 @@ void save_decomposed_checkpoint(const std::string& path, System& s, const Checkp
                    built_from.end());
   FieldMapObserver& maps = micro.field_maps();
   maps.merge_over_ranks(domain);
-  std::string error;
+  RankFailure error;
   if (domain.rank() == 0) {
     try {
       save_checkpoint(path,
@@ -28,7 +28,7 @@ void save_decomposed_checkpoint(const std::string& path, System& s, const Checkp
                                       s.spheres ? &*s.spheres : nullptr},
                       progress, series, micro);
     } catch (const std::exception& e) {
-      error = e.what();
+      error = RankFailure::of(e);
     }
   } else {
     maps.clear(s);
@@ -42,12 +42,12 @@ bool load_decomposed_checkpoint(const std::string& path, System& s, CheckpointPr
   if (!domain.any(std::filesystem::exists(path))) return false;
   System whole = make_system(s.spec);
   std::vector<Vec3> reference;
-  std::string error;
+  RankFailure error;
   try {
     if (!load_checkpoint(path, whole, progress, series, micro, &reference))
-      error = path + " is not visible from every rank (a file system the ranks share is needed)";
+      error.message = path + " is not visible from every rank (a file system the ranks share is needed)";
   } catch (const std::exception& e) {
-    error = e.what();
+    error = RankFailure::of(e);
   }
   domain.throw_if_any(error);
   s.time = whole.time;

@@ -75,12 +75,12 @@ std::optional<WholeState> gather_whole(const System& s, const FlowFields& fields
 
 // Runs write() on rank 0; its error (if any) thrown on every rank.
 void on_rank_zero(SlabDomain& domain, const std::function<void()>& write) {
-  std::string error;
+  RankFailure error;
   if (domain.rank() == 0) {
     try {
       write();
     } catch (const std::exception& e) {
-      error = e.what();
+      error = RankFailure::of(e);
     }
   }
   domain.throw_if_any(error);

@@ -145,4 +145,18 @@ std::shared_ptr<RankTransport> mpi_world_transport(std::size_t round_bytes) {
   return std::make_shared<MpiTransport>(MPI_COMM_WORLD, round_bytes > 0 ? std::min<std::size_t>(round_bytes, INT_MAX) : INT_MAX);
 }
 
+std::shared_ptr<RankTransport> mpi_group_transport(int group_size) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (group_size < 1 || size % group_size != 0)
+    throw std::invalid_argument("mpi_group_transport: " + std::to_string(size) + " ranks are not groups of " +
+                                std::to_string(group_size));
+  MPI_Comm group = MPI_COMM_NULL;
+  MPI_Comm_split(MPI_COMM_WORLD, rank / group_size, rank, &group);
+  auto transport = std::make_shared<MpiTransport>(group, INT_MAX);  // duplicates it
+  MPI_Comm_free(&group);
+  return transport;
+}
+
 }  // namespace vesph

@@ -13,4 +13,9 @@ namespace vesph {
 // all-gather round moves (0: MPI's int limit, 2 GiB; tests set it small to split them).
 [[nodiscard]] std::shared_ptr<RankTransport> mpi_world_transport(std::size_t round_bytes = 0);
 
+// Collective over MPI_COMM_WORLD: the world cut into consecutive groups of `group_size`
+// ranks (world ranks [g·group_size, (g+1)·group_size)), this rank's group as a transport.
+// The world's size must be a multiple of group_size.
+[[nodiscard]] std::shared_ptr<RankTransport> mpi_group_transport(int group_size);
+
 }  // namespace vesph

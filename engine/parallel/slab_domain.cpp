@@ -151,9 +151,11 @@ std::vector<Buffer> SlabDomain::all_gather(const Buffer& mine) {
   return all;
 }
 
-void SlabDomain::throw_if_any(const std::string& error) {
+void SlabDomain::throw_if_any(const std::string& error) { throw_if_any(RankFailure{error}); }
+
+void SlabDomain::throw_if_any(const RankFailure& failure) {
   const auto start = std::chrono::steady_clock::now();
-  throw_if_any_rank_failed(*transport_, error);
+  throw_if_any_rank_failed(*transport_, failure);
   communication_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

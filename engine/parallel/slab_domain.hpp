@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "engine/core/box.hpp"
+#include "engine/parallel/agreed_error.hpp"
 #include "engine/parallel/rank_transport.hpp"
 #include "engine/solids/wall_forces.hpp"
 #include "engine/system/particles.hpp"
@@ -74,6 +75,7 @@ class SlabDomain {
   void sum(std::span<double> values);
   // Throws everywhere (AgreedError) when any rank's `error` is not empty, naming the rank.
   void throw_if_any(const std::string& error);
+  void throw_if_any(const RankFailure& failure);
   // True on every rank when `flag` is true on any.
   [[nodiscard]] bool any(bool flag);
 

@@ -10,6 +10,7 @@
 #include "engine/io/run_file.hpp"
 #include "engine/parallel/agreed_error.hpp"
 #include "engine/parallel/decomposed_output.hpp"
+#include "engine/parallel/rank_agreement.hpp"
 #include "engine/parallel/slab_domain.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_json.hpp"
@@ -64,21 +65,6 @@ std::string companion_key(const SceneSpec& companion) {
   return text;
 }
 
-namespace {
-
-// Rank 0's text, on every rank (a decomposed run's other ranks never touch the files).
-std::string from_rank_zero(RankTransport& ranks, const std::string& text) {
-  RankTransport::Buffer mine;
-  if (ranks.rank() == 0) {
-    mine.resize(text.size());
-    std::memcpy(mine.data(), text.data(), text.size());
-  }
-  const RankTransport::Buffer first = ranks.all_gather(mine).at(0);
-  return std::string(reinterpret_cast<const char*>(first.data()), first.size());
-}
-
-}  // namespace
-
 nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& directory,
                                     const std::function<int()>& stop_requested, std::shared_ptr<RankTransport> ranks) {
   const nlohmann::json scene = nlohmann::json::parse(resolved_scene_json(companion));
@@ -103,16 +89,8 @@ nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& 
   if (!ranks) {
     finished = look();
   } else {
-    std::string error;
-    if (ranks->rank() == 0) {
-      try {
-        finished = look();
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
-    }
-    throw_if_any_rank_failed(*ranks, error);
-    finished = from_rank_zero(*ranks, finished);
+    on_rank_zero(*ranks, [&] { finished = look(); });
+    finished = text_from_rank_zero(*ranks, finished);
   }
   if (!finished.empty()) return nlohmann::json::parse(finished);
 
@@ -122,7 +100,7 @@ nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& 
   if (ranks) {
     part = ranks->first(std::min(SlabDomain::most_ranks(companion.box, neighbour_reach(companion)), ranks->size()));
   }
-  std::string error;
+  RankFailure error;
   int interrupted = 0;  // the signal that stopped it
   std::int64_t step = 0;
   if (!ranks || part) {
@@ -142,19 +120,21 @@ nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& 
       if (!ranks) throw;
       interrupted = e.signal();
       step = e.step();
-      error = e.what();
+      error = RankFailure::of(e);
     } catch (const std::exception& e) {
       if (!ranks) throw;
-      error = e.what();
+      error = RankFailure::of(e);
     }
   }
   if (!ranks) return read_json_file(summary_file);
-  // Every rank waits for the companion, and stops or fails with it (the lowest rank's word).
-  RankTransport::Buffer mine(sizeof interrupted + sizeof step + error.size());
+  // Every rank waits for the companion, and stops or fails with it (the lowest rank's word):
+  // its signal and step, the failure's kind, then the message.
+  constexpr std::size_t head = sizeof interrupted + sizeof step + 1;
+  RankTransport::Buffer mine(head + error.message.size());
   std::memcpy(mine.data(), &interrupted, sizeof interrupted);
   std::memcpy(mine.data() + sizeof interrupted, &step, sizeof step);
-  std::memcpy(mine.data() + sizeof interrupted + sizeof step, error.data(), error.size());
-  constexpr std::size_t head = sizeof interrupted + sizeof step;
+  mine[head - 1] = static_cast<std::byte>(error.kind);
+  std::memcpy(mine.data() + head, error.message.data(), error.message.size());
   for (const RankTransport::Buffer& b : ranks->all_gather(mine)) {
     if (b.size() == head) continue;
     int signal = 0;
@@ -163,19 +143,11 @@ nlohmann::json run_matrix_companion(const SceneSpec& companion, const fs::path& 
     std::memcpy(&stopped_after, b.data() + sizeof signal, sizeof stopped_after);
     const std::string message(reinterpret_cast<const char*>(b.data()) + head, b.size() - head);
     if (signal != 0) throw RunInterrupted(signal, stopped_after, (directory / "checkpoint.bin").string());
-    throw AgreedError(message);
+    throw AgreedError(message, static_cast<AgreedError::Kind>(b[head - 1]));
   }
   std::string summary;
-  error.clear();
-  if (ranks->rank() == 0) {
-    try {
-      summary = read_json_file(summary_file).dump();
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-  }
-  throw_if_any_rank_failed(*ranks, error);
-  return nlohmann::json::parse(from_rank_zero(*ranks, summary));
+  on_rank_zero(*ranks, [&] { summary = read_json_file(summary_file).dump(); });
+  return nlohmann::json::parse(text_from_rank_zero(*ranks, summary));
 }
 
 void normalise_by_matrix(nlohmann::json& summary, const nlohmann::json& matrix_summary, const std::string& matrix_run) {

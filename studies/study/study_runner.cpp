@@ -22,6 +22,9 @@
 #include "engine/io/hdf5_reader.hpp"
 #include "engine/io/run_file.hpp"
 #include "engine/io/snapshot.hpp"
+#include "engine/parallel/agreed_error.hpp"
+#include "engine/parallel/decomposed_output.hpp"
+#include "engine/parallel/rank_agreement.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_json.hpp"
 #include "engine/step/instability.hpp"
@@ -119,6 +122,11 @@ void record_failure(const fs::path& dir, const std::string& kind, const std::str
                         nlohmann::json{{"status", "failed"}, {"kind", kind}, {"error", message}}.dump(2) + "\n");
 }
 
+
+// A run this invocation leaves alone: finished, or failed earlier (unless retried).
+bool finished_or_given_up(const fs::path& dir, bool retry_failed) {
+  return fs::exists(dir / "summary.json") || (!retry_failed && fs::exists(dir / "error.json"));
+}
 
 // The runs this invocation touches: all, or the one it was given.
 std::vector<std::size_t> selected_runs(const StudyPlan& plan, const RunnerOptions& options) {
@@ -265,20 +273,176 @@ std::map<std::string, CompanionResult> run_companions(const std::map<std::string
   return results;
 }
 
+// A finished run's run.h5, then its summary.json (last: it marks the run finished), with η_r
+// relative to its matrix companion's and a note of a damaged checkpoint set aside; the
+// checkpoint is removed.
+void write_finished_run(const fs::path& dir, const System& system, const RunResult& result, const std::string& set_aside,
+                        const CompanionResult* companion, const std::string& companion_key) {
+  write_run_file((dir / "run.h5").string(), system, result);
+  nlohmann::json summary = nlohmann::json::parse(summary_json(system, result));
+  if (!set_aside.empty()) summary["restarted_after_damaged_checkpoint"] = set_aside;
+  if (companion) normalise_by_matrix(summary, companion->summary, "matrix/" + companion_key);
+  write_text_atomically((dir / "summary.json").string(), summary.dump(2) + "\n");
+  fs::remove(dir / "checkpoint.bin");
+}
+
+// A damaged checkpoint is set aside, never trusted, and the run starts again; said on stderr.
+std::string set_aside_damaged_checkpoint(const fs::path& dir, const std::string& why, const std::string& run_id) {
+  const std::string set_aside = set_aside_damaged(dir / "checkpoint.bin");
+  std::fprintf(stderr, "\nvesph: %s\n  set aside as %s; run %s restarts from the beginning\n", why.c_str(),
+               set_aside.c_str(), run_id.c_str());
+  return set_aside;
+}
+
+// A run's matrix companion on the run's ranks: computed under DIR/matrix/<key>/'s lock
+// (another partition's run may share it and wait), rank 0 holding the lock.
+CompanionResult run_companion_on_ranks(const SceneSpec& companion, const fs::path& dir,
+                                       const std::shared_ptr<RankTransport>& ranks, const std::function<int()>& stop,
+                                       std::string& write_error) {
+  CompanionResult done;
+  try {
+    if (const int signal = largest_on_any_rank(*ranks, stop())) throw RunInterrupted(signal, 0, "");
+    std::optional<DirectoryLock> lock;
+    on_rank_zero(*ranks, [&] { lock.emplace(dir.string(), LockMode::exclusive, ".vesph.lock", [&] { return !stop(); }); });
+    done.summary = run_matrix_companion(companion, dir, stop, ranks);
+  } catch (const RunInterrupted&) {
+    done.stopped = true;
+  } catch (const AgreedError& e) {
+    if (e.kind() == AgreedError::Kind::write) {
+      write_error = e.what();
+      done.stopped = true;
+    } else if (largest_on_any_rank(*ranks, stop()) != 0) {  // stopped while waiting for the lock
+      done.stopped = true;
+    } else {
+      done.error = e.what();
+    }
+  }
+  return done;
+}
+
+// One run decomposed over options.ranks (RunnerOptions::ranks). Rank 0 looks at and writes
+// the files; what it finds is told to all, and what the run meets is agreed by the
+// engine (AgreedError, InstabilityError, RunInterrupted), so that every rank takes the same
+// path and returns the same report.
+RunnerReport run_one_decomposed(const StudyPlan& plan, const fs::path& root, const RunnerOptions& options) {
+  const std::shared_ptr<RankTransport>& ranks = options.ranks;
+  const std::vector<std::size_t> selected = selected_runs(plan, options);
+  const std::size_t k = selected.front();
+  const PlannedRun& run = plan.runs[k];
+  const fs::path dir = root / "runs" / run.id;
+  auto stop = [&] { return options.stop_requested ? options.stop_requested() : 0; };
+  auto finished = [&](const fs::path& d) { return finished_or_given_up(d, options.retry_failed); };
+  RunnerReport report;
+  // Rank 0's look: "done" (finished or given up), or "run KEY" (KEY: the matrix companion it needs, or none).
+  std::string look;
+  on_rank_zero(*ranks, [&] {
+    fs::create_directories(root / "runs");
+    require_same_study(plan, selected, root);
+    set_aside_unreadable_results(plan, selected, root);
+    const CompanionPlan companions = plan_companions(plan, selected, root, finished);
+    look = finished(dir) ? "done" : "run " + companions.key_of_run[k];
+  });
+  look = text_from_rank_zero(*ranks, look);
+  if (look == "done") {
+    report.skipped = 1;
+    return report;
+  }
+  if (largest_on_any_rank(*ranks, stop()) != 0) {  // asked to stop: start nothing (the run stays pending)
+    report.interrupted = 1;
+    return report;
+  }
+  // A file rank 0 cannot write stops the run where its checkpoint left it; not a failure.
+  auto not_written = [&](const AgreedError& e) {
+    if (e.kind() != AgreedError::Kind::write) throw;
+    report.write_error = e.what();
+    report.interrupted = 1;
+  };
+  const std::string key = look.substr(4);
+  std::optional<CompanionResult> companion;
+  if (!key.empty()) companion = run_companion_on_ranks(*matrix_companion(run.spec), root / "matrix" / key, ranks, stop, report.write_error);
+  if (companion && companion->stopped) {  // its companion waits at a checkpoint: so does this run
+    report.interrupted = 1;
+    return report;
+  }
+  // Records the run's failure (error.json) on rank 0.
+  auto fail = [&](const std::string& kind, const std::string& message) {
+    try {
+      on_rank_zero(*ranks, [&] { record_failure(dir, kind, message); });
+      report.failed = 1;
+    } catch (const AgreedError& e) {
+      not_written(e);
+    }
+  };
+  try {
+    on_rank_zero(*ranks, [&] {
+      fs::create_directories(dir);
+      fs::remove(dir / "error.json");
+      if (!companion || companion->error.empty()) write_text_atomically((dir / "scene.json").string(), run.scene.dump(2) + "\n");
+    });
+  } catch (const AgreedError& e) {
+    not_written(e);
+    return report;
+  }
+  if (companion && !companion->error.empty()) {
+    fail("matrix companion", "its matrix companion (matrix/" + key + ") failed: " + companion->error);
+    return report;
+  }
+  try {
+    std::optional<Simulation> sim(std::in_place, run.spec, ranks);
+    RunControl control;
+    control.checkpoint_file = (dir / "checkpoint.bin").string();
+    control.stop_requested = stop;
+    control.snapshot = [&](const System& s, const Microstructure& m, std::size_t index) {
+      write_whole_snapshot(s, m.last_fields(), [&](const System& whole, const FlowFields& fields) {
+        write_snapshot(dir.string(), whole, fields, index);
+      });
+    };
+    std::string set_aside;
+    RunResult result = [&] {
+      try {
+        return sim->run(control);
+      } catch (const AgreedError& e) {
+        if (e.kind() != AgreedError::Kind::damaged_checkpoint) throw;
+        on_rank_zero(*ranks, [&] { set_aside = set_aside_damaged_checkpoint(dir, e.what(), run.id); });
+        sim.emplace(run.spec, ranks);
+        return sim->run(control);
+      }
+    }();
+    write_whole_run(sim->system(), result, [&](const System& whole, const RunResult& r) {
+      write_finished_run(dir, whole, r, set_aside, companion ? &*companion : nullptr, key);
+    });
+    report.completed = 1;
+  } catch (const RunInterrupted&) {  // its checkpoint is written; it resumes next time
+    report.interrupted = 1;
+  } catch (const InstabilityError& e) {
+    fail("instability", e.what());
+  } catch (const AgreedError& e) {
+    if (e.kind() == AgreedError::Kind::write) not_written(e);
+    else fail("error", e.what());
+  } catch (const SceneError& e) {  // the scene's own checks: alike on every rank
+    fail("error", e.what());
+  }
+  return report;
+}
+
 }  // namespace
 
 RunnerReport run_study(const StudyPlan& plan, const std::string& directory, const RunnerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path root(directory);
+  if (options.ranks) {
+    if (!options.only_run) throw std::logic_error("run_study: a run decomposed over ranks needs only_run");
+    RunnerReport report = run_one_decomposed(plan, root, options);
+    report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+  }
   fs::create_directories(root / "runs");
   const std::vector<std::size_t> selected = selected_runs(plan, options);
   require_same_study(plan, selected, root);
   set_aside_unreadable_results(plan, selected, root);
-  auto finished_or_given_up = [&](const fs::path& dir) {
-    return fs::exists(dir / "summary.json") || (!options.retry_failed && fs::exists(dir / "error.json"));
-  };
+  auto finished = [&](const fs::path& dir) { return finished_or_given_up(dir, options.retry_failed); };
   // Each distinct matrix companion is run once (DIR/matrix/<key>/), before the runs that divide by it.
-  const CompanionPlan companion_plan = plan_companions(plan, selected, root, finished_or_given_up);
+  const CompanionPlan companion_plan = plan_companions(plan, selected, root, finished);
   const std::vector<std::string>& companion_of = companion_plan.key_of_run;
   const std::map<std::string, SceneSpec>& companions = companion_plan.companions;
   // A stop request or a file that cannot be written (a full disk) stops the running runs at
@@ -303,7 +467,7 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
       const PlannedRun& run = plan.runs[k];
       const fs::path dir = root / "runs" / run.id;
       RunState& state = states[k];
-      if (finished_or_given_up(dir)) {
+      if (finished(dir)) {
         state.state = RunStatus::skipped;
         ++skipped;
         return;
@@ -348,19 +512,12 @@ RunnerReport run_study(const StudyPlan& plan, const std::string& directory, cons
             try {
               return sim->run(control);
             } catch (const DamagedCheckpoint& e) {
-              set_aside = set_aside_damaged(dir / "checkpoint.bin");
-              std::fprintf(stderr, "\nvesph: %s\n  set aside as %s; run %s restarts from the beginning\n", e.what(),
-                           set_aside.c_str(), run.id.c_str());
+              set_aside = set_aside_damaged_checkpoint(dir, e.what(), run.id);
               sim.emplace(run.spec);
               return sim->run(control);
             }
           }();
-          write_run_file((dir / "run.h5").string(), sim->system(), result);
-          nlohmann::json summary = nlohmann::json::parse(summary_json(sim->system(), result));
-          if (!set_aside.empty()) summary["restarted_after_damaged_checkpoint"] = set_aside;
-          if (companion) normalise_by_matrix(summary, companion->summary, "matrix/" + companion_of[k]);
-          write_text_atomically((dir / "summary.json").string(), summary.dump(2) + "\n");  // last: marks it finished
-          fs::remove(dir / "checkpoint.bin");
+          write_finished_run(dir, sim->system(), result, set_aside, companion, companion_of[k]);
           state.state = RunStatus::done;
           ++completed;
         } catch (const RunInterrupted&) {  // its checkpoint is written; it resumes next time

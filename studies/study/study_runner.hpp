@@ -5,9 +5,11 @@
 // is the run's own), resuming where a previous invocation stopped: finished runs are
 // skipped, unfinished ones continue from their checkpoint.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "engine/parallel/rank_transport.hpp"
 #include "studies/study/study_plan.hpp"
 
 namespace vesph::studies {
@@ -22,6 +24,11 @@ struct RunnerOptions {
   // that is computing the same one): a Slurm array task or a farm rank. The caller holds the
   // study directory's lock shared and the run directory's exclusively (directory_lock.hpp).
   std::optional<std::size_t> only_run;
+  // only_run decomposed over these ranks (`--ranks-per-run`: one partition of a farm). Every
+  // rank calls run_study; rank 0 alone touches the files and decides, and tells the others,
+  // so that all take the same path and return the same report. An error one rank meets
+  // alone is thrown on that rank only (the farm then ends the job).
+  std::shared_ptr<RankTransport> ranks;
 };
 
 struct RunnerReport {
