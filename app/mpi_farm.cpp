@@ -133,11 +133,16 @@ class Dispatcher {
   }
 
   // Once every rank has stopped asking: the runner's report (never-started runs count as
-  // interrupted when the farm stopped early) and DIR/farm.json's runs.
-  [[nodiscard]] studies::RunnerReport report(std::size_t& refused) const {
+  // interrupted when the farm stopped early; a run that could not write its files makes it a
+  // write error, as the TBB path's, whose message its runner printed) and DIR/farm.json's runs.
+  [[nodiscard]] studies::RunnerReport report(const studies::StudyPlan& plan, std::size_t& refused) const {
     studies::RunnerReport r;
     refused = 0;
-    for (const Record& rec : records_) {
+    for (std::size_t k = 0; k < records_.size(); ++k) {
+      const Record& rec = records_[k];
+      if (rec.finished && rec.finished->outcome == SingleRunOutcome::not_written && r.write_error.empty())
+        r.write_error = "run " + plan.runs[k].id + " could not write its files (rank " + std::to_string(rec.rank) +
+                        "'s message above)";
       if (!rec.finished) {
         r.interrupted += stopping_ ? 1 : 0;
         continue;
@@ -371,7 +376,7 @@ int run_study_farm(const nlohmann::json& document, const std::string& file, cons
       dispatch(dispatcher, runners);
       own.join();
       std::size_t refused = 0;
-      studies::RunnerReport report = dispatcher.report(refused);
+      studies::RunnerReport report = dispatcher.report(plan, refused);
       report.wall_seconds = seconds_since(start);
       write_text_atomically(out_dir + "/farm.json",
                             nlohmann::json{{"ranks", ranks},

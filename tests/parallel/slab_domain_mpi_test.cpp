@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -22,6 +23,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/checkpoint.hpp"
+#include "engine/io/write_error.hpp"
+#include "engine/parallel/agreed_error.hpp"
 #include "engine/parallel/mpi_transport.hpp"
 #include "engine/parallel/slab_domain.hpp"
 #include "engine/run/simulation.hpp"
@@ -309,6 +313,67 @@ TEST(SlabDomain, InterruptedRunResumesBitForBitOnAsManyRanks) {
     const RunResult resumed = Simulation(spec, mpi_world_transport()).run(resume);
     EXPECT_GE(resumed.resumed_from_sample, 0);
     expect_same_series(resumed, uninterrupted, 0.0, "resumed after step " + std::to_string(stop) + " on as many ranks");
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (world_rank() == 0) std::filesystem::remove(file);
+}
+
+// What one rank meets alone reaches every rank as an AgreedError of its kind, so that every
+// rank of a study's partition treats it as one process would (a full disk stops the study,
+// a damaged checkpoint is set aside): named by the lowest failing rank.
+TEST(SlabDomain, AnErrorOneRankMeetsKeepsItsKindOnEveryRank) {
+  const std::shared_ptr<RankTransport> ranks = mpi_world_transport();
+  const int last = world_size() - 1;
+  struct Case {
+    const char* name;
+    void (*raise)();
+    AgreedError::Kind kind;
+  };
+  const Case cases[] = {
+      {"write", [] { throw WriteError("out/run.h5", ENOSPC); }, AgreedError::Kind::write},
+      {"damaged checkpoint", [] { throw DamagedCheckpoint("checkpoint.bin: CRC mismatch"); },
+       AgreedError::Kind::damaged_checkpoint},
+      {"other", [] { throw std::runtime_error("no such key"); }, AgreedError::Kind::error},
+  };
+  for (const Case& c : cases) {
+    RankFailure failure;
+    try {
+      if (world_rank() == last) c.raise();
+    } catch (const std::exception& e) {
+      failure = RankFailure::of(e);
+    }
+    try {
+      throw_if_any_rank_failed(*ranks, failure);
+      ADD_FAILURE() << c.name << ": not thrown on rank " << world_rank();
+    } catch (const AgreedError& e) {
+      EXPECT_EQ(e.kind(), c.kind) << c.name;
+      EXPECT_EQ(std::string(e.what()).rfind("rank " + std::to_string(last) + ": ", 0), 0u) << e.what();
+    }
+  }
+}
+
+TEST(SlabDomain, DamagedCheckpointIsEveryRanksDamagedCheckpoint) {
+  const SceneSpec spec = walled_run();
+  const std::string file = checkpoint_path("damaged");
+  EXPECT_THROW(Simulation(spec, mpi_world_transport()).run(stopping_after(file, 5)), RunInterrupted);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (world_rank() == 0) {  // one byte flipped in the middle: the CRC no longer holds
+    std::FILE* f = std::fopen(file.c_str(), "r+b");
+    ASSERT_NE(f, nullptr);
+    std::fseek(f, static_cast<long>(std::filesystem::file_size(file) / 2), SEEK_SET);
+    const int byte = std::fgetc(f);
+    std::fseek(f, -1, SEEK_CUR);
+    std::fputc(byte ^ 0xFF, f);
+    std::fclose(f);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  RunControl resume;
+  resume.checkpoint_file = file;
+  try {
+    (void)Simulation(spec, mpi_world_transport()).run(resume);
+    ADD_FAILURE() << "the damaged checkpoint was trusted on rank " << world_rank();
+  } catch (const AgreedError& e) {
+    EXPECT_EQ(e.kind(), AgreedError::Kind::damaged_checkpoint) << e.what();
   }
   MPI_Barrier(MPI_COMM_WORLD);
   if (world_rank() == 0) std::filesystem::remove(file);

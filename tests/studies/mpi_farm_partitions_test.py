@@ -8,7 +8,8 @@ its family, the stresses):
   one rank of the partition that takes it first while the other partition's run waits for it),
   stopped by SIGUSR1 to mpirun mid-run (every rank checkpoints, exit 4), one checkpoint then
   damaged, and resumed by the same command: the damaged one is set aside and its run restarts.
-Refused before any run, naming the numbers: a world that is not a multiple of --ranks-per-run, a
+A full disk under a partition stops it as it stops one process (exit 1, nothing failed), and the
+same command finishes the study once there is room. Refused before any run, naming the numbers: a world that is not a multiple of --ranks-per-run, a
 run whose box cannot take that many slabs, and --ranks-per-run without an MPI launcher.
 
 Open MPI refuses to run as root unless told; the two variables are set here, for the processes
@@ -150,6 +151,34 @@ with tempfile.TemporaryDirectory() as tmp:
         compare(ref, s, "suspension stopped and resumed (one checkpoint damaged), 2 partitions of 2 ranks")
         companions = glob.glob(os.path.join(s, "matrix", "*", "summary.json"))
         check(len(companions) == 1, "one matrix companion for both members: %d" % len(companions))
+
+    # A full disk (a 1.2 MB tmpfs: one run and a checkpoint fit; skipped where none can be mounted) under one partition of two
+    # ranks, whose runs go one after another: rank 0 of it cannot write, every rank stops as one
+    # process stops; the runs that finished are kept, none is failed, exit 1; with room again
+    # (a copy on the ordinary disk) the same command finishes the study, as the TBB path's.
+    tiny = os.path.join(tmp, "tiny")
+    os.makedirs(tiny)
+    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1200k", "tmpfs", tiny], capture_output=True).returncode != 0:
+        print("skipped: cannot mount a tmpfs here (needs root): the full disk under partitions is untested")
+    else:
+        full = os.path.join(tiny, "s")
+        try:
+            r = farm(ff, full, ranks=2)
+            kept = os.path.join(tmp, "kept")
+            subprocess.run(["cp", "-a", full, kept], check=True)
+        finally:
+            subprocess.run(["umount", tiny])
+        runs = glob.glob(os.path.join(kept, "runs", "*"))
+        finished = [d for d in runs if os.path.exists(os.path.join(d, "summary.json"))]
+        failed = [d for d in runs if os.path.exists(os.path.join(d, "error.json"))]
+        check(r.returncode == 1 and "No space left on device" in r.stderr and "free space and give the same command" in r.stderr
+              and 1 <= len(finished) < 4 and not failed,
+              "full disk: exit %d, %d finished, %d failed %s" % (r.returncode, len(finished), len(failed), r.stderr[-500:]))
+        os.remove(os.path.join(kept, ".vesph.lock")) if os.path.exists(os.path.join(kept, ".vesph.lock")) else None
+        r = farm(ff, kept, ranks=2)
+        check(r.returncode == 0, "full disk, then room: exit %d %s" % (r.returncode, r.stderr[-400:]))
+        if r.returncode == 0:
+            compare(a, kept, "full disk, then finished with room, 1 partition of 2 ranks")
 
     # Refused before any run.
     r = farm(ff, os.path.join(tmp, "three"), ranks=3)
