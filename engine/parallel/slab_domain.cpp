@@ -415,8 +415,11 @@ void sum_fluid_reactions(SlabDomain& domain, WallForces& walls, RigidSpheres* sp
   }
 }
 
-void agree_on_instability(SlabDomain& domain, const InstabilityError* local) {
+int agree_after_step(SlabDomain& domain, const InstabilityError* local, int signal) {
+  // On the wire: the signal, then for an instability its particle, step, the quantity's
+  // length, the quantity and the message.
   Buffer mine;
+  put(mine, static_cast<std::int32_t>(signal));
   if (local) {
     const std::string what = local->what();
     put(mine, static_cast<std::uint64_t>(local->particle()));
@@ -424,14 +427,20 @@ void agree_on_instability(SlabDomain& domain, const InstabilityError* local) {
     put(mine, static_cast<std::uint64_t>(local->quantity().size()));
     for (const char c : local->quantity() + what) mine.push_back(static_cast<std::byte>(c));
   }
-  for (const Buffer& b : domain.all_gather(mine)) {
-    if (b.empty()) continue;
+  int largest = signal;
+  const std::vector<Buffer> all = domain.all_gather(mine);
+  for (const Buffer& b : all) {
+    std::int32_t seen = 0;
+    const std::byte* at = take(b.data(), seen);
+    largest = std::max<int>(largest, seen);
+    if (at == b.data() + b.size()) continue;
     std::uint64_t particle = 0, quantity_size = 0;
     std::int64_t step = 0;
-    const std::byte* at = take(take(take(b.data(), particle), step), quantity_size);
+    at = take(take(take(at, particle), step), quantity_size);
     const std::string text(reinterpret_cast<const char*>(at), b.size() - static_cast<std::size_t>(at - b.data()));
     throw InstabilityError::relayed(text.substr(quantity_size), text.substr(0, quantity_size), particle, step);
   }
+  return largest;
 }
 
 }  // namespace vesph

@@ -150,8 +150,10 @@ template <class T>
 // over its own fluid, summed over the ranks in one reduction.
 void sum_fluid_reactions(SlabDomain& domain, WallForces& walls, RigidSpheres* spheres);
 
-// Collective: when any rank met an instability (`local`, null where none), every rank
-// throws it, the lowest such rank's, naming its quantity, particle and step.
-void agree_on_instability(SlabDomain& domain, const InstabilityError* local);
+// Collective, once after each step, in one all-gather: when any rank met an instability
+// (`local`, null where none), every rank throws it, the lowest such rank's, naming its
+// quantity, particle and step; else returns the largest stop signal any rank saw (0: none),
+// so that every rank stops at the same step.
+int agree_after_step(SlabDomain& domain, const InstabilityError* local, int signal = 0);
 
 }  // namespace vesph

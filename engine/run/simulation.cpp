@@ -59,18 +59,24 @@ PeakAcceleration max_acceleration(const System& s, double dt) {
   return peak;
 }
 
-// Runs check(); on a decomposed run a rank's InstabilityError is then every rank's (the
-// lowest failing rank's), so that none waits for the others in its next exchange.
+// Runs check() and reads the stop signal; on a decomposed run a rank's InstabilityError is
+// then every rank's (the lowest failing rank's), so that none waits for the others in its
+// next exchange, and a signal one rank saw (or each at another step) is every rank's, the
+// largest. Returns the signal.
 template <class Check>
-void checked_on_every_rank(System& s, Check&& check) {
-  if (!s.domain) return check();
+int checked_on_every_rank(System& s, Check&& check, const std::function<int()>* stop_requested = nullptr) {
+  auto signal = [&] { return stop_requested && *stop_requested ? (*stop_requested)() : 0; };
+  if (!s.domain) {
+    check();
+    return signal();
+  }
   std::optional<InstabilityError> failure;
   try {
     check();
   } catch (const InstabilityError& e) {
     failure = e;
   }
-  agree_on_instability(*s.domain, failure ? &*failure : nullptr);
+  return agree_after_step(*s.domain, failure ? &*failure : nullptr, signal());
 }
 
 }  // namespace
@@ -98,9 +104,9 @@ Simulation::Simulation(const SceneSpec& spec, std::shared_ptr<RankTransport> ran
   checked_on_every_rank(system_, [&] { check_stability(system_); });
 }
 
-void Simulation::step_once() {
+int Simulation::step_once(const RunControl* control) {
   last_wall_forces_ = integrator_.step(system_, dt_);
-  checked_on_every_rank(system_, [&] { check_step(); });
+  return checked_on_every_rank(system_, [&] { check_step(); }, control ? &control->stop_requested : nullptr);
 }
 
 void Simulation::check_step() const {
@@ -114,21 +120,6 @@ void Simulation::check_step() const {
                                (peak.sphere ? "; the sphere's contact (repulsion) forces need a smaller time step"
                                             : ""),
                            peak.sphere ? "sphere" : "fluid particle");
-}
-
-int Simulation::stop_signal(const RunControl& control) {
-  int signal = control.stop_requested ? control.stop_requested() : 0;
-  if (!system_.domain) return signal;
-  // A signal may reach one rank only (or each at another step): every rank stops at the
-  // same step, with the largest signal number any rank saw.
-  struct Largest {
-    int value;
-    Largest& operator+=(const Largest& o) {
-      value = std::max(value, o.value);
-      return *this;
-    }
-  };
-  return reduce_in_rank_order(*system_.domain, Largest{signal}).value;
 }
 
 void Simulation::advance(std::int64_t steps) {
@@ -183,9 +174,9 @@ RunResult Simulation::run(const RunControl& control) {
       mean_forces.top = resumed.partial_force_top;
     }
     for (std::int64_t k = first_step; k < steps_per_sample_; ++k) {
-      step_once();
+      const int signal = step_once(&control);
       mean_forces += last_wall_forces_;
-      if (const int signal = stop_signal(control)) {
+      if (signal != 0) {
         if (!control.checkpoint_file.empty()) save({sample, spent(), k + 1, mean_forces.bottom, mean_forces.top});
         throw RunInterrupted(signal, system_.step, control.checkpoint_file);
       }

@@ -88,11 +88,12 @@ class Simulation {
   [[nodiscard]] const WallForces& wall_forces() const { return last_wall_forces_; }
 
  private:
-  void step_once();
+  // One step and its checks; returns the signal that asks the run to stop after it (0:
+  // none), from control.stop_requested. A decomposed run's ranks agree on both in one
+  // collective, the instability of any rank thrown on every rank.
+  int step_once(const RunControl* control = nullptr);
   // The stability checks and the force limit after a step (InstabilityError).
   void check_step() const;
-  // The signal that asks the run to stop after this step, 0 for none (agreed by the ranks).
-  int stop_signal(const RunControl& control);
   void finish(RunResult& result, double sample_interval);
 
   System system_;
