@@ -22,6 +22,7 @@
 #include "app/study_file_record.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/directory_lock.hpp"
+#include "engine/io/write_error.hpp"
 #include "engine/parallel/agreed_error.hpp"
 #include "engine/parallel/mpi_transport.hpp"
 #include "engine/parallel/rank_agreement.hpp"
@@ -368,8 +369,11 @@ int run_study_farm(const nlohmann::json& document, const std::string& file, cons
       std::thread own([&] {
         try {
           work(runner, plan, out_dir, quiet, retry_failed, [&](const Finished& f) { return dispatcher.next(0, f); });
-        } catch (const std::exception& e) {  // as below; mpirun then ends the other ranks
+        } catch (const std::exception& e) {  // as below
           std::fprintf(stderr, "vesph: error on rank 0: %s\n", e.what());
+          // Only with MPI_THREAD_MULTIPLE may this thread call MPI; without, ending the process
+          // makes mpirun (or srun --kill-on-bad-exit) end the others.
+          if (provided == MPI_THREAD_MULTIPLE) MPI_Abort(MPI_COMM_WORLD, 1);
           std::_Exit(1);
         }
       });
@@ -378,14 +382,18 @@ int run_study_farm(const nlohmann::json& document, const std::string& file, cons
       std::size_t refused = 0;
       studies::RunnerReport report = dispatcher.report(plan, refused);
       report.wall_seconds = seconds_since(start);
-      write_text_atomically(out_dir + "/farm.json",
-                            nlohmann::json{{"ranks", ranks},
-                                           {"ranks_per_run", ranks_per_run},
-                                           {"threads_per_rank", tbb::global_control::active_value(
-                                                                    tbb::global_control::max_allowed_parallelism)},
-                                           {"wall_seconds", report.wall_seconds},
-                                           {"runs", dispatcher.runs_json(plan)}}
-                                    .dump(2) + "\n");
+      try {
+        write_text_atomically(out_dir + "/farm.json",
+                              nlohmann::json{{"ranks", ranks},
+                                             {"ranks_per_run", ranks_per_run},
+                                             {"threads_per_rank", tbb::global_control::active_value(
+                                                                      tbb::global_control::max_allowed_parallelism)},
+                                             {"wall_seconds", report.wall_seconds},
+                                             {"runs", dispatcher.runs_json(plan)}}
+                                      .dump(2) + "\n");
+      } catch (const WriteError& e) {  // a full disk: said as the runs' own write errors are
+        if (report.write_error.empty()) report.write_error = e.what();
+      }
       {
         const DirectoryLock output_lock(out_dir, LockMode::exclusive, ".vesph.aggregate.lock");
         code = finish_study(plan, out_dir, quiet, report);

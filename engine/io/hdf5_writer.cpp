@@ -22,6 +22,14 @@ hid_t checked(hid_t id, const std::string& what) {
 }  // namespace
 
 namespace {
+// A file whose close failed (a full disk) stays in HDF5's table half closed, and the
+// library's exit handler, closing it once more, crashes the process (HDF5 1.10,
+// H5F__close_cb), turning a reported write error into a segmentation fault. Every file this
+// program opens it closes itself, or reports why it could not, so the handler has nothing
+// left to do and is not installed; H5dont_atexit must precede every other HDF5 call, hence
+// a static initialiser.
+[[maybe_unused]] const bool kNoHdf5ExitHandler = (H5dont_atexit(), true);
+
 // HDF5 prints its whole error stack (45 lines for a full disk) unless told not to; the
 // exception's message, which write_atomically completes with the file and errno, says it.
 hid_t create_quietly(const std::string& path) {

@@ -157,6 +157,7 @@ std::string summary_json(const System& system, const RunResult& result) {
   j["fluid_particles"] = result.fluid_particles;
   j["particle_bytes_per_fluid_particle"] = result.bytes_per_fluid_particle;
   j["neighbour_list_builds"] = result.neighbour_builds;
+  j["mpi_ranks"] = result.ranks;  // the slabs the run was cut into (mpirun), 1 for one process
   j["wall_seconds"] = result.wall_seconds;
   j["shear_rate"] = system.spec.shear_rate;
   j["deborah"] = system.spec.deborah();

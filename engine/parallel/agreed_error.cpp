@@ -1,6 +1,8 @@
 #include "engine/parallel/agreed_error.hpp"
 
+#include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include "engine/io/checkpoint.hpp"
 #include "engine/io/write_error.hpp"
@@ -13,6 +15,12 @@ RankFailure RankFailure::of(const std::exception& e) {
   if (const auto* agreed = dynamic_cast<const AgreedError*>(&e)) kind = agreed->kind();
   else if (dynamic_cast<const WriteError*>(&e) != nullptr) kind = Kind::write;
   else if (dynamic_cast<const DamagedCheckpoint*>(&e) != nullptr) kind = Kind::damaged_checkpoint;
+  else if (const auto* fs_error = dynamic_cast<const std::filesystem::filesystem_error*>(&e)) {
+    // A directory that cannot be made or a file that cannot be renamed on a full disk, a
+    // quota or a read-only file system: not the run's failure, as a WriteError is not.
+    const int code = fs_error->code().value();
+    if (code == ENOSPC || code == EDQUOT || code == EROFS) kind = Kind::write;
+  }
   std::string message = e.what();
   if (message.empty()) message = "an error without a message";
   return {std::move(message), kind};

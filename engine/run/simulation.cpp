@@ -233,6 +233,7 @@ void Simulation::finish(RunResult& result, double sample_interval) {
   result.particles = result.fluid_particles + (p.size() - p.first_bottom_wall());
   result.bytes_per_fluid_particle = static_cast<std::size_t>(counts[1]) / std::max<std::size_t>(1, result.fluid_particles);
   result.neighbour_builds = system_.neighbours.builds();
+  result.ranks = system_.domain ? system_.domain->ranks() : 1;
 }
 
 }  // namespace vesph

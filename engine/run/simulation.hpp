@@ -23,6 +23,7 @@ struct RunResult {
   std::size_t particles = 0, fluid_particles = 0;
   std::size_t bytes_per_fluid_particle = 0;
   std::size_t neighbour_builds = 0;
+  int ranks = 1;  // the slabs along y (MPI ranks) the run was cut into; 1: one process
   double wall_seconds = 0.0;
   double window_begin = 0.0, window_end = 0.0;  // times
   std::int64_t resumed_from_sample = -1;         // ≥ 0 when the run continued a checkpoint

@@ -303,15 +303,22 @@ CompanionResult run_companion_on_ranks(const SceneSpec& companion, const fs::pat
   try {
     if (const int signal = largest_on_any_rank(*ranks, stop())) throw RunInterrupted(signal, 0, "");
     std::optional<DirectoryLock> lock;
-    on_rank_zero(*ranks, [&] { lock.emplace(dir.string(), LockMode::exclusive, ".vesph.lock", [&] { return !stop(); }); });
+    int abandoned = 0;  // the signal that stopped rank 0 waiting for the lock
+    on_rank_zero(*ranks, [&] {
+      try {
+        lock.emplace(dir.string(), LockMode::exclusive, ".vesph.lock", [&] { return !stop(); });
+      } catch (const std::runtime_error&) {
+        if (!stop()) throw;
+        abandoned = stop();
+      }
+    });
+    if (const int signal = largest_on_any_rank(*ranks, abandoned)) throw RunInterrupted(signal, 0, "");
     done.summary = run_matrix_companion(companion, dir, stop, ranks);
   } catch (const RunInterrupted&) {
     done.stopped = true;
   } catch (const AgreedError& e) {
     if (e.kind() == AgreedError::Kind::write) {
       write_error = e.what();
-      done.stopped = true;
-    } else if (largest_on_any_rank(*ranks, stop()) != 0) {  // stopped while waiting for the lock
       done.stopped = true;
     } else {
       done.error = e.what();
@@ -360,10 +367,6 @@ RunnerReport run_one_decomposed(const StudyPlan& plan, const fs::path& root, con
   const std::string key = look.substr(4);
   std::optional<CompanionResult> companion;
   if (!key.empty()) companion = run_companion_on_ranks(*matrix_companion(run.spec), root / "matrix" / key, ranks, stop, report.write_error);
-  if (companion && companion->stopped) {  // its companion waits at a checkpoint: so does this run
-    report.interrupted = 1;
-    return report;
-  }
   // Records the run's failure (error.json) on rank 0.
   auto fail = [&](const std::string& kind, const std::string& message) {
     try {
@@ -373,18 +376,33 @@ RunnerReport run_one_decomposed(const StudyPlan& plan, const fs::path& root, con
       not_written(e);
     }
   };
+  // As the TBB path: a stop asked for meanwhile starts nothing; the run's directory made and
+  // an old failure's record removed before a stopped companion leaves the run pending.
+  if (largest_on_any_rank(*ranks, stop()) != 0) {
+    report.interrupted = 1;
+    return report;
+  }
   try {
     on_rank_zero(*ranks, [&] {
       fs::create_directories(dir);
       fs::remove(dir / "error.json");
-      if (!companion || companion->error.empty()) write_text_atomically((dir / "scene.json").string(), run.scene.dump(2) + "\n");
     });
   } catch (const AgreedError& e) {
     not_written(e);
     return report;
   }
+  if (companion && companion->stopped) {  // its companion waits at a checkpoint: so does this run
+    report.interrupted = 1;
+    return report;
+  }
   if (companion && !companion->error.empty()) {
     fail("matrix companion", "its matrix companion (matrix/" + key + ") failed: " + companion->error);
+    return report;
+  }
+  try {
+    on_rank_zero(*ranks, [&] { write_text_atomically((dir / "scene.json").string(), run.scene.dump(2) + "\n"); });
+  } catch (const AgreedError& e) {
+    not_written(e);
     return report;
   }
   try {

@@ -3,11 +3,14 @@ a build with VESPH_MPI=ON): two partitions of two ranks, each run cut into two s
 its partition, give the study.json of the TBB path to 1e-12 (every member's steady statistics and
 every point's ensemble means; a quantity that vanishes exactly, such as N2, against the largest of
 its family, the stresses):
-- a pure-fluid sweep of four runs;
+- a pure-fluid sweep of four runs, each run's summary.json saying it was cut into 2 slabs;
 - a suspension ensemble of two members sharing one matrix companion (a thinner box, which runs on
   one rank of the partition that takes it first while the other partition's run waits for it),
-  stopped by SIGUSR1 to mpirun mid-run (every rank checkpoints, exit 4), one checkpoint then
-  damaged, and resumed by the same command: the damaged one is set aside and its run restarts.
+  stopped by SIGUSR1 to one rank alone (its partition agrees on it and checkpoints, exit 4), one
+  checkpoint then damaged, and resumed by the same command: the damaged one is set aside and its
+  run restarts.
+A run that goes unstable is recorded as failed (exit 3) and a run another process holds is refused
+while the others finish.
 A full disk under a partition stops it as it stops one process (exit 1, nothing failed), and the
 same command finishes the study once there is room. Refused before any run, naming the numbers: a world that is not a multiple of --ranks-per-run, a
 run whose box cannot take that many slabs, and --ranks-per-run without an MPI launcher.
@@ -17,6 +20,7 @@ this test starts, never globally.
 
 Usage: /usr/bin/python3 tests/studies/mpi_farm_partitions_test.py VESPH MPIEXEC
 """
+import fcntl
 import glob
 import json
 import os
@@ -38,6 +42,20 @@ def check(condition, what):
     print(("ok   " if condition else "FAIL ") + what)
     if not condition:
         failures.append(what)
+
+
+def world_ranks(mpirun_pid):
+    """The rank processes mpirun started, pid -> world rank (from their environment)."""
+    out = {}
+    for pid in subprocess.run(["pgrep", "-P", str(mpirun_pid)], capture_output=True, text=True).stdout.split():
+        try:
+            env_ = open("/proc/%s/environ" % pid, "rb").read().split(b"\0")
+        except OSError:
+            continue
+        for v in env_:
+            if v.startswith(b"OMPI_COMM_WORLD_RANK="):
+                out[int(pid)] = int(v.split(b"=")[1])
+    return out
 
 
 def farm_command(f, out, ranks=4, per_run=2):
@@ -101,9 +119,38 @@ with tempfile.TemporaryDirectory() as tmp:
         compare(a, b, "pure fluid, 2 partitions of 2 ranks")
         record = json.load(open(os.path.join(b, "farm.json")))
         leaders = sorted({x["rank"] for x in record["runs"]})
-        check(record["ranks_per_run"] == 2 and set(leaders) <= {0, 2} and
+        check(record["ranks_per_run"] == 2 and leaders == [0, 2] and
               all(x["outcome"] == "done" for x in record["runs"]),
               "farm.json: ranks per run %s, runs led by ranks %s" % (record["ranks_per_run"], leaders))
+        cut = [json.load(open(f))["mpi_ranks"] for f in sorted(glob.glob(os.path.join(b, "runs", "*", "summary.json")))]
+        check(cut == [2, 2, 2, 2], "every run cut into 2 slabs (summary.json mpi_ranks): %s" % cut)
+
+    # A run that goes unstable is recorded as failed by its partition, and the farm goes on (exit 3).
+    unstable = json.loads(json.dumps(fluid))
+    unstable["sweep"] = {"numerics.time_step": [0.002, 0.2]}
+    fu, u = os.path.join(tmp, "unstable.json"), os.path.join(tmp, "u")
+    json.dump(unstable, open(fu, "w"))
+    r = farm(fu, u)
+    error = os.path.join(u, "runs", "p001-m00", "error.json")
+    check(r.returncode == 3 and os.path.exists(os.path.join(u, "runs", "p000-m00", "summary.json"))
+          and os.path.exists(error) and json.load(open(error))["kind"] == "instability"
+          and "run p001-m00 failed" in r.stderr,
+          "unstable run: exit %d %s" % (r.returncode, r.stderr[-400:]))
+
+    # A run whose directory another process holds is refused while the others finish; the next
+    # farm completes it.
+    held = os.path.join(tmp, "held")
+    os.makedirs(os.path.join(held, "runs", "p002-m00"))
+    with open(os.path.join(held, "runs", "p002-m00", ".vesph.lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        r = farm(ff, held)
+    done = sorted(os.path.basename(os.path.dirname(x)) for x in glob.glob(os.path.join(held, "runs", "*", "summary.json")))
+    check(r.returncode == 3 and "run p002-m00 refused" in r.stderr and "another vesph process" in r.stderr
+          and done == ["p000-m00", "p001-m00", "p003-m00"], "held run: exit %d, finished %s %s" % (r.returncode, done, r.stderr[-300:]))
+    r = farm(ff, held)
+    check(r.returncode == 0 and "1 runs completed, 3 already done" in r.stdout, "held run, released: exit %d %s" % (r.returncode, r.stdout[-300:]))
+    if r.returncode == 0:
+        compare(a, held, "held run, then completed")
 
     # A suspension ensemble: two members, one matrix companion between them.
     suspension = {
@@ -123,15 +170,20 @@ with tempfile.TemporaryDirectory() as tmp:
     ref, s = os.path.join(tmp, "ref"), os.path.join(tmp, "s")
     r = plain(fs_, ref)
     check(r.returncode == 0, "TBB path (suspension): exit %d %s" % (r.returncode, r.stderr[-400:]))
+    # SIGUSR1 to one rank alone (world rank 3, not a leader): its partition agrees on it and stops
+    # its run at a checkpoint, the farm hands out no more, exit 4.
     p = subprocess.Popen(farm_command(fs_, s), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     deadline = time.time() + 300
-    while time.time() < deadline and not glob.glob(os.path.join(s, "runs", "*", "checkpoint.bin")):
+    while time.time() < deadline and len(glob.glob(os.path.join(s, "runs", "*", "checkpoint.bin"))) < 2:
         time.sleep(0.05)
-    p.send_signal(signal.SIGUSR1)
+    member = [pid for pid in world_ranks(p.pid) if world_ranks(p.pid)[pid] == 3]
+    check(len(member) == 1, "world rank 3's process found: %s" % member)
+    for pid in member:
+        os.kill(pid, signal.SIGUSR1)
     out, err = p.communicate(timeout=300)
     left = glob.glob(os.path.join(s, "runs", "*", "checkpoint.bin"))
     check(p.returncode == 4 and left and "give the same command to resume" in err,
-          "SIGUSR1: exit %d, checkpoints left %d %s" % (p.returncode, len(left), err[-600:]))
+          "SIGUSR1 to rank 3 alone: exit %d, checkpoints left %d %s" % (p.returncode, len(left), err[-600:]))
     # One of them damaged: rank 0 of its partition sets it aside and the run restarts.
     damaged = sorted(left)[0] if left else None
     if damaged:
@@ -150,20 +202,25 @@ with tempfile.TemporaryDirectory() as tmp:
     if r.returncode == 0:
         compare(ref, s, "suspension stopped and resumed (one checkpoint damaged), 2 partitions of 2 ranks")
         companions = glob.glob(os.path.join(s, "matrix", "*", "summary.json"))
-        check(len(companions) == 1, "one matrix companion for both members: %d" % len(companions))
+        members = [json.load(open(f)) for f in sorted(glob.glob(os.path.join(s, "runs", "*", "summary.json")))]
+        check(len(companions) == 1 and json.load(open(companions[0]))["mpi_ranks"] == 1
+              and [m["mpi_ranks"] for m in members] == [2, 2] and len({m["matrix"]["run"] for m in members}) == 1,
+              "the members cut into 2 slabs, their one matrix companion (L_y = 2 cutoffs) on 1 rank")
 
-    # A full disk (a 1.2 MB tmpfs: one run and a checkpoint fit; skipped where none can be mounted) under one partition of two
-    # ranks, whose runs go one after another: rank 0 of it cannot write, every rank stops as one
-    # process stops; the runs that finished are kept, none is failed, exit 1; with room again
-    # (a copy on the ordinary disk) the same command finishes the study, as the TBB path's.
+    # A full disk (a 1.6 MB tmpfs: two runs' files fit, or checkpoints of the two running; how many
+    # finish depends on the partitions' timing; skipped where none can be mounted) under two
+    # partitions: the leader of each cannot write, every rank stops as one process stops; what
+    # finished is kept, none is failed, exit 1 (study.h5 may not fit either: that is said, not
+    # a crash); with room again (a copy on the ordinary disk) the same command finishes the
+    # study, as the TBB path's.
     tiny = os.path.join(tmp, "tiny")
     os.makedirs(tiny)
-    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1200k", "tmpfs", tiny], capture_output=True).returncode != 0:
+    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1600k", "tmpfs", tiny], capture_output=True).returncode != 0:
         print("skipped: cannot mount a tmpfs here (needs root): the full disk under partitions is untested")
     else:
         full = os.path.join(tiny, "s")
         try:
-            r = farm(ff, full, ranks=2)
+            r = farm(ff, full)
             kept = os.path.join(tmp, "kept")
             subprocess.run(["cp", "-a", full, kept], check=True)
         finally:
@@ -172,13 +229,13 @@ with tempfile.TemporaryDirectory() as tmp:
         finished = [d for d in runs if os.path.exists(os.path.join(d, "summary.json"))]
         failed = [d for d in runs if os.path.exists(os.path.join(d, "error.json"))]
         check(r.returncode == 1 and "No space left on device" in r.stderr and "free space and give the same command" in r.stderr
-              and 1 <= len(finished) < 4 and not failed,
+              and len(finished) < 4 and not failed,
               "full disk: exit %d, %d finished, %d failed %s" % (r.returncode, len(finished), len(failed), r.stderr[-500:]))
         os.remove(os.path.join(kept, ".vesph.lock")) if os.path.exists(os.path.join(kept, ".vesph.lock")) else None
-        r = farm(ff, kept, ranks=2)
+        r = farm(ff, kept)
         check(r.returncode == 0, "full disk, then room: exit %d %s" % (r.returncode, r.stderr[-400:]))
         if r.returncode == 0:
-            compare(a, kept, "full disk, then finished with room, 1 partition of 2 ranks")
+            compare(a, kept, "full disk, then finished with room")
 
     # Refused before any run.
     r = farm(ff, os.path.join(tmp, "three"), ranks=3)
