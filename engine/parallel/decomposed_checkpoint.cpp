@@ -39,7 +39,11 @@ void save_decomposed_checkpoint(const std::string& path, System& s, const Checkp
 bool load_decomposed_checkpoint(const std::string& path, System& s, CheckpointProgress& progress, TimeSeries& series,
                                 Microstructure& micro) {
   SlabDomain& domain = *s.domain;
-  if (!domain.any(std::filesystem::exists(path))) return false;
+  // A file system that cannot say (one node's stale handle) counts as a checkpoint there: the
+  // load below then fails on that rank, and every rank with it, instead of that rank alone.
+  std::error_code unknown;
+  const bool here = std::filesystem::exists(path, unknown);
+  if (!domain.any(here || unknown)) return false;
   System whole = make_system(s.spec);
   std::vector<Vec3> reference;
   RankFailure error;
