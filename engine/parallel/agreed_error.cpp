@@ -42,16 +42,14 @@ void throw_if_any_rank_failed(RankTransport& ranks, const RankFailure& failure) 
                         static_cast<AgreedError::Kind>(all[r][0]));
 }
 
-void on_rank_zero(RankTransport& ranks, const std::function<void()>& work) {
-  RankFailure failure;
-  if (ranks.rank() == 0) {
-    try {
-      work();
-    } catch (const std::exception& e) {
-      failure = RankFailure::of(e);
-    }
+RankFailure failure_on_rank_zero(int rank, const std::function<void()>& work) {
+  if (rank != 0) return {};
+  try {
+    work();
+  } catch (const std::exception& e) {
+    return RankFailure::of(e);
   }
-  throw_if_any_rank_failed(ranks, failure);
+  return {};
 }
 
 }  // namespace vesph

@@ -39,8 +39,14 @@ inline void throw_if_any_rank_failed(RankTransport& ranks, const std::string& er
   throw_if_any_rank_failed(ranks, RankFailure{error});
 }
 
+// Runs work() when `rank` is 0 and returns what it threw (nothing elsewhere), for the ranks
+// to agree on.
+[[nodiscard]] RankFailure failure_on_rank_zero(int rank, const std::function<void()>& work);
+
 // Collective: runs work() on rank 0 alone (what touches the files); what it throws is
 // thrown on every rank as an AgreedError of its kind.
-void on_rank_zero(RankTransport& ranks, const std::function<void()>& work);
+inline void on_rank_zero(RankTransport& ranks, const std::function<void()>& work) {
+  throw_if_any_rank_failed(ranks, failure_on_rank_zero(ranks.rank(), work));
+}
 
 }  // namespace vesph

@@ -20,20 +20,13 @@ void save_decomposed_checkpoint(const std::string& path, System& s, const Checkp
                    built_from.end());
   FieldMapObserver& maps = micro.field_maps();
   maps.merge_over_ranks(domain);
-  RankFailure error;
-  if (domain.rank() == 0) {
-    try {
-      save_checkpoint(path,
-                      CheckpointState{s.spec, s.time, s.step, s.neighbours_built_at, reference, whole,
-                                      s.spheres ? &*s.spheres : nullptr},
-                      progress, series, micro);
-    } catch (const std::exception& e) {
-      error = RankFailure::of(e);
-    }
-  } else {
-    maps.clear(s);
-  }
-  domain.throw_if_any(error);
+  if (domain.rank() != 0) maps.clear(s);
+  domain.on_rank_zero([&] {
+    save_checkpoint(path,
+                    CheckpointState{s.spec, s.time, s.step, s.neighbours_built_at, reference, whole,
+                                    s.spheres ? &*s.spheres : nullptr},
+                    progress, series, micro);
+  });
 }
 
 bool load_decomposed_checkpoint(const std::string& path, System& s, CheckpointProgress& progress, TimeSeries& series,

@@ -73,18 +73,6 @@ std::optional<WholeState> gather_whole(const System& s, const FlowFields& fields
   return whole;
 }
 
-// Runs write() on rank 0; its error (if any) thrown on every rank.
-void on_rank_zero(SlabDomain& domain, const std::function<void()>& write) {
-  RankFailure error;
-  if (domain.rank() == 0) {
-    try {
-      write();
-    } catch (const std::exception& e) {
-      error = RankFailure::of(e);
-    }
-  }
-  domain.throw_if_any(error);
-}
 
 }  // namespace
 
@@ -92,14 +80,14 @@ void write_whole_run(const System& s, RunResult& result, const std::function<voi
   if (!s.domain) return write(s, result);
   std::optional<WholeState> whole = gather_whole(s, result.microstructure ? result.microstructure->last_fields() : FlowFields{});
   if (whole && result.microstructure) result.microstructure->set_last_fields(std::move(whole->fields));
-  on_rank_zero(*s.domain, [&] { write(whole->system, result); });
+  s.domain->on_rank_zero([&] { write(whole->system, result); });
 }
 
 void write_whole_snapshot(const System& s, const FlowFields& fields,
                           const std::function<void(const System&, const FlowFields&)>& write) {
   if (!s.domain) return write(s, fields);
   const std::optional<WholeState> whole = gather_whole(s, fields);
-  on_rank_zero(*s.domain, [&] { write(whole->system, whole->fields); });
+  s.domain->on_rank_zero([&] { write(whole->system, whole->fields); });
 }
 
 }  // namespace vesph

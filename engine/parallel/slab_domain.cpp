@@ -159,6 +159,8 @@ void SlabDomain::throw_if_any(const RankFailure& failure) {
   communication_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+void SlabDomain::on_rank_zero(const std::function<void()>& work) { throw_if_any(failure_on_rank_zero(rank_, work)); }
+
 void SlabDomain::keep_own_fluid(Particles& p) {
   carried_.clear();
   for_each_fluid_array(p, [&](const auto& v) { carried_.push_back(!v.empty()); });

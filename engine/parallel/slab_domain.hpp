@@ -19,6 +19,7 @@
 // terms in a different order and agree to round-off.
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -76,6 +77,9 @@ class SlabDomain {
   // Throws everywhere (AgreedError) when any rank's `error` is not empty, naming the rank.
   void throw_if_any(const std::string& error);
   void throw_if_any(const RankFailure& failure);
+  // Runs work() on rank 0 alone (what writes the files); what it throws is thrown on every
+  // rank, an AgreedError of its kind (agreed_error.hpp).
+  void on_rank_zero(const std::function<void()>& work);
   // True on every rank when `flag` is true on any.
   [[nodiscard]] bool any(bool flag);
 
