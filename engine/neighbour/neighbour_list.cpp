@@ -299,9 +299,14 @@ void NeighbourList::build(const std::vector<Vec3>& x, const FluidSlots& fluid, c
 }
 
 bool NeighbourList::needs_rebuild(const std::vector<Vec3>& x, double elapsed) const {
-  if (reference_positions_.size() != x.size()) return true;
-  // A pair stays covered while 2·max|non-affine displacement| + γ̇ reach t < skin.
-  const double budget = 0.5 * (skin_ - std::abs(shear_rate_) * reach_ * elapsed);
+  return moved_beyond(x, reference_positions_, skin_, elapsed);
+}
+
+bool NeighbourList::moved_beyond(const std::vector<Vec3>& x, const std::vector<Vec3>& reference, double margin,
+                                 double elapsed) const {
+  if (reference.size() != x.size()) return true;
+  // A pair stays covered while 2·max|non-affine displacement| + γ̇ reach t < margin.
+  const double budget = 0.5 * (margin - std::abs(shear_rate_) * reach_ * elapsed);
   if (budget <= 0.0) return true;
   const double limit2 = budget * budget;
   const double gamma_t = shear_rate_ * elapsed;
@@ -309,8 +314,8 @@ bool NeighbourList::needs_rebuild(const std::vector<Vec3>& x, double elapsed) co
       tbb::blocked_range<std::size_t>(0, x.size()), false,
       [&](const auto& r, bool found) {
         for (std::size_t i = r.begin(); i < r.end() && !found; ++i) {
-          Vec3 moved = x[i] - reference_positions_[i];
-          moved.x() -= gamma_t * (reference_positions_[i].z() - z_mid_);
+          Vec3 moved = x[i] - reference[i];
+          moved.x() -= gamma_t * (reference[i].z() - z_mid_);
           found = moved.squaredNorm() > limit2;
         }
         return found;

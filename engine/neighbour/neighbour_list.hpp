@@ -66,6 +66,10 @@ class NeighbourList {
   // z by less than cutoff + skin, so the flow itself only moves them apart by
   // γ̇ (cutoff + skin) t: a sheared sample does not rebuild at the wall speed.
   [[nodiscard]] bool needs_rebuild(const std::vector<Vec3>& positions, double elapsed) const;
+  // The same test against other reference positions, taken `elapsed` ago, and another
+  // margin than the skin: true once a pair may have come closer by more than `margin`.
+  [[nodiscard]] bool moved_beyond(const std::vector<Vec3>& positions, const std::vector<Vec3>& reference,
+                                  double margin, double elapsed) const;
   void set_affine_shear(double shear_rate, double z_mid) { shear_rate_ = shear_rate; z_mid_ = z_mid; }
   // The positions the list was built from (what a checkpoint keeps, so that a resumed run
   // rebuilds exactly this list and continues bit for bit).

@@ -31,6 +31,7 @@ System make_system(const SceneSpec& spec) {
            .neighbour_skin = spec.numerics.neighbour_skin * spec.cutoff,
            .neighbours = {},
            .within_cutoff = {},
+           .pruned = {},
            .neighbours_built_at = 0.0,
            .domain = nullptr};
   if (spec.fluid.polymer)

@@ -13,6 +13,7 @@
 #include "engine/kernel/quintic.hpp"
 #include "engine/neighbour/cutoff_entries.hpp"
 #include "engine/neighbour/neighbour_list.hpp"
+#include "engine/neighbour/pruned_entries.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/solids/body_pair_law.hpp"
 #include "engine/solids/lubrication.hpp"
@@ -41,6 +42,7 @@ struct System {
   double neighbour_skin = 0.0;  // the neighbour list's reach beyond the cutoff (length)
   NeighbourList neighbours;
   CutoffEntries within_cutoff;  // the density pass's, which the force pass of the same positions reads
+  PrunedEntries pruned;         // the density pass's own, between list builds
   double neighbours_built_at = 0.0;  // time of the last neighbour-list build
   // Absent ⇒ the whole box on this process. Present: this rank's slab of a run over
   // several (decompose_over_ranks), shared by the copies a test makes of a System.

@@ -1,0 +1,141 @@
+// The density pass between list builds reads the entries pruned to cutoff + margin
+// (engine/neighbour/pruned_entries.hpp) and prunes again once a dropped pair may have
+// come within the cutoff. Stepping a sheared, walled Oldroyd-B scene with a sphere (its
+// shell particles moving, boundary entries dropped and kept), every step's densities and
+// 1/d, and the entries the force pass reads, equal bit for bit those of a pass over the
+// whole list at the same positions (Π/d² follows from d; the step's last half kick has
+// moved c on since its pass); the pruned copy is read at some steps and renewed at
+// others. And the copy holds the listed entries within cutoff + margin at its prune, in
+// the list's order.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <utility>
+#include <vector>
+
+#include "engine/run/simulation.hpp"
+#include "engine/step/density_phase.hpp"
+#include "tests/engine/sphere_scenes.hpp"
+
+namespace vesph {
+namespace {
+
+Simulation sheared_sphere_scene() {
+  test::SphereCase c;
+  c.deborah = 1.0;
+  c.strain = 0.5;
+  return Simulation(parse_scene_text(c.json()));
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(PrunedEntries, DensitiesBetweenPrunesAreTheWholeListsBitForBit) {
+  Simulation sim = sheared_sphere_scene();
+  System& s = sim.system();
+  std::size_t read = 0, renewed = 0;
+  for (int step = 0; step < 60; ++step) {
+    const double pruned_at = s.pruned.kept.time;
+    const std::size_t build = s.neighbours.builds();
+    sim.advance(1);
+    // The step's last density pass: at the positions the particles have now.
+    if (s.neighbours.builds() == build) (s.pruned.kept.time == pruned_at ? read : renewed) += 1;
+    const Particles stepped = s.particles;
+    const CutoffEntries within = s.within_cutoff;
+    const PrunedEntries kept = s.pruned;
+    s.pruned.kept.list_build = 0;  // forces a pass over the whole list
+    compute_number_density(s);
+    const PrunedEntries fresh = std::exchange(s.pruned, kept);  // the run goes on with its own copy
+    ASSERT_TRUE(same_bits(stepped.number_density, s.particles.number_density)) << "step " << step;
+    ASSERT_TRUE(same_bits(stepped.inverse_density, s.particles.inverse_density)) << "step " << step;
+    ASSERT_EQ(within.fluid, s.within_cutoff.fluid) << "step " << step;
+    ASSERT_EQ(within.boundary, s.within_cutoff.boundary) << "step " << step;
+    const NeighbourList& list = s.neighbours;
+    for (std::size_t c = 0; c < list.cluster_count(); ++c) {
+      const auto same = [&](std::size_t begin, std::uint32_t n) {
+        return std::equal(within.entries.begin() + static_cast<std::ptrdiff_t>(begin),
+                          within.entries.begin() + static_cast<std::ptrdiff_t>(begin + n),
+                          s.within_cutoff.entries.begin() + static_cast<std::ptrdiff_t>(begin));
+      };
+      ASSERT_TRUE(same(list.cluster_begin(c), within.fluid[c]) && same(list.boundary_begin(c), within.boundary[c]))
+          << "step " << step << ", cluster " << c;
+    }
+    (void)fresh;
+  }
+  std::printf("  of 60 steps between list builds: %zu read the pruned entries, %zu pruned again\n", read, renewed);
+  EXPECT_GT(read, 10u);
+  EXPECT_GT(renewed, 1u);
+}
+
+TEST(PrunedEntries, AreTheListedEntriesWithinCutoffAndMarginAtThePrune) {
+  Simulation sim = sheared_sphere_scene();
+  System& s = sim.system();
+  sim.advance(3);
+  s.pruned.kept.list_build = 0;
+  compute_number_density(s);  // prunes at these positions
+  const NeighbourList& list = s.neighbours;
+  const double reach = s.kernel.cutoff() * (1.0 + 1e-9) + PrunedEntries::margin_of_skin * s.neighbour_skin;
+  std::size_t kept = 0, boundary_kept = 0;
+  for (std::size_t c = 0; c < list.cluster_count(); ++c) {
+    auto near = [&](std::size_t begin, std::size_t end) {
+      std::vector<std::uint32_t> out;
+      for (std::size_t k = begin; k < end; ++k) {
+        const std::uint32_t e = list.entries()[k];
+        const Vec3 xj =
+            s.particles.position[NeighbourList::index_of(e)] + list.shift_of_image()[NeighbourList::image_of(e)];
+        bool any = false;
+        for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane)
+          any = any || (s.particles.position[list.cluster_members(c)[lane]] - xj).squaredNorm() < reach * reach;
+        if (any) out.push_back(e);
+      }
+      return out;
+    };
+    const auto* first = s.pruned.kept.entries.data();
+    const std::vector<std::uint32_t> fluid(first + list.cluster_begin(c), first + list.cluster_begin(c) + s.pruned.kept.fluid[c]);
+    const std::vector<std::uint32_t> boundary(first + list.boundary_begin(c),
+                                              first + list.boundary_begin(c) + s.pruned.kept.boundary[c]);
+    ASSERT_EQ(fluid, near(list.cluster_begin(c), list.boundary_begin(c))) << "cluster " << c;
+    ASSERT_EQ(boundary, near(list.boundary_begin(c), list.cluster_end(c))) << "cluster " << c;
+    kept += fluid.size() + boundary.size();
+    boundary_kept += boundary.size();
+  }
+  EXPECT_GT(boundary_kept, 0u);
+  EXPECT_LT(static_cast<double>(kept), static_cast<double>(list.entry_count()));
+  std::printf("  pruned to %zu of %zu entries (%.3f)\n", kept, list.entry_count(),
+              static_cast<double>(kept) / static_cast<double>(list.entry_count()));
+}
+
+// The copy holds while 2·max|non-affine displacement| + γ̇·reach·t stays below the margin:
+// at 0.99 of that budget it holds, at 1.01 it does not, and the shear flow's own
+// displacement, γ̇ t (z − z_mid) along x, is discounted.
+TEST(PrunedEntries, HoldWhileNoPairCanHaveClosedInByTheMargin) {
+  std::vector<Vec3> x;
+  for (int i = 0; i < 6; ++i)
+    for (int k = 0; k < 6; ++k) x.emplace_back(0.1 + 0.2 * i, 0.5, 0.1 + 0.2 * k);
+  NeighbourList list;
+  const Box box{.length = Vec3(1.2, 1.0, 1.2), .periodic_z = false};
+  const double cutoff = 0.3, skin = 0.1, shear = 2.0, margin = 0.25 * skin, elapsed = 0.005;
+  list.set_affine_shear(shear, 0.6);
+  list.build(x, x.size(), box, cutoff, skin);
+  const std::vector<Vec3> reference = x;
+  auto sheared = [&] {
+    std::vector<Vec3> y = reference;
+    for (Vec3& v : y) v.x() += shear * elapsed * (v.z() - 0.6);
+    return y;
+  };
+  EXPECT_FALSE(list.moved_beyond(sheared(), reference, margin, elapsed)) << "the flow's own motion";
+  const double budget = 0.5 * (margin - shear * (cutoff + skin) * elapsed);
+  ASSERT_GT(budget, 0.0);
+  for (const double f : {0.99, 1.01}) {
+    std::vector<Vec3> y = sheared();
+    y[7] += Vec3(0.6, 0.0, 0.8) * (f * budget);
+    EXPECT_EQ(list.moved_beyond(y, reference, margin, elapsed), f > 1.0) << f << " of the budget";
+  }
+  EXPECT_TRUE(list.moved_beyond(reference, reference, margin, margin / (shear * (cutoff + skin))))
+      << "the flow alone closes pairs in by the margin";
+}
+
+}  // namespace
+}  // namespace vesph
