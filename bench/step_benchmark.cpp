@@ -59,9 +59,10 @@ void full_step(benchmark::State& state) {
   for (auto& v : sim.system().particles.velocity) v = vesph::Vec3(noise(rng), noise(rng), noise(rng));
   sim.refresh();
   sim.advance(2);  // warm caches and the neighbour list
-  const std::size_t builds_before = sim.system().neighbours.builds();
+  const std::size_t builds_before = sim.system().neighbours.builds(), prunes_before = sim.system().pruned.prunes;
   for (auto _ : state) sim.advance(1);
   const std::size_t builds = sim.system().neighbours.builds() - builds_before;
+  const std::size_t prunes = sim.system().pruned.prunes - prunes_before;
   const double n = static_cast<double>(sim.system().particles.fluid_count);
   const double pairs = pairs_within_cutoff(sim.system());
   state.counters["particles"] = n;
@@ -72,9 +73,13 @@ void full_step(benchmark::State& state) {
       benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["steps_per_list_build"] =
       builds == 0 ? 0.0 : static_cast<double>(state.iterations()) / static_cast<double>(builds);
+  // The density pass's prunes (a list build prunes too): steps per full pass over the list.
+  state.counters["steps_per_density_prune"] =
+      prunes == 0 ? 0.0 : static_cast<double>(state.iterations()) / static_cast<double>(prunes);
   state.counters["bytes_per_particle"] = static_cast<double>(sim.system().particles.bytes()) / n;
   state.counters["list_bytes_per_particle"] =
-      static_cast<double>(sim.system().neighbours.bytes() + sim.system().within_cutoff.bytes()) / n;
+      static_cast<double>(sim.system().neighbours.bytes() + sim.system().within_cutoff.bytes() +
+                          sim.system().pruned.bytes()) / n;
   state.SetLabel(label_of(matrix));
 }
 

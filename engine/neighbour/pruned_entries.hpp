@@ -25,6 +25,7 @@ struct PrunedEntries {
   static constexpr double margin_of_skin = 0.25;
   CutoffEntries kept;           // the list's own ranges; list_build and time: those of the prune
   std::vector<Vec3> positions;  // every particle's position at the prune
+  std::size_t prunes = 0;       // made so far (the benchmarks report steps per prune)
 
   [[nodiscard]] std::size_t bytes() const { return kept.bytes() + positions.capacity() * sizeof(Vec3); }
 };

@@ -121,6 +121,7 @@ void compute_number_density(System& system) {
     pruned.kept.list_build = list.builds();
     pruned.kept.time = system.time;
     pruned.positions = p.position;
+    ++pruned.prunes;
   }
   within.list_build = list.builds();
   within.time = system.time;
