@@ -10,9 +10,11 @@
 
 namespace vesph {
 namespace {
-// Measured resident memory (Oldroyd-B, r_cut = 4dx): 1.54 kB per added fluid particle between
-// 18 and 73 thousand, most of it the neighbour list, which grows as (r_cut/dx)³.
-constexpr double kBytesPerFluidParticle = 1600.0;
+// Measured resident memory (Oldroyd-B, r_cut = 4dx, a walled box, 2 threads): 2.14 kB per
+// added fluid particle between 13 and 35 thousand, most of it the neighbour list and its two
+// copies for the passes (the entries within the cutoff, the pruned entries), which grow as
+// (r_cut/dx)³.
+constexpr double kBytesPerFluidParticle = 2200.0;
 constexpr double kBytesPerBoundaryParticle = 200.0;
 constexpr double kBaseBytes = 40e6;  // the binary, TBB, HDF5
 constexpr double kMaxSteps = 1e10;
