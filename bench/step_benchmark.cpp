@@ -83,12 +83,13 @@ void full_step(benchmark::State& state) {
   state.SetLabel(label_of(matrix));
 }
 
-// The pieces of a step on their own (one thread, 97 336 particles): the density pass,
-// the force pass (+ κ for Oldroyd-B), a neighbour-list build, a whole refresh at a
+// The pieces of a step on their own (one thread, 97 336 particles): the density pass
+// over the whole list (as when it prunes) and over its pruned copy (between prunes), the
+// force pass (+ κ for Oldroyd-B), a neighbour-list build, a whole refresh at a
 // rebuild (wrap, the spatial order, the list; the particles already in order, as after
 // a few steps) and the renumbering of every fluid array by a random permutation, each
 // per fluid particle, so that a change to one is measured without the others' noise.
-enum class Piece { density, forces, neighbour_build, neighbour_refresh, fluid_reorder };
+enum class Piece { density, density_between_prunes, forces, neighbour_build, neighbour_refresh, fluid_reorder };
 
 void step_piece(benchmark::State& state, Piece piece) {
   const int matrix = static_cast<int>(state.range(0));
@@ -101,7 +102,11 @@ void step_piece(benchmark::State& state, Piece piece) {
   std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(2));
   for (auto _ : state) {
     switch (piece) {
-      case Piece::density: vesph::compute_number_density(s); break;
+      case Piece::density:  // over the whole list, pruning as at a list build
+        s.pruned.kept.list_build = 0;
+        vesph::compute_number_density(s);
+        break;
+      case Piece::density_between_prunes: vesph::compute_number_density(s); break;  // the pruned copy
       case Piece::forces: benchmark::DoNotOptimize(vesph::compute_forces(s)); break;
       case Piece::neighbour_build: vesph::build_neighbour_list(s, s.particles.position); break;
       case Piece::neighbour_refresh: vesph::VelocityVerlet::refresh_neighbours(s); break;
@@ -121,6 +126,8 @@ void step_piece(benchmark::State& state, Piece piece) {
   state.SetLabel(label_of(matrix));
 }
 BENCHMARK_CAPTURE(step_piece, density, Piece::density)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(step_piece, density_between_prunes, Piece::density_between_prunes)
+    ->ArgName("polymer")->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(step_piece, forces, Piece::forces)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(step_piece, neighbour_build, Piece::neighbour_build)->ArgName("polymer")->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(step_piece, neighbour_refresh, Piece::neighbour_refresh)->ArgName("polymer")->Arg(0)->Unit(benchmark::kMillisecond);

@@ -62,9 +62,10 @@ class NeighbourList {
 
   // True once a listed pair may have come closer than the cutoff from outside
   // the skin. Displacements are measured from the affine shear flow
-  // u_x = γ̇ (z − z_mid) (γ̇ = 0 outside shear), because pair partners differ in
-  // z by less than cutoff + skin, so the flow itself only moves them apart by
-  // γ̇ (cutoff + skin) t: a sheared sample does not rebuild at the wall speed.
+  // u_x = γ̇ (z − z_mid) (γ̇ = 0 outside shear): the flow moves a pair along x only, so a
+  // pair farther apart in z than the reach stays beyond it, and one nearer in z is moved
+  // by at most γ̇ (cutoff + skin) t, which the budget discounts: a sheared sample does
+  // not rebuild at the wall speed.
   [[nodiscard]] bool needs_rebuild(const std::vector<Vec3>& positions, double elapsed) const;
   // The same test against other reference positions, taken `elapsed` ago, and another
   // margin than the skin: true once a pair may have come closer by more than `margin`.

@@ -9,7 +9,9 @@
 // the list's order.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -27,6 +29,42 @@ Simulation sheared_sphere_scene() {
   return Simulation(parse_scene_text(c.json()));
 }
 
+// The closest pair, over every lane, of the list's entries that the pruned copy dropped
+// (distance infinity when none): each must be at least `keep` at the current positions.
+struct DroppedPair {
+  double distance = std::numeric_limits<double>::infinity();
+  std::uint32_t member = 0, partner = 0;
+  Vec3 shift = Vec3::Zero();  // r = x_member − x_partner − shift
+};
+DroppedPair closest_dropped(const System& s) {
+  const NeighbourList& list = s.neighbours;
+  const CutoffEntries& kept = s.pruned.kept;
+  const auto& x = s.particles.position;
+  DroppedPair closest;
+  auto scan = [&](std::size_t c, std::size_t begin, std::size_t end, std::uint32_t n) {
+    std::size_t next = begin;  // the copy is the list's entries in order, some left out
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::uint32_t e = list.entries()[k];
+      if (next < begin + n && kept.entries[next] == e) {
+        ++next;
+        continue;
+      }
+      const Vec3 shift = list.shift_of_image()[NeighbourList::image_of(e)];
+      for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
+        const std::uint32_t i = list.cluster_members(c)[lane], j = NeighbourList::index_of(e);
+        const double r = (x[i] - x[j] - shift).norm();
+        if (r < closest.distance) closest = {r, i, j, shift};
+      }
+    }
+    EXPECT_EQ(next, begin + n) << "cluster " << c << ": the copy is not a subsequence of the list";
+  };
+  for (std::size_t c = 0; c < list.cluster_count(); ++c) {
+    scan(c, list.cluster_begin(c), list.boundary_begin(c), kept.fluid[c]);
+    scan(c, list.boundary_begin(c), list.cluster_end(c), kept.boundary[c]);
+  }
+  return closest;
+}
+
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
@@ -36,12 +74,17 @@ TEST(PrunedEntries, DensitiesBetweenPrunesAreTheWholeListsBitForBit) {
   Simulation sim = sheared_sphere_scene();
   System& s = sim.system();
   std::size_t read = 0, renewed = 0;
+  const double keep = s.kernel.cutoff() * (1.0 + 1e-9), margin = PrunedEntries::margin_of_skin * s.neighbour_skin;
+  double least_slack = std::numeric_limits<double>::infinity();  // of a dropped pair beyond `keep`, in margins
   for (int step = 0; step < 60; ++step) {
     const double pruned_at = s.pruned.kept.time;
     const std::size_t build = s.neighbours.builds();
     sim.advance(1);
     // The step's last density pass: at the positions the particles have now.
     if (s.neighbours.builds() == build) (s.pruned.kept.time == pruned_at ? read : renewed) += 1;
+    const double closest = closest_dropped(s).distance;
+    ASSERT_GE(closest, keep) << "step " << step << ": a dropped pair within the cutoff";
+    least_slack = std::min(least_slack, (closest - keep) / margin);
     const Particles stepped = s.particles;
     const CutoffEntries within = s.within_cutoff;
     const PrunedEntries kept = s.pruned;
@@ -64,7 +107,9 @@ TEST(PrunedEntries, DensitiesBetweenPrunesAreTheWholeListsBitForBit) {
     }
     (void)fresh;
   }
-  std::printf("  of 60 steps between list builds: %zu read the pruned entries, %zu pruned again\n", read, renewed);
+  std::printf("  of 60 steps between list builds: %zu read the pruned entries, %zu pruned again; the closest "
+              "dropped pair stayed %.3f margins beyond the cutoff\n",
+              read, renewed, least_slack);
   EXPECT_GT(read, 10u);
   EXPECT_GT(renewed, 1u);
 }
@@ -105,6 +150,60 @@ TEST(PrunedEntries, AreTheListedEntriesWithinCutoffAndMarginAtThePrune) {
   EXPECT_LT(static_cast<double>(kept), static_cast<double>(list.entry_count()));
   std::printf("  pruned to %zu of %zu entries (%.3f)\n", kept, list.entry_count(),
               static_cast<double>(kept) / static_cast<double>(list.entry_count()));
+}
+
+// The dropped pair nearest the cutoff, its two particles moved straight at each other by
+// 0.999 of the budget each (half the margin, no time elapsed): the copy still holds, the
+// pair is still beyond the cutoff and the densities are the whole list's. At 1.001 of the
+// budget the pass prunes again. A budget twice too generous would have let the first move
+// bring the pair a margin's worth within the cutoff.
+TEST(PrunedEntries, ADroppedPairMovedToTheEdgeOfTheBudgetStaysBeyondTheCutoff) {
+  Simulation sim = sheared_sphere_scene();
+  System& s = sim.system();
+  sim.advance(3);
+  s.pruned.kept.list_build = 0;
+  compute_number_density(s);  // pruned at these positions
+  const double keep = s.kernel.cutoff() * (1.0 + 1e-9), margin = PrunedEntries::margin_of_skin * s.neighbour_skin;
+  const DroppedPair pair = closest_dropped(s);
+  ASSERT_GE(pair.distance, keep + margin);
+  const std::vector<Vec3> at_prune = s.particles.position;
+  const Vec3 towards = (at_prune[pair.member] - at_prune[pair.partner] - pair.shift).normalized();
+  for (const double f : {0.999, 1.001}) {
+    s.particles.position = at_prune;
+    s.particles.position[pair.member] -= f * 0.5 * margin * towards;
+    s.particles.position[pair.partner] += f * 0.5 * margin * towards;
+    const std::size_t prunes = s.pruned.prunes;
+    compute_number_density(s);
+    if (f > 1.0) {
+      EXPECT_EQ(s.pruned.prunes, prunes + 1) << "moved beyond the budget: pruned again";
+      continue;
+    }
+    ASSERT_EQ(s.pruned.prunes, prunes) << "within the budget: the copy holds";
+    const DroppedPair now = closest_dropped(s);
+    EXPECT_GE(now.distance, keep);
+    EXPECT_NEAR(now.distance, pair.distance - 0.999 * margin, 1e-12) << "the pair moved as placed";
+    const std::vector<double> read = s.particles.number_density;
+    const PrunedEntries kept = s.pruned;
+    s.pruned.kept.list_build = 0;
+    compute_number_density(s);
+    EXPECT_TRUE(same_bits(read, s.particles.number_density)) << "densities of the pruned copy";
+    s.pruned = kept;
+  }
+}
+
+// Time running backwards (a state restored from outside) renews the copy.
+TEST(PrunedEntries, AreRenewedWhenTimeRunsBackwards) {
+  Simulation sim = sheared_sphere_scene();
+  System& s = sim.system();
+  sim.advance(2);
+  s.pruned.kept.list_build = 0;
+  compute_number_density(s);  // pruned now
+  const std::size_t prunes = s.pruned.prunes;
+  compute_number_density(s);  // the same time and positions: the copy holds
+  EXPECT_EQ(s.pruned.prunes, prunes);
+  s.time -= 1e-6;
+  compute_number_density(s);
+  EXPECT_EQ(s.pruned.prunes, prunes + 1);
 }
 
 // The copy holds while 2·max|non-affine displacement| + γ̇·reach·t stays below the margin:
