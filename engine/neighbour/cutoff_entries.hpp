@@ -4,8 +4,9 @@
 // cluster's bounding box, so about a quarter of its entries have every lane beyond the
 // cutoff, where the kernel and its derivative vanish exactly and a pair term adds exact
 // zeros. The density pass, which computes every entry's distances anyway, keeps the others
-// here; the force pass of the same positions reads only these, and its sums come out bit
-// for bit what the whole list gives. Cluster c's kept entries stay in the list's own
+// here (or, on a step where it prunes, its pruned copy, pruned_entries.hpp); the force pass
+// of the same positions reads only these, and its sums come out bit for bit what the whole
+// list gives. Cluster c's kept entries stay in the list's own
 // ranges: fluid ones from cluster_begin(c), boundary ones from boundary_begin(c).
 #include <cstddef>
 #include <cstdint>

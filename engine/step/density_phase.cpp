@@ -31,9 +31,11 @@ struct EntryCopy {
 
 // d_i = Σ_j W(r_ij) for each member of cluster c over its fluid and boundary partners,
 // the self term W(0) among them, read from `from`; and, as each entry's distances are at
-// hand, the entries with a member within the cutoff copied into `within`
-// (cutoff_entries.hpp) and, on a prune (Prune), those within cutoff + margin into the pruned
-// copy. Flattened: the vector arithmetic is only fast once every call in it is inlined,
+// hand, the entries the force pass of these positions reads copied without a branch:
+// between prunes those with a member within the cutoff into `within` (cutoff_entries.hpp),
+// on a prune (Prune) those within cutoff + margin into the pruned copy, which the force
+// pass then reads instead (its few extra entries add exact zeros). One copy a pass: a
+// second cost a prune pass 40 % more. Flattened: the vector arithmetic is only fast once every call in it is inlined,
 // which GCC's size heuristics otherwise stop short of.
 template <bool Prune>
 [[gnu::flatten, gnu::noinline]] Lanes kernel_sums(const NeighbourList& list, const Vec3* x, std::size_t c,
@@ -49,22 +51,24 @@ template <bool Prune>
   auto body = [&](std::size_t k, std::uint32_t, const Lanes&, const Lanes&, const Lanes&, const Lanes& r2) {
     sum += kernel.value(stdx::sqrt(r2));
     const bool fluid = k < boundary_begin;
-    std::size_t& end = fluid ? fluid_end : boundary_end;
-    kept[end] = entries[k];
-    end += stdx::any_of(r2 < within.r2) ? 1 : 0;
     if constexpr (Prune) {
       std::size_t& pruned_end = fluid ? pruned_fluid_end : pruned_boundary_end;
       kept_pruned[pruned_end] = entries[k];
       pruned_end += stdx::any_of(r2 < pruned.r2) ? 1 : 0;
+    } else {
+      std::size_t& end = fluid ? fluid_end : boundary_end;
+      kept[end] = entries[k];
+      end += stdx::any_of(r2 < within.r2) ? 1 : 0;
     }
   };
   for_each_cluster_entry_of(list, entries, x, c, fluid_begin, from.fluid_end(list, c), body);
   for_each_cluster_entry_of(list, entries, x, c, boundary_begin, from.boundary_end(list, c), body);
-  within.into.fluid[c] = static_cast<std::uint32_t>(fluid_end - fluid_begin);
-  within.into.boundary[c] = static_cast<std::uint32_t>(boundary_end - boundary_begin);
   if constexpr (Prune) {
     pruned.into.fluid[c] = static_cast<std::uint32_t>(pruned_fluid_end - fluid_begin);
     pruned.into.boundary[c] = static_cast<std::uint32_t>(pruned_boundary_end - boundary_begin);
+  } else {
+    within.into.fluid[c] = static_cast<std::uint32_t>(fluid_end - fluid_begin);
+    within.into.boundary[c] = static_cast<std::uint32_t>(boundary_end - boundary_begin);
   }
   return sum;
 }
@@ -117,14 +121,14 @@ void compute_number_density(System& system) {
       }
     }
   }, kClusterGrain);
+  // The force pass of these positions reads the copy just made (compute_forces).
+  CutoffEntries& made = prune ? pruned.kept : within;
+  made.list_build = list.builds();
+  made.time = system.time;
   if (prune) {
-    pruned.kept.list_build = list.builds();
-    pruned.kept.time = system.time;
     pruned.positions = p.position;
     ++pruned.prunes;
   }
-  within.list_build = list.builds();
-  within.time = system.time;
 }
 
 }  // namespace vesph

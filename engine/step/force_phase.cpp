@@ -222,10 +222,13 @@ WallForces forces(System& system) {
 
   const bool store_drag = !p.boundary_drag.empty();
   const NeighbourList& list = system.neighbours;
-  const CutoffEntries& within = system.within_cutoff;
-  if (!within.found_for(list.builds(), system.time))
+  // The density pass's copy of these positions: the entries within the cutoff, or, when it
+  // has just pruned, the pruned ones (a few more, which add exact zeros: the same bits).
+  const bool fresh = system.within_cutoff.found_for(list.builds(), system.time);
+  if (!fresh && !system.pruned.kept.found_for(list.builds(), system.time))
     throw std::logic_error("compute_forces: the density pass has not run on these positions (its cutoff entries are "
                            "of another list or time)");
+  const CutoffEntries& within = fresh ? system.within_cutoff : system.pruned.kept;
   const Reactions total = parallel_accumulate_over<Reactions>(list.cluster_count(), [&](std::size_t c, Reactions& out) {
     FluidPairSums sums = fluid_pair_sums<Polymer>(list, within, x, c, fluid);
     if (store_drag) add_boundary_pairs<Polymer, Spheres, true>(list, within, x, c, fluid, boundary, sphere_count, sums, out);

@@ -65,6 +65,22 @@ DroppedPair closest_dropped(const System& s) {
   return closest;
 }
 
+// The entries of `entries[0, n)` with a member of cluster c closer than `radius`, in order.
+std::vector<std::uint32_t> near(const System& s, std::size_t c, const std::uint32_t* entries, std::size_t n,
+                                double radius) {
+  const NeighbourList& list = s.neighbours;
+  std::vector<std::uint32_t> out;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 xj = s.particles.position[NeighbourList::index_of(entries[k])] +
+                    list.shift_of_image()[NeighbourList::image_of(entries[k])];
+    bool any = false;
+    for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane)
+      any = any || (s.particles.position[list.cluster_members(c)[lane]] - xj).squaredNorm() < radius * radius;
+    if (any) out.push_back(entries[k]);
+  }
+  return out;
+}
+
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
@@ -86,26 +102,27 @@ TEST(PrunedEntries, DensitiesBetweenPrunesAreTheWholeListsBitForBit) {
     ASSERT_GE(closest, keep) << "step " << step << ": a dropped pair within the cutoff";
     least_slack = std::min(least_slack, (closest - keep) / margin);
     const Particles stepped = s.particles;
-    const CutoffEntries within = s.within_cutoff;
+    // What the force pass of these positions reads: every listed entry with a member
+    // within the cutoff, in the list's order (others add exact zeros).
+    const CutoffEntries& read_by_forces =
+        s.within_cutoff.found_for(s.neighbours.builds(), s.time) ? s.within_cutoff : s.pruned.kept;
+    ASSERT_TRUE(read_by_forces.found_for(s.neighbours.builds(), s.time)) << "step " << step;
+    const NeighbourList& list = s.neighbours;
+    for (std::size_t c = 0; c < list.cluster_count(); ++c) {
+      const auto* copy = read_by_forces.entries.data();
+      ASSERT_EQ(near(s, c, copy + list.cluster_begin(c), read_by_forces.fluid[c], keep),
+                near(s, c, list.entries() + list.cluster_begin(c), list.boundary_begin(c) - list.cluster_begin(c), keep))
+          << "step " << step << ", cluster " << c;
+      ASSERT_EQ(near(s, c, copy + list.boundary_begin(c), read_by_forces.boundary[c], keep),
+                near(s, c, list.entries() + list.boundary_begin(c), list.cluster_end(c) - list.boundary_begin(c), keep))
+          << "step " << step << ", cluster " << c;
+    }
     const PrunedEntries kept = s.pruned;
     s.pruned.kept.list_build = 0;  // forces a pass over the whole list
     compute_number_density(s);
-    const PrunedEntries fresh = std::exchange(s.pruned, kept);  // the run goes on with its own copy
+    s.pruned = kept;  // the run goes on with its own copy
     ASSERT_TRUE(same_bits(stepped.number_density, s.particles.number_density)) << "step " << step;
     ASSERT_TRUE(same_bits(stepped.inverse_density, s.particles.inverse_density)) << "step " << step;
-    ASSERT_EQ(within.fluid, s.within_cutoff.fluid) << "step " << step;
-    ASSERT_EQ(within.boundary, s.within_cutoff.boundary) << "step " << step;
-    const NeighbourList& list = s.neighbours;
-    for (std::size_t c = 0; c < list.cluster_count(); ++c) {
-      const auto same = [&](std::size_t begin, std::uint32_t n) {
-        return std::equal(within.entries.begin() + static_cast<std::ptrdiff_t>(begin),
-                          within.entries.begin() + static_cast<std::ptrdiff_t>(begin + n),
-                          s.within_cutoff.entries.begin() + static_cast<std::ptrdiff_t>(begin));
-      };
-      ASSERT_TRUE(same(list.cluster_begin(c), within.fluid[c]) && same(list.boundary_begin(c), within.boundary[c]))
-          << "step " << step << ", cluster " << c;
-    }
-    (void)fresh;
   }
   std::printf("  of 60 steps between list builds: %zu read the pruned entries, %zu pruned again; the closest "
               "dropped pair stayed %.3f margins beyond the cutoff\n",
