@@ -141,25 +141,15 @@ TEST(PrunedEntries, AreTheListedEntriesWithinCutoffAndMarginAtThePrune) {
   const double reach = s.kernel.cutoff() * (1.0 + 1e-9) + PrunedEntries::margin_of_skin * s.neighbour_skin;
   std::size_t kept = 0, boundary_kept = 0;
   for (std::size_t c = 0; c < list.cluster_count(); ++c) {
-    auto near = [&](std::size_t begin, std::size_t end) {
-      std::vector<std::uint32_t> out;
-      for (std::size_t k = begin; k < end; ++k) {
-        const std::uint32_t e = list.entries()[k];
-        const Vec3 xj =
-            s.particles.position[NeighbourList::index_of(e)] + list.shift_of_image()[NeighbourList::image_of(e)];
-        bool any = false;
-        for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane)
-          any = any || (s.particles.position[list.cluster_members(c)[lane]] - xj).squaredNorm() < reach * reach;
-        if (any) out.push_back(e);
-      }
-      return out;
-    };
     const auto* first = s.pruned.kept.entries.data();
     const std::vector<std::uint32_t> fluid(first + list.cluster_begin(c), first + list.cluster_begin(c) + s.pruned.kept.fluid[c]);
     const std::vector<std::uint32_t> boundary(first + list.boundary_begin(c),
                                               first + list.boundary_begin(c) + s.pruned.kept.boundary[c]);
-    ASSERT_EQ(fluid, near(list.cluster_begin(c), list.boundary_begin(c))) << "cluster " << c;
-    ASSERT_EQ(boundary, near(list.boundary_begin(c), list.cluster_end(c))) << "cluster " << c;
+    const std::uint32_t* all = list.entries();
+    ASSERT_EQ(fluid, near(s, c, all + list.cluster_begin(c), list.boundary_begin(c) - list.cluster_begin(c), reach))
+        << "cluster " << c;
+    ASSERT_EQ(boundary, near(s, c, all + list.boundary_begin(c), list.cluster_end(c) - list.boundary_begin(c), reach))
+        << "cluster " << c;
     kept += fluid.size() + boundary.size();
     boundary_kept += boundary.size();
   }
