@@ -123,6 +123,20 @@ void step_piece(benchmark::State& state, Piece piece) {
   for (std::size_t c = 0; c < s.neighbours.cluster_count(); ++c) kept += s.within_cutoff.fluid[c] + s.within_cutoff.boundary[c];
   state.counters["force_pass_evaluations_per_particle"] =
       static_cast<double>(kept * vesph::NeighbourList::cluster_width) / n;
+  // Between prunes the density pass evaluates the entries of its pruned copy.
+  std::size_t pruned = 0;
+  for (std::size_t c = 0; c < s.neighbours.cluster_count(); ++c) pruned += s.pruned.kept.fluid[c] + s.pruned.kept.boundary[c];
+  state.counters["density_pass_evaluations_per_particle"] =
+      static_cast<double>(pruned * vesph::NeighbourList::cluster_width) / n;
+  // Mutual pairs: the fluid entries listed as mutual, and as mirrored (which no pass reads).
+  std::size_t fluid = 0, mutual = 0, mirrored = 0;
+  for (std::size_t c = 0; c < s.neighbours.cluster_count(); ++c) {
+    fluid += s.neighbours.boundary_begin(c) - s.neighbours.cluster_begin(c);
+    mutual += s.neighbours.mirrored_begin(c) - s.neighbours.mutual_begin(c);
+    mirrored += s.neighbours.boundary_begin(c) - s.neighbours.mirrored_begin(c);
+  }
+  state.counters["mutual_entries"] = static_cast<double>(mutual) / static_cast<double>(fluid);
+  state.counters["mirrored_entries"] = static_cast<double>(mirrored) / static_cast<double>(fluid);
   state.SetLabel(label_of(matrix));
 }
 BENCHMARK_CAPTURE(step_piece, density, Piece::density)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

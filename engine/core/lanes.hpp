@@ -6,6 +6,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <experimental/simd>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 namespace vesph {
 
@@ -39,6 +42,23 @@ template <class Value>
   double s = 0.0;
   for (std::size_t lane = 0; lane < count; ++lane) s += v[lane];
   return s;
+}
+
+// 1 in the lanes of a cluster's `count` members, 0 in the unused lanes (which repeat the
+// last member): a term summed over the lanes for the partner (a mutual pair's reaction)
+// must leave those out.
+[[nodiscard]] inline Lanes member_lanes(std::size_t count) {
+  return Lanes([&](auto lane) { return static_cast<std::size_t>(lane) < count ? 1.0 : 0.0; });
+}
+
+// Sum of all the lanes. AVX-512's own reduction where the lanes are one register
+// (stdx::reduce measured 2 ms slower a density pass).
+template <class L>
+[[nodiscard]] inline double sum_of_all_lanes(const L& v) {
+#if defined(__AVX512F__)
+  if constexpr (requires { static_cast<__m512d>(v); }) return _mm512_reduce_add_pd(static_cast<__m512d>(v));
+#endif
+  return stdx::reduce(v);
 }
 
 }  // namespace vesph

@@ -7,7 +7,9 @@
 // here (or, on a step where it prunes, its pruned copy, pruned_entries.hpp); the force pass
 // of the same positions reads only these, and its sums come out bit for bit what the whole
 // list gives. Cluster c's kept entries stay in the list's own
-// ranges: fluid ones from cluster_begin(c), boundary ones from boundary_begin(c).
+// ranges: fluid ones from cluster_begin(c), boundary ones from boundary_begin(c). With
+// mutual pairs (NeighbourList::mutual_pairs) the fluid ones are the kept one-sided entries
+// followed by the kept mutual ones, the last mutual[c] of them; the mirrored are not kept.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -18,6 +20,7 @@ namespace vesph {
 struct CutoffEntries {
   std::vector<std::uint32_t> entries;  // as many slots as the list has entries
   std::vector<std::uint32_t> fluid, boundary;  // per cluster: how many of each were kept
+  std::vector<std::uint32_t> mutual;           // per cluster: how many of the fluid ones are mutual
   // What they were found for: the list build (NeighbourList::builds) and the time. The
   // force pass refuses entries of another build or time; positions moved without either
   // changing (only a test or tool could do so) need the density pass run again.
@@ -26,7 +29,7 @@ struct CutoffEntries {
 
   [[nodiscard]] bool found_for(std::size_t build, double at) const { return list_build == build && time == at; }
   [[nodiscard]] std::size_t bytes() const {
-    return (entries.capacity() + fluid.capacity() + boundary.capacity()) * sizeof(std::uint32_t);
+    return (entries.capacity() + fluid.capacity() + boundary.capacity() + mutual.capacity()) * sizeof(std::uint32_t);
   }
 };
 

@@ -242,9 +242,12 @@ void NeighbourList::form_clusters(const std::vector<Vec3>& x, std::size_t fluid_
   members_ = std::move(layout.members);
   cluster_size_ = std::move(layout.size);
   cluster_of_.resize(fluid_count);
+  lane_slot_.resize(fluid_count);
   for (std::size_t c = 0; c < cluster_size_.size(); ++c)
-    for (std::size_t lane = 0; lane < cluster_size_[c]; ++lane)
+    for (std::size_t lane = 0; lane < cluster_size_[c]; ++lane) {
       cluster_of_[members_[c * cluster_width + lane]] = static_cast<std::uint32_t>(c);
+      lane_slot_[members_[c * cluster_width + lane]] = static_cast<std::uint32_t>(c * cluster_width + lane);
+    }
 }
 
 void NeighbourList::build(const std::vector<Vec3>& x, const FluidSlots& fluid, const Box& box, double cutoff,
@@ -273,7 +276,15 @@ void NeighbourList::build(const std::vector<Vec3>& x, const FluidSlots& fluid, c
   const CellGrid fluid_grid = make_grid(x, 0, fluid_end, box, 0.5 * reach);
   const bool boundaries = x.size() > fluid_end;
   const CellGrid boundary_grid = boundaries ? make_grid(x, fluid_end, x.size(), box, 0.5 * reach) : CellGrid{};
-  std::vector<std::size_t> fluid_entries(clusters);
+  std::vector<std::size_t> fluid_entries(clusters), one_sided_entries(clusters), mutual_entries(clusters);
+  // Which group of cluster c's fluid entries partner j belongs to (see mutual_pairs).
+  enum Group : int { one_sided, mutual, mirrored };
+  auto group_of = [&](std::size_t c, std::uint32_t j) {
+    if (!mutual_ || j >= fluid_count) return one_sided;
+    const std::size_t cj = cluster_of_[j];
+    if (cj == c || cj / mutual_block != c / mutual_block) return one_sided;
+    return cj > c ? mutual : mirrored;
+  };
   list_in_chunks(clusters, 64, cluster_offsets_, entries_, [&](std::size_t c, std::vector<std::uint32_t>& out) {
     const std::uint32_t* m = cluster_members(c);
     Vec3 lo = x[m[0]], hi = x[m[0]];
@@ -285,6 +296,19 @@ void NeighbourList::build(const std::vector<Vec3>& x, const FluidSlots& fluid, c
     auto emit = [&](std::uint32_t j, std::uint32_t image) { out.push_back(j | (image << index_bits)); };
     search_region(fluid_grid, x, lo, hi, reach, period_, emit);
     fluid_entries[c] = out.size() - start;
+    one_sided_entries[c] = fluid_entries[c];
+    mutual_entries[c] = 0;
+    if (mutual_) {
+      const auto first = out.begin() + static_cast<std::ptrdiff_t>(start);
+      const auto mutual_first = std::stable_partition(first, out.end(), [&](std::uint32_t e) {
+        return group_of(c, index_of(e)) == one_sided;
+      });
+      const auto mirrored_first = std::stable_partition(mutual_first, out.end(), [&](std::uint32_t e) {
+        return group_of(c, index_of(e)) == mutual;
+      });
+      one_sided_entries[c] = static_cast<std::size_t>(mutual_first - first);
+      mutual_entries[c] = static_cast<std::size_t>(mirrored_first - mutual_first);
+    }
     if (boundaries) {
       const std::size_t boundary_start = out.size();
       search_region(boundary_grid, x, lo, hi, reach, period_, emit);
@@ -293,7 +317,13 @@ void NeighbourList::build(const std::vector<Vec3>& x, const FluidSlots& fluid, c
     }
   });
   boundary_begin_.resize(clusters);
-  for (std::size_t c = 0; c < clusters; ++c) boundary_begin_[c] = cluster_offsets_[c] + fluid_entries[c];
+  mutual_begin_.resize(clusters);
+  mirrored_begin_.resize(clusters);
+  for (std::size_t c = 0; c < clusters; ++c) {
+    boundary_begin_[c] = cluster_offsets_[c] + fluid_entries[c];
+    mutual_begin_[c] = cluster_offsets_[c] + one_sided_entries[c];
+    mirrored_begin_[c] = mutual_begin_[c] + mutual_entries[c];
+  }
   reference_positions_ = x;
   ++builds_;
 }
@@ -324,8 +354,10 @@ bool NeighbourList::moved_beyond(const std::vector<Vec3>& x, const std::vector<V
 }
 
 std::size_t NeighbourList::bytes() const {
-  return (cluster_offsets_.capacity() + boundary_begin_.capacity()) * sizeof(std::size_t) +
-         (entries_.capacity() + members_.capacity() + cluster_of_.capacity()) * sizeof(std::uint32_t) +
+  return (cluster_offsets_.capacity() + boundary_begin_.capacity() + mutual_begin_.capacity() +
+          mirrored_begin_.capacity()) * sizeof(std::size_t) +
+         (entries_.capacity() + members_.capacity() + cluster_of_.capacity() + lane_slot_.capacity()) *
+             sizeof(std::uint32_t) +
          cluster_size_.capacity() + reference_positions_.capacity() * sizeof(Vec3);
 }
 

@@ -12,6 +12,7 @@
 // Each entry packs the partner index with the periodic image it was found in, so that
 // positions need not be wrapped between rebuilds and no pair loop does minimum-image
 // arithmetic. The image is two bits per axis (0, 1, 2 for −1, 0, +1 periods).
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -60,6 +61,31 @@ class NeighbourList {
                                                                 std::size_t fluid_count, const Box& box,
                                                                 double slab_width = 0.0);
 
+  // Mutual pairs (a Newtonian matrix, whose passes write a pair's share to both sides):
+  // the clusters are taken in blocks of mutual_block consecutive clusters, and each
+  // cluster's fluid entries are listed in three groups, each in the search's order:
+  //   one-sided  [cluster_begin, mutual_begin): the cluster's own members (every image),
+  //              owned fluid of another block, and ghosts; a pass adds their terms to the
+  //              members alone, as every entry without mutual pairs;
+  //   mutual     [mutual_begin, mirrored_begin): owned fluid of a later cluster of the same
+  //              block; a pass adds each term to the member and its reaction to the partner;
+  //   mirrored   [mirrored_begin, boundary_begin): owned fluid of an earlier cluster of the
+  //              block, whose mutual entries hold the same pairs; the passes skip them.
+  // A pair within the cutoff is then evaluated once if both lie in one block (about two
+  // thirds of the pairs), and from each side as before otherwise. A block's reactions
+  // stay in the block, so a pass runs each block's clusters in order on one thread, and
+  // its sums do not depend on the thread count. Off (the default): every fluid entry is
+  // one-sided, in the search's order.
+  static constexpr std::size_t mutual_block = 256;
+  void set_mutual_pairs(bool on) { mutual_ = on; }
+  [[nodiscard]] bool mutual_pairs() const { return mutual_; }
+  [[nodiscard]] std::size_t block_count() const { return (cluster_count() + mutual_block - 1) / mutual_block; }
+  [[nodiscard]] std::size_t block_end(std::size_t b) const {
+    return std::min(cluster_count(), (b + 1) * mutual_block);
+  }
+  [[nodiscard]] std::size_t mutual_begin(std::size_t c) const { return mutual_begin_[c]; }
+  [[nodiscard]] std::size_t mirrored_begin(std::size_t c) const { return mirrored_begin_[c]; }
+
   // True once a listed pair may have come closer than the cutoff from outside
   // the skin. Displacements are measured from the affine shear flow
   // u_x = γ̇ (z − z_mid) (γ̇ = 0 outside shear): the flow moves a pair along x only, so a
@@ -83,6 +109,8 @@ class NeighbourList {
   [[nodiscard]] std::size_t cluster_size(std::size_t c) const { return cluster_size_[c]; }
   [[nodiscard]] const std::uint32_t* cluster_members(std::size_t c) const { return &members_[c * cluster_width]; }
   [[nodiscard]] std::size_t cluster_of(std::size_t i) const { return cluster_of_[i]; }
+  // cluster_of(i)·cluster_width + i's lane: where a pass keeps i's lanes of mutual reactions.
+  [[nodiscard]] std::size_t lane_slot(std::size_t i) const { return lane_slot_[i]; }
   // Entries [cluster_begin(c), boundary_begin(c)): fluid partners within the reach of
   // the cluster's bounding box, each member itself (unshifted) among them;
   // [boundary_begin(c), cluster_end(c)): boundary partners within that reach, by index.
@@ -113,8 +141,10 @@ class NeighbourList {
   std::vector<std::uint32_t> members_;       // cluster_width per cluster
   std::vector<std::uint8_t> cluster_size_;
   std::vector<std::uint32_t> cluster_of_;    // per fluid particle
+  std::vector<std::uint32_t> lane_slot_;     // per fluid particle
   std::vector<std::size_t> cluster_offsets_{0};  // into entries_, per cluster
   std::vector<std::size_t> boundary_begin_;      // into entries_, per cluster
+  std::vector<std::size_t> mutual_begin_, mirrored_begin_;  // into entries_, per cluster
   std::vector<std::uint32_t> entries_;
   Vec3 period_ = Vec3::Zero();
   std::array<Vec3, 64> shift_of_image_{};
@@ -123,6 +153,7 @@ class NeighbourList {
   double reach_ = 0.0;
   double shear_rate_ = 0.0, z_mid_ = 0.0;
   std::size_t builds_ = 0;
+  bool mutual_ = false;
 };
 
 }  // namespace vesph

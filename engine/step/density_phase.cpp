@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/step/cluster_loop.hpp"
+#include "engine/step/mutual_reactions.hpp"
 #include "engine/step/parallel_loops.hpp"
 #include "engine/step/stress_term.hpp"
 
@@ -11,11 +12,16 @@ namespace {
 
 // Where a cluster's entries are read from: the list itself, or the pruned copy, which keeps
 // them in the list's own ranges (fluid from cluster_begin, boundary from boundary_begin).
+// Fluid: one-sided ones up to mutual_begin, then mutual ones up to fluid_end (none without
+// mutual pairs); the list's mirrored ones after them are not read.
 struct EntrySource {
   const std::uint32_t* entries;
   const CutoffEntries* pruned;  // null: the whole list
+  [[nodiscard]] std::size_t mutual_begin(const NeighbourList& list, std::size_t c) const {
+    return pruned ? list.cluster_begin(c) + pruned->fluid[c] - pruned->mutual[c] : list.mutual_begin(c);
+  }
   [[nodiscard]] std::size_t fluid_end(const NeighbourList& list, std::size_t c) const {
-    return pruned ? list.cluster_begin(c) + pruned->fluid[c] : list.boundary_begin(c);
+    return pruned ? list.cluster_begin(c) + pruned->fluid[c] : list.mirrored_begin(c);
   }
   [[nodiscard]] std::size_t boundary_end(const NeighbourList& list, std::size_t c) const {
     return pruned ? list.boundary_begin(c) + pruned->boundary[c] : list.cluster_end(c);
@@ -35,41 +41,48 @@ struct EntryCopy {
 // between prunes those with a member within the cutoff into `within` (cutoff_entries.hpp),
 // on a prune (Prune) those within cutoff + margin into the pruned copy, which the force
 // pass then reads instead (its few extra entries add exact zeros). One copy a pass: a
-// second cost a prune pass 40 % more. Flattened: the vector arithmetic is only fast once every call in it is inlined,
-// which GCC's size heuristics otherwise stop short of.
-template <bool Prune>
+// second cost a prune pass 40 % more. A mutual entry (Mutual) also adds its W, from the
+// members only, to the partner's lanes in `reactions`. Flattened: the vector arithmetic is only fast once every call in it is
+// inlined, which GCC's size heuristics otherwise stop short of.
+template <bool Prune, bool Mutual>
 [[gnu::flatten, gnu::noinline]] Lanes kernel_sums(const NeighbourList& list, const Vec3* x, std::size_t c,
                                                   const QuinticKernel kernel, const EntrySource from,
-                                                  const EntryCopy within, const EntryCopy pruned) {
+                                                  const EntryCopy within, const EntryCopy pruned,
+                                                  MutualReactions<1>* reactions) {
   Lanes sum = 0.0;
   const std::uint32_t* entries = from.entries;
-  std::uint32_t* kept = within.into.entries.data();
-  std::uint32_t* kept_pruned = pruned.into.entries.data();
+  CutoffEntries& into = Prune ? pruned.into : within.into;
+  std::uint32_t* kept = into.entries.data();
+  const Lanes keep_r2 = Prune ? pruned.r2 : within.r2;
   const std::size_t fluid_begin = list.cluster_begin(c), boundary_begin = list.boundary_begin(c);
   std::size_t fluid_end = fluid_begin, boundary_end = boundary_begin;
-  std::size_t pruned_fluid_end = fluid_begin, pruned_boundary_end = boundary_begin;
-  auto body = [&](std::size_t k, std::uint32_t, const Lanes&, const Lanes&, const Lanes&, const Lanes& r2) {
-    sum += kernel.value(stdx::sqrt(r2));
-    const bool fluid = k < boundary_begin;
-    if constexpr (Prune) {
-      std::size_t& pruned_end = fluid ? pruned_fluid_end : pruned_boundary_end;
-      kept_pruned[pruned_end] = entries[k];
-      pruned_end += stdx::any_of(r2 < pruned.r2) ? 1 : 0;
-    } else {
-      std::size_t& end = fluid ? fluid_end : boundary_end;
-      kept[end] = entries[k];
-      end += stdx::any_of(r2 < within.r2) ? 1 : 0;
-    }
+  auto keep = [&](std::size_t k, const Lanes& r2) {
+    std::size_t& end = k < boundary_begin ? fluid_end : boundary_end;
+    kept[end] = entries[k];
+    end += stdx::any_of(r2 < keep_r2) ? 1 : 0;
   };
-  for_each_cluster_entry_of(list, entries, x, c, fluid_begin, from.fluid_end(list, c), body);
-  for_each_cluster_entry_of(list, entries, x, c, boundary_begin, from.boundary_end(list, c), body);
-  if constexpr (Prune) {
-    pruned.into.fluid[c] = static_cast<std::uint32_t>(pruned_fluid_end - fluid_begin);
-    pruned.into.boundary[c] = static_cast<std::uint32_t>(pruned_boundary_end - boundary_begin);
-  } else {
-    within.into.fluid[c] = static_cast<std::uint32_t>(fluid_end - fluid_begin);
-    within.into.boundary[c] = static_cast<std::uint32_t>(boundary_end - boundary_begin);
+  auto own_side = [&](std::size_t k, std::uint32_t, const Lanes&, const Lanes&, const Lanes&, const Lanes& r2) {
+    sum += kernel.value(stdx::sqrt(r2));
+    keep(k, r2);
+  };
+  const std::size_t mutual_begin = from.mutual_begin(list, c);
+  for_each_cluster_entry_of(list, entries, x, c, fluid_begin, mutual_begin, own_side);
+  const std::size_t one_sided_end = fluid_end;
+  if constexpr (Mutual) {
+    const Lanes members = member_lanes(list.cluster_size(c));
+    for_each_cluster_entry_of(list, entries, x, c, mutual_begin, from.fluid_end(list, c),
+                              [&](std::size_t k, std::uint32_t j, const Lanes&, const Lanes&, const Lanes&,
+                                  const Lanes& r2) {
+      const Lanes w = kernel.value(stdx::sqrt(r2));
+      sum += w;
+      reactions->of(list.lane_slot(j), 0) += w * members;
+      keep(k, r2);
+    });
   }
+  for_each_cluster_entry_of(list, entries, x, c, boundary_begin, from.boundary_end(list, c), own_side);
+  into.fluid[c] = static_cast<std::uint32_t>(fluid_end - fluid_begin);
+  into.mutual[c] = static_cast<std::uint32_t>(fluid_end - one_sided_end);
+  into.boundary[c] = static_cast<std::uint32_t>(boundary_end - boundary_begin);
   return sum;
 }
 
@@ -77,6 +90,7 @@ void size_for(CutoffEntries& copy, const NeighbourList& list) {
   copy.entries.resize(list.entry_count());
   copy.fluid.resize(list.cluster_count());
   copy.boundary.resize(list.cluster_count());
+  copy.mutual.resize(list.cluster_count());
 }
 
 }  // namespace
@@ -102,13 +116,18 @@ void compute_number_density(System& system) {
   if (prune) size_for(pruned.kept, list);
   const EntrySource from{prune ? list.entries() : pruned.kept.entries.data(), prune ? nullptr : &pruned.kept};
   const EntryCopy within_copy{within, Lanes(keep * keep)}, pruned_copy{pruned.kept, Lanes((keep + margin) * (keep + margin))};
-  parallel_over(list.cluster_count(), [&](std::size_t c) {
-    const Lanes density = prune ? kernel_sums<true>(list, x, c, kernel, from, within_copy, pruned_copy)
-                                : kernel_sums<false>(list, x, c, kernel, from, within_copy, pruned_copy);
+  // Mutual pairs: what earlier clusters of the block added (null without).
+  auto density_of_cluster = [&](std::size_t c, MutualReactions<1>* reactions) {
+    const Lanes density =
+        prune ? (reactions ? kernel_sums<true, true>(list, x, c, kernel, from, within_copy, pruned_copy, reactions)
+                           : kernel_sums<true, false>(list, x, c, kernel, from, within_copy, pruned_copy, reactions))
+              : (reactions ? kernel_sums<false, true>(list, x, c, kernel, from, within_copy, pruned_copy, reactions)
+                           : kernel_sums<false, false>(list, x, c, kernel, from, within_copy, pruned_copy, reactions));
     const std::uint32_t* members = list.cluster_members(c);
     for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
       const std::size_t i = members[lane];
-      const double d = density[lane];
+      const double d =
+          reactions ? density[lane] + sum_of_all_lanes(reactions->of(list.lane_slot(i), 0)) : density[lane];
       p.number_density[i] = d;
       const double inverse = 1.0 / d;
       p.inverse_density[i] = inverse;
@@ -120,7 +139,17 @@ void compute_number_density(System& system) {
             symmetric_part(polymer->stress_tensor(pressure, p.conformation[i]) * (inverse * inverse));
       }
     }
-  }, kClusterGrain);
+  };
+  if (list.mutual_pairs()) {
+    // A block's mutual pairs add to its own later clusters only: one task a block, in order.
+    parallel_over(list.block_count(), [&](std::size_t b) {
+      const std::size_t first = b * NeighbourList::mutual_block, last = list.block_end(b);
+      MutualReactions<1> reactions(first, last);
+      for (std::size_t c = first; c < last; ++c) density_of_cluster(c, &reactions);
+    }, 1);
+  } else {
+    parallel_over(list.cluster_count(), [&](std::size_t c) { density_of_cluster(c, nullptr); }, kClusterGrain);
+  }
   // The force pass of these positions reads the copy just made (compute_forces).
   CutoffEntries& made = prune ? pruned.kept : within;
   made.list_build = list.builds();

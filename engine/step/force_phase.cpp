@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
 #include "engine/step/momentum_pair_term.hpp"
+#include "engine/step/mutual_reactions.hpp"
 #include "engine/step/parallel_loops.hpp"
 #include "engine/step/stress_term.hpp"
 #include "engine/step/velocity_gradient_term.hpp"
@@ -57,10 +59,14 @@ struct FluidPairSums {
   std::array<Lanes, 6> drag{};
 };
 
-// Flattened for the reason fluid_kernel_sums (density_phase.cpp) is.
-template <bool Polymer>
+// With mutual pairs (Newtonian only) a mutual entry's reaction, from the members only, is
+// subtracted from the partner's lanes in `reactions`.
+// Flattened for the reason kernel_sums (density_phase.cpp) is.
+template <bool Polymer, bool Mutual>
 [[gnu::flatten, gnu::noinline]] FluidPairSums fluid_pair_sums(const NeighbourList& list, const CutoffEntries& within,
-                                                               const Vec3* x, std::size_t c, const FluidPairData in) {
+                                                               const Vec3* x, std::size_t c, const FluidPairData in,
+                                                               MutualReactions<3>* reactions) {
+  static_assert(!(Polymer && Mutual), "mutual pairs are for a Newtonian matrix");
   const QuinticKernel kernel = in.kernel;
   const double* inv_d = in.inv_d;
   const double* p_over_d2 = in.p_over_d2;
@@ -74,15 +80,30 @@ template <bool Polymer>
   Lanes pi_scalar = 0.0;  // P_i/d_i² (Newtonian)
   if constexpr (!Polymer) pi_scalar = lanes_of(m, [&](std::uint32_t i) { return p_over_d2[i]; });
   FluidPairSums s;
-  const std::size_t begin = list.cluster_begin(c);
-  for_each_cluster_entry_of(list, within.entries.data(), x, c, begin, begin + within.fluid[c],
+  const std::size_t begin = list.cluster_begin(c), mutual_begin = begin + within.fluid[c] - within.mutual[c];
+  // The Newtonian pair force on the members, along e.
+  auto pressure_and_viscous_along = [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+                                        const Lanes& r2) {
+    const PairGeometry g = pair_geometry(kernel, rx, ry, rz, r2);
+    const Lanes vx = vix - vd[3 * j], vy = viy - vd[3 * j + 1], vz = viz - vd[3 * j + 2];
+    const Lanes viscous_part =
+        fluid_viscous_along(direction_dot(g.ex, g.ey, g.ez, vx, vy, vz), g.inv_r, g.dw, viscous_inv_di, inv_d[j]);
+    return std::pair{g, pressure_pair_along(viscous_part, g.dw, pi_scalar + p_over_d2[j])};
+  };
+  for_each_cluster_entry_of(list, within.entries.data(), x, c, begin, mutual_begin,
                             [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
                                 const Lanes& r2) {
-    const auto [inv_r, ex, ey, ez, dw] = pair_geometry(kernel, rx, ry, rz, r2);
-    const double inv_dj = inv_d[j];
-    const Lanes vx = vix - vd[3 * j], vy = viy - vd[3 * j + 1], vz = viz - vd[3 * j + 2];
-    const Lanes viscous_part = fluid_viscous_along(direction_dot(ex, ey, ez, vx, vy, vz), inv_r, dw, viscous_inv_di, inv_dj);
-    if constexpr (Polymer) {
+    if constexpr (!Polymer) {
+      const auto [g, along] = pressure_and_viscous_along(j, rx, ry, rz, r2);
+      s.fx += along * g.ex;
+      s.fy += along * g.ey;
+      s.fz += along * g.ez;
+    } else {
+      const auto [inv_r, ex, ey, ez, dw] = pair_geometry(kernel, rx, ry, rz, r2);
+      const double inv_dj = inv_d[j];
+      const Lanes vx = vix - vd[3 * j], vy = viy - vd[3 * j + 1], vz = viz - vd[3 * j + 2];
+      const Lanes viscous_part =
+          fluid_viscous_along(direction_dot(ex, ey, ez, vx, vy, vz), inv_r, dw, viscous_inv_di, inv_dj);
       // The Π_j half of the stress term here; the Π_i half is Π_i/d_i² times own_stress_weight.
       const Lanes3 f = stress_pair_force(viscous_part, dw, symmetric_times(stress + 6 * j, ex, ey, ez), ex, ey, ez);
       s.fx += f.x;
@@ -92,13 +113,25 @@ template <bool Polymer>
       s.own_stress_weight_y -= dw * ey;
       s.own_stress_weight_z -= dw * ez;
       add_velocity_gradient_term(s.kappa, dw * inv_dj, vx, vy, vz, ex, ey, ez);
-    } else {
-      const Lanes along = pressure_pair_along(viscous_part, dw, pi_scalar + p_over_d2[j]);
-      s.fx += along * ex;
-      s.fy += along * ey;
-      s.fz += along * ez;
     }
   });
+  if constexpr (Mutual) {
+    const Lanes members = member_lanes(list.cluster_size(c));
+    for_each_cluster_entry_of(list, within.entries.data(), x, c, mutual_begin, begin + within.fluid[c],
+                              [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+                                  const Lanes& r2) {
+      const auto [g, along_all] = pressure_and_viscous_along(j, rx, ry, rz, r2);
+      const Lanes along = along_all * members;  // f_ji = −f_ij, from the members only
+      const Lanes fx = along * g.ex, fy = along * g.ey, fz = along * g.ez;
+      s.fx += fx;
+      s.fy += fy;
+      s.fz += fz;
+      const std::size_t slot = list.lane_slot(j);
+      reactions->of(slot, 0) -= fx;
+      reactions->of(slot, 1) -= fy;
+      reactions->of(slot, 2) -= fz;
+    });
+  }
   return s;
 }
 
@@ -229,14 +262,23 @@ WallForces forces(System& system) {
     throw std::logic_error("compute_forces: the density pass has not run on these positions (its cutoff entries are "
                            "of another list or time)");
   const CutoffEntries& within = fresh ? system.within_cutoff : system.pruned.kept;
-  const Reactions total = parallel_accumulate_over<Reactions>(list.cluster_count(), [&](std::size_t c, Reactions& out) {
-    FluidPairSums sums = fluid_pair_sums<Polymer>(list, within, x, c, fluid);
+  const bool mutual = list.mutual_pairs();
+  if (Polymer && mutual) throw std::logic_error("compute_forces: mutual pairs are for a Newtonian matrix");
+  // Mutual pairs: what earlier clusters of the block exerted (null without).
+  auto forces_of_cluster = [&](std::size_t c, Reactions& out, MutualReactions<3>* reactions) {
+    FluidPairSums sums = reactions ? fluid_pair_sums<Polymer, !Polymer>(list, within, x, c, fluid, reactions)
+                                   : fluid_pair_sums<Polymer, false>(list, within, x, c, fluid, reactions);
     if (store_drag) add_boundary_pairs<Polymer, Spheres, true>(list, within, x, c, fluid, boundary, sphere_count, sums, out);
     else add_boundary_pairs<Polymer, Spheres, false>(list, within, x, c, fluid, boundary, sphere_count, sums, out);
     const std::uint32_t* members = list.cluster_members(c);
     for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
       const std::size_t i = members[lane];
       Vec3 force(sums.fx[lane], sums.fy[lane], sums.fz[lane]);
+      if (reactions) {
+        const std::size_t slot = list.lane_slot(i);
+        force += Vec3(sum_of_all_lanes(reactions->of(slot, 0)), sum_of_all_lanes(reactions->of(slot, 1)),
+                      sum_of_all_lanes(reactions->of(slot, 2)));
+      }
       if constexpr (Polymer) {
         const std::array<double, 6>& m = p.stress_over_density2[i];
         Mat3 pi_over_d2;  // Π_i/d_i²
@@ -251,7 +293,17 @@ WallForces forces(System& system) {
       if (store_drag)
         for (int k = 0; k < 6; ++k) p.boundary_drag[i][k] = sums.drag[k][lane] * inv_mass;
     }
-  }, kClusterGrain);
+  };
+  // A block's mutual pairs push its own later clusters only: one task a block, in order.
+  const Reactions total =
+      mutual ? parallel_accumulate_over<Reactions>(list.block_count(), [&](std::size_t b, Reactions& out) {
+        const std::size_t first = b * NeighbourList::mutual_block, last = list.block_end(b);
+        MutualReactions<3> reactions(first, last);
+        for (std::size_t c = first; c < last; ++c) forces_of_cluster(c, out, &reactions);
+      }, 1)
+             : parallel_accumulate_over<Reactions>(list.cluster_count(), [&](std::size_t c, Reactions& out) {
+        forces_of_cluster(c, out, nullptr);
+      }, kClusterGrain);
 
   if constexpr (Spheres) {
     RigidSpheres& s = *system.spheres;

@@ -56,6 +56,9 @@ System make_system(const SceneSpec& spec) {
 
 void build_neighbour_list(System& s, const std::vector<Vec3>& positions) {
   s.neighbours.set_affine_shear(s.shear_rate, 0.5 * s.box().length.z());
+  // A Newtonian pair term is one force along e, so its pairs are evaluated once a block;
+  // an Oldroyd-B one also has each side's κ, whose reaction would cost more than it saves.
+  s.neighbours.set_mutual_pairs(!s.polymer.has_value());
   const NeighbourList::FluidSlots fluid{s.particles.fluid_count, s.particles.ghost_fluid_count,
                                         s.domain ? s.domain->slab_width() : 0.0};
   s.neighbours.build(positions, fluid, s.box(), s.kernel.cutoff(), s.neighbour_skin);

@@ -1,0 +1,223 @@
+// Mutual pairs (NeighbourList::mutual_pairs, a Newtonian matrix): a pair whose members lie
+// in one block of clusters is evaluated once, its share written to both sides. Checked
+// against a brute-force minimum-image pair sum written here from MODEL.md's density and
+// momentum equations, against the one-sided list on a walled, sheared scene with a
+// sphere, and for its bits under one and two threads.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "engine/run/simulation.hpp"
+#include "engine/scene/scene_spec.hpp"
+#include "engine/step/density_phase.hpp"
+#include "engine/step/force_phase.hpp"
+#include "engine/neighbour/partner_traversal.hpp"
+#include "tests/engine/sphere_scenes.hpp"
+
+namespace vesph {
+namespace {
+
+// 20³ fluid particles, jittered off the lattice and moving at random: 1 000 clusters, so
+// four blocks of mutual pairs.
+Simulation disordered_periodic_box() {
+  Simulation sim(parse_scene_text(
+      R"({"box": [2.0, 2.0, 2.0], "dx": 0.1, "cutoff": 0.4, "boundaries": "periodic",
+          "fluid": {"density": 1.0, "solvent_viscosity": 1.0, "sound_speed": 10.0}, "run": {"time": 1.0}})"));
+  System& s = sim.system();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.03, 0.03);
+  std::normal_distribution<double> noise(0.0, 0.2);
+  for (std::size_t i = 0; i < s.particles.fluid_count; ++i) {
+    s.particles.position[i] = s.box().wrap(s.particles.position[i] + Vec3(jitter(rng), jitter(rng), jitter(rng)));
+    s.particles.velocity[i] = Vec3(noise(rng), noise(rng), noise(rng));
+  }
+  sim.refresh();
+  return sim;
+}
+
+// The paper's single-sphere box at dx 0.2 (about 10⁴ fluid particles, five blocks), sheared,
+// Newtonian, a few steps on: walls, a sphere and a disordered flow.
+Simulation sheared_sphere_scene() {
+  test::SphereCase c;
+  c.dx = 0.2;
+  c.strain = 0.1;
+  Simulation sim(parse_scene_text(c.json()));
+  sim.advance(3);
+  return sim;
+}
+
+struct PassResults {
+  std::vector<double> density;
+  std::vector<Vec3> acceleration;
+  std::vector<std::array<double, 6>> drag;
+  WallForces walls;
+  std::vector<Vec3> sphere_force, sphere_torque;
+};
+
+PassResults run_passes(System& s) {
+  compute_number_density(s);
+  PassResults r;
+  r.walls = compute_forces(s);
+  const Particles& p = s.particles;
+  r.density.assign(p.number_density.begin(), p.number_density.begin() + static_cast<std::ptrdiff_t>(p.fluid_count));
+  r.acceleration.assign(p.acceleration.begin(), p.acceleration.begin() + static_cast<std::ptrdiff_t>(p.fluid_count));
+  if (!p.boundary_drag.empty())
+    r.drag.assign(p.boundary_drag.begin(), p.boundary_drag.begin() + static_cast<std::ptrdiff_t>(p.fluid_count));
+  if (s.spheres) {
+    r.sphere_force = s.spheres->force;
+    r.sphere_torque = s.spheres->torque;
+  }
+  return r;
+}
+
+// The list of the same positions rebuilt with or without mutual pairs.
+void rebuild_list(System& s, bool mutual) {
+  s.neighbours.set_mutual_pairs(mutual);
+  s.neighbours.build(s.particles.position, s.particles.fluid_count, s.box(), s.kernel.cutoff(), s.neighbour_skin);
+}
+
+TEST(MutualPairs, NewtonianPassesMatchABruteForcePairSum) {
+  Simulation sim = disordered_periodic_box();
+  System& s = sim.system();
+  ASSERT_TRUE(s.neighbours.mutual_pairs());
+  ASSERT_GE(s.neighbours.block_count(), 3u);
+  const PassResults engine = run_passes(s);
+
+  const std::size_t n = s.particles.fluid_count;
+  const auto& x = s.particles.position;
+  const auto& v = s.particles.velocity;
+  const QuinticKernel& kernel = s.kernel;
+  const double rc = kernel.cutoff();
+  // d_i = W(0) + Σ_j W(r_ij) over the minimum images within the cutoff.
+  std::vector<double> d(n, kernel.value(0.0));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      const double r = s.box().separation(x[i], x[j]).norm();
+      if (j != i && r < rc) d[i] += kernel.value(r);
+    }
+  double worst_density = 0.0;
+  for (std::size_t i = 0; i < n; ++i) worst_density = std::max(worst_density, std::abs(engine.density[i] - d[i]) / d[i]);
+  // ~250 terms of O(d/250) each, summed in other orders: a few ulp of d.
+  EXPECT_LT(worst_density, 1e-13);
+
+  // m a_i = Σ_j [2(D+2)η_s W'(e·v_ij)/(r d_i d_j) − W'(P_i/d_i² + P_j/d_j²)] e, P = c²(m d − ρ₀).
+  const double viscous = s.solvent.pair_coefficient(), mass = s.equation_of_state.particle_mass;
+  std::vector<double> p_over_d2(n);
+  for (std::size_t i = 0; i < n; ++i) p_over_d2[i] = s.equation_of_state.pressure(d[i]) / (d[i] * d[i]);
+  double worst_force = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 force = Vec3::Zero();
+    double magnitude = 0.0;  // Σ_j |f_ij|: the scale of the sum's round-off
+    for (std::size_t j = 0; j < n; ++j) {
+      const Vec3 rij = s.box().separation(x[i], x[j]);
+      const double r = rij.norm();
+      if (j == i || r >= rc) continue;
+      const Vec3 e = rij / r;
+      const double dw = kernel.derivative(r);
+      const double along = viscous * dw * e.dot(v[i] - v[j]) / (r * d[i] * d[j]) - dw * (p_over_d2[i] + p_over_d2[j]);
+      force += along * e;
+      magnitude += std::abs(along);
+    }
+    // ~250 terms, in another order, from inputs (d, P) that carry their own few ulp.
+    worst_force = std::max(worst_force, (mass * engine.acceleration[i] - force).norm() / magnitude);
+  }
+  EXPECT_LT(worst_force, 1e-13);
+}
+
+TEST(MutualPairs, AgreeWithTheOneSidedListWithWallsAndASphere) {
+  Simulation sim = sheared_sphere_scene();
+  System& s = sim.system();
+  ASSERT_TRUE(s.neighbours.mutual_pairs());
+  ASSERT_GE(s.neighbours.block_count(), 3u);
+  rebuild_list(s, true);
+  const PassResults mutual = run_passes(s);
+  std::size_t mutual_entries = 0, fluid_entries = 0;
+  for (std::size_t c = 0; c < s.neighbours.cluster_count(); ++c) {
+    mutual_entries += s.neighbours.mirrored_begin(c) - s.neighbours.mutual_begin(c);
+    fluid_entries += s.neighbours.boundary_begin(c) - s.neighbours.cluster_begin(c);
+  }
+  EXPECT_GT(static_cast<double>(mutual_entries), 0.15 * static_cast<double>(fluid_entries));
+  rebuild_list(s, false);
+  const PassResults one_sided = run_passes(s);
+
+  const std::size_t n = s.particles.fluid_count;
+  const double mass = s.equation_of_state.particle_mass, viscous = s.solvent.pair_coefficient();
+  const auto& x = s.particles.position;
+  const auto& v = s.particles.velocity;
+  double worst_density = 0.0, worst_force = 0.0, worst_drag = 0.0, largest_force = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    worst_density = std::max(worst_density, std::abs(mutual.density[i] - one_sided.density[i]) / one_sided.density[i]);
+    // The scale of the sum's round-off: Σ_j |f_ij| over the fluid partners, and the force itself
+    // (the boundary terms, one-sided in both, are added to partial sums that differ).
+    double magnitude = (mass * one_sided.acceleration[i]).norm();
+    for_each_partner(s.neighbours, x.data(), i, s.kernel.cutoff() * s.kernel.cutoff(),
+                     [&](std::uint32_t j, const Vec3& r, double r2) {
+      if (j >= n) return;
+      const double rij = std::sqrt(r2), dw = s.kernel.derivative(rij);
+      const Vec3 e = r / rij;
+      magnitude += std::abs(viscous * dw * e.dot(v[i] - v[j]) * s.particles.inverse_density[i] *
+                            s.particles.inverse_density[j] / rij -
+                            dw * (s.particles.pressure_over_density2[i] + s.particles.pressure_over_density2[j]));
+    });
+    worst_force = std::max(worst_force, mass * (mutual.acceleration[i] - one_sided.acceleration[i]).norm() / magnitude);
+    largest_force = std::max(largest_force, mass * one_sided.acceleration[i].norm());
+    // The drag's terms, |c|(1 + ratio) e eᵀ with c ∝ 1/d_i², all share a sign on the diagonal:
+    // its trace is the sum of their magnitudes, and d_i differs by round-off.
+    const auto& drag = one_sided.drag[i];
+    const double drag_scale = std::abs(drag[0] + drag[1] + drag[2]);
+    for (int k = 0; k < 6; ++k)
+      worst_drag = std::max(worst_drag, drag_scale > 0.0 ? std::abs(mutual.drag[i][k] - drag[k]) / drag_scale : 0.0);
+  }
+  EXPECT_LT(worst_density, 1e-13);
+  EXPECT_LT(worst_force, 1e-13);
+  EXPECT_LT(worst_drag, 1e-13);
+  // The reactions: sums over every boundary pair, in another order of the clusters.
+  const double reaction_scale = largest_force * static_cast<double>(n);
+  EXPECT_LT((mutual.walls.top - one_sided.walls.top).norm(), 1e-13 * reaction_scale);
+  EXPECT_LT((mutual.walls.bottom - one_sided.walls.bottom).norm(), 1e-13 * reaction_scale);
+  EXPECT_LT((mutual.sphere_force[0] - one_sided.sphere_force[0]).norm(), 1e-13 * reaction_scale);
+  EXPECT_LT((mutual.sphere_torque[0] - one_sided.sphere_torque[0]).norm(), 1e-13 * reaction_scale);
+}
+
+// A block is one task, its clusters in order: the sums do not depend on the threads.
+TEST(MutualPairs, OneAndTwoThreadsGiveTheSameBits) {
+  for (const bool walled : {false, true}) {
+    Simulation sim = walled ? sheared_sphere_scene() : disordered_periodic_box();
+    System& s = sim.system();
+    ASSERT_TRUE(s.neighbours.mutual_pairs());
+    PassResults one, two;
+    {
+      tbb::global_control cap(tbb::global_control::max_allowed_parallelism, 1);
+      one = run_passes(s);
+    }
+    {
+      tbb::global_control cap(tbb::global_control::max_allowed_parallelism, 2);
+      two = run_passes(s);
+    }
+    EXPECT_EQ(one.density, two.density) << (walled ? "walled" : "periodic");
+    EXPECT_EQ(one.acceleration, two.acceleration) << (walled ? "walled" : "periodic");
+    EXPECT_EQ(one.walls.top, two.walls.top);
+    EXPECT_EQ(one.walls.bottom, two.walls.bottom);
+    EXPECT_EQ(one.sphere_force, two.sphere_force);
+  }
+}
+
+// Oldroyd-B keeps the one-sided list: its κ would need both sides' reactions.
+TEST(MutualPairs, AnOldroydBMatrixListsEveryPairFromBothSides) {
+  test::SphereCase c;
+  c.deborah = 1.0;
+  Simulation sim(parse_scene_text(c.json()));
+  const NeighbourList& list = sim.system().neighbours;
+  EXPECT_FALSE(list.mutual_pairs());
+  for (std::size_t cl = 0; cl < list.cluster_count(); ++cl) {
+    EXPECT_EQ(list.mutual_begin(cl), list.boundary_begin(cl));
+    EXPECT_EQ(list.mirrored_begin(cl), list.boundary_begin(cl));
+  }
+}
+
+}  // namespace
+}  // namespace vesph
