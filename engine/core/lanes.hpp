@@ -51,8 +51,7 @@ template <class Value>
   return Lanes([&](auto lane) { return static_cast<std::size_t>(lane) < count ? 1.0 : 0.0; });
 }
 
-// Sum of all the lanes. AVX-512's own reduction where the lanes are one register
-// (stdx::reduce measured 2 ms slower a density pass).
+// Sum of all the lanes: AVX-512's own reduction where the lanes are one register.
 template <class L>
 [[nodiscard]] inline double sum_of_all_lanes(const L& v) {
 #if defined(__AVX512F__)
