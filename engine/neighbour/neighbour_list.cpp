@@ -278,11 +278,12 @@ void NeighbourList::build(const std::vector<Vec3>& x, const FluidSlots& fluid, c
   const CellGrid boundary_grid = boundaries ? make_grid(x, fluid_end, x.size(), box, 0.5 * reach) : CellGrid{};
   std::vector<std::size_t> fluid_entries(clusters), one_sided_entries(clusters), mutual_entries(clusters);
   // Which group of cluster c's fluid entries partner j belongs to (see mutual_pairs).
+  block_clusters_ = block_clusters_for(clusters);
   enum Group : int { one_sided, mutual, mirrored };
   auto group_of = [&](std::size_t c, std::uint32_t j) {
     if (!mutual_ || j >= fluid_count) return one_sided;
     const std::size_t cj = cluster_of_[j];
-    if (cj == c || cj / mutual_block != c / mutual_block) return one_sided;
+    if (cj == c || cj / block_clusters_ != c / block_clusters_) return one_sided;
     return cj > c ? mutual : mirrored;
   };
   list_in_chunks(clusters, 64, cluster_offsets_, entries_, [&](std::size_t c, std::vector<std::uint32_t>& out) {

@@ -62,7 +62,7 @@ class NeighbourList {
                                                                 double slab_width = 0.0);
 
   // Mutual pairs (a Newtonian matrix, whose passes write a pair's share to both sides):
-  // the clusters are taken in blocks of mutual_block consecutive clusters, and each
+  // the clusters are taken in blocks of block_clusters() consecutive clusters, and each
   // cluster's fluid entries are listed in three groups, each in the search's order:
   //   one-sided  [cluster_begin, mutual_begin): the cluster's own members (every image),
   //              owned fluid of another block, and ghosts; a pass adds their terms to the
@@ -71,17 +71,24 @@ class NeighbourList {
   //              block; a pass adds each term to the member and its reaction to the partner;
   //   mirrored   [mirrored_begin, boundary_begin): owned fluid of an earlier cluster of the
   //              block, whose mutual entries hold the same pairs; the passes skip them.
-  // A pair within the cutoff is then evaluated once if both lie in one block (about two
-  // thirds of the pairs), and from each side as before otherwise. A block's reactions
-  // stay in the block, so a pass runs each block's clusters in order on one thread, and
-  // its sums do not depend on the thread count. Off (the default): every fluid entry is
-  // one-sided, in the search's order.
-  static constexpr std::size_t mutual_block = 256;
+  // A pair within the cutoff is then evaluated once if both lie in one block (about
+  // half of a cluster's listed pairs in blocks of 256), and from each side as before
+  // otherwise. A block's reactions stay in the block, so a pass runs each block's clusters
+  // in order on one thread, and its sums do not depend on the thread count. Off (the
+  // default): every fluid entry is one-sided, in the search's order.
   void set_mutual_pairs(bool on) { mutual_ = on; }
   [[nodiscard]] bool mutual_pairs() const { return mutual_; }
-  [[nodiscard]] std::size_t block_count() const { return (cluster_count() + mutual_block - 1) / mutual_block; }
+  // 256 clusters (about 2 048 particles), fewer where that would leave fewer than 16 blocks
+  // to share among threads, but at least 8. A function of the cluster count alone, so that
+  // the bits are the same for any thread count.
+  [[nodiscard]] static std::size_t block_clusters_for(std::size_t clusters) {
+    return std::clamp<std::size_t>(clusters / 16, 8, 256);
+  }
+  [[nodiscard]] std::size_t block_clusters() const { return block_clusters_; }
+  [[nodiscard]] std::size_t block_count() const { return (cluster_count() + block_clusters_ - 1) / block_clusters_; }
+  [[nodiscard]] std::size_t block_begin(std::size_t b) const { return b * block_clusters_; }
   [[nodiscard]] std::size_t block_end(std::size_t b) const {
-    return std::min(cluster_count(), (b + 1) * mutual_block);
+    return std::min(cluster_count(), (b + 1) * block_clusters_);
   }
   [[nodiscard]] std::size_t mutual_begin(std::size_t c) const { return mutual_begin_[c]; }
   [[nodiscard]] std::size_t mirrored_begin(std::size_t c) const { return mirrored_begin_[c]; }
@@ -154,6 +161,7 @@ class NeighbourList {
   double shear_rate_ = 0.0, z_mid_ = 0.0;
   std::size_t builds_ = 0;
   bool mutual_ = false;
+  std::size_t block_clusters_ = 1;
 };
 
 }  // namespace vesph

@@ -42,8 +42,9 @@ struct EntryCopy {
 // on a prune (Prune) those within cutoff + margin into the pruned copy, which the force
 // pass then reads instead (its few extra entries add exact zeros). One copy a pass: a
 // second cost a prune pass 40 % more. A mutual entry (Mutual) also adds its W, from the
-// members only, to the partner's lanes in `reactions`. Flattened: the vector arithmetic is only fast once every call in it is
-// inlined, which GCC's size heuristics otherwise stop short of.
+// members only, to the partner's lanes in `reactions`. Flattened: the vector arithmetic is
+// only fast once every call in it is inlined, which GCC's size heuristics otherwise stop
+// short of.
 template <bool Prune, bool Mutual>
 [[gnu::flatten, gnu::noinline]] Lanes kernel_sums(const NeighbourList& list, const Vec3* x, std::size_t c,
                                                   const QuinticKernel kernel, const EntrySource from,
@@ -143,7 +144,7 @@ void compute_number_density(System& system) {
   if (list.mutual_pairs()) {
     // A block's mutual pairs add to its own later clusters only: one task a block, in order.
     parallel_over(list.block_count(), [&](std::size_t b) {
-      const std::size_t first = b * NeighbourList::mutual_block, last = list.block_end(b);
+      const std::size_t first = list.block_begin(b), last = list.block_end(b);
       MutualReactions<1> reactions(first, last);
       for (std::size_t c = first; c < last; ++c) density_of_cluster(c, &reactions);
     }, 1);

@@ -297,7 +297,7 @@ WallForces forces(System& system) {
   // A block's mutual pairs push its own later clusters only: one task a block, in order.
   const Reactions total =
       mutual ? parallel_accumulate_over<Reactions>(list.block_count(), [&](std::size_t b, Reactions& out) {
-        const std::size_t first = b * NeighbourList::mutual_block, last = list.block_end(b);
+        const std::size_t first = list.block_begin(b), last = list.block_end(b);
         MutualReactions<3> reactions(first, last);
         for (std::size_t c = first; c < last; ++c) forces_of_cluster(c, out, &reactions);
       }, 1)
