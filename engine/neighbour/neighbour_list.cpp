@@ -278,7 +278,7 @@ void NeighbourList::build(const std::vector<Vec3>& x, const FluidSlots& fluid, c
   const CellGrid boundary_grid = boundaries ? make_grid(x, fluid_end, x.size(), box, 0.5 * reach) : CellGrid{};
   std::vector<std::size_t> fluid_entries(clusters), one_sided_entries(clusters), mutual_entries(clusters);
   // Which group of cluster c's fluid entries partner j belongs to (see mutual_pairs).
-  block_clusters_ = block_clusters_for(clusters);
+  block_clusters_ = block_clusters_for(clusters, largest_block_);
   enum Group : int { one_sided, mutual, mirrored };
   auto group_of = [&](std::size_t c, std::uint32_t j) {
     if (!mutual_ || j >= fluid_count) return one_sided;

@@ -61,7 +61,7 @@ class NeighbourList {
                                                                 std::size_t fluid_count, const Box& box,
                                                                 double slab_width = 0.0);
 
-  // Mutual pairs (a Newtonian matrix, whose passes write a pair's share to both sides):
+  // Mutual pairs (the passes write a pair's share to both sides):
   // the clusters are taken in blocks of block_clusters() consecutive clusters, and each
   // cluster's fluid entries are listed in three groups, each in the search's order:
   //   one-sided  [cluster_begin, mutual_begin): the cluster's own members (every image),
@@ -72,17 +72,20 @@ class NeighbourList {
   //   mirrored   [mirrored_begin, boundary_begin): owned fluid of an earlier cluster of the
   //              block, whose mutual entries hold the same pairs; the passes skip them.
   // A pair within the cutoff is then evaluated once if both lie in one block (about
-  // half of a cluster's listed pairs in blocks of 256), and from each side as before
+  // half of a cluster's listed pairs in blocks of 256 clusters), and from each side as before
   // otherwise. A block's reactions stay in the block, so a pass runs each block's clusters
   // in order on one thread, and its sums do not depend on the thread count. Off (the
   // default): every fluid entry is one-sided, in the search's order.
-  void set_mutual_pairs(bool on) { mutual_ = on; }
+  void set_mutual_pairs(bool on, std::size_t largest_block = 256) {
+    mutual_ = on;
+    largest_block_ = largest_block;
+  }
   [[nodiscard]] bool mutual_pairs() const { return mutual_; }
-  // 256 clusters (about 2 048 particles), fewer where that would leave fewer than 16 blocks
-  // to share among threads, but at least 8. A function of the cluster count alone, so that
-  // the bits are the same for any thread count.
-  [[nodiscard]] static std::size_t block_clusters_for(std::size_t clusters) {
-    return std::clamp<std::size_t>(clusters / 16, 8, 256);
+  // `largest` clusters, fewer where that would leave fewer than 16 blocks to share among
+  // threads, but at least 8. A function of the cluster count alone, so that the bits are
+  // the same for any thread count.
+  [[nodiscard]] static std::size_t block_clusters_for(std::size_t clusters, std::size_t largest) {
+    return std::clamp<std::size_t>(clusters / 16, std::min<std::size_t>(8, largest), largest);
   }
   [[nodiscard]] std::size_t block_clusters() const { return block_clusters_; }
   [[nodiscard]] std::size_t block_count() const { return (cluster_count() + block_clusters_ - 1) / block_clusters_; }
@@ -161,7 +164,7 @@ class NeighbourList {
   double shear_rate_ = 0.0, z_mid_ = 0.0;
   std::size_t builds_ = 0;
   bool mutual_ = false;
-  std::size_t block_clusters_ = 1;
+  std::size_t largest_block_ = 256, block_clusters_ = 1;
 };
 
 }  // namespace vesph

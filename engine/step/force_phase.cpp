@@ -59,14 +59,17 @@ struct FluidPairSums {
   std::array<Lanes, 6> drag{};
 };
 
-// With mutual pairs (Newtonian only) a mutual entry's reaction, from the members only, is
-// subtracted from the partner's lanes in `reactions`.
+// With mutual pairs a mutual entry's reaction, from the members only, goes to the partner's
+// lanes in `reactions`: Newtonian, its force (3 components); Oldroyd-B, its force less its
+// own Π_j part, the weight −Σ W' e_ji its Π_j multiplies, and its κ terms (3 + 3 + 9).
 // Flattened for the reason kernel_sums (density_phase.cpp) is.
+template <bool Polymer>
+using PairReactions = MutualReactions<Polymer ? 15 : 3>;
+
 template <bool Polymer, bool Mutual>
 [[gnu::flatten, gnu::noinline]] FluidPairSums fluid_pair_sums(const NeighbourList& list, const CutoffEntries& within,
                                                                const Vec3* x, std::size_t c, const FluidPairData in,
-                                                               MutualReactions<3>* reactions) {
-  static_assert(!(Polymer && Mutual), "mutual pairs are for a Newtonian matrix");
+                                                               PairReactions<Polymer>* reactions) {
   const QuinticKernel kernel = in.kernel;
   const double* inv_d = in.inv_d;
   const double* p_over_d2 = in.p_over_d2;
@@ -90,6 +93,29 @@ template <bool Polymer, bool Mutual>
         fluid_viscous_along(direction_dot(g.ex, g.ey, g.ez, vx, vy, vz), g.inv_r, g.dw, viscous_inv_di, inv_d[j]);
     return std::pair{g, pressure_pair_along(viscous_part, g.dw, pi_scalar + p_over_d2[j])};
   };
+  // The Oldroyd-B pair's terms on the members; returns what the partner's side needs.
+  struct PolymerPair {
+    PairGeometry g;
+    Lanes vx, vy, vz, viscous_part;
+  };
+  auto polymer_terms = [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
+    const PairGeometry g = pair_geometry(kernel, rx, ry, rz, r2);
+    const auto& [inv_r, ex, ey, ez, dw] = g;
+    const double inv_dj = inv_d[j];
+    const Lanes vx = vix - vd[3 * j], vy = viy - vd[3 * j + 1], vz = viz - vd[3 * j + 2];
+    const Lanes viscous_part =
+        fluid_viscous_along(direction_dot(ex, ey, ez, vx, vy, vz), inv_r, dw, viscous_inv_di, inv_dj);
+    // The Π_j half of the stress term here; the Π_i half is Π_i/d_i² times own_stress_weight.
+    const Lanes3 f = stress_pair_force(viscous_part, dw, symmetric_times(stress + 6 * j, ex, ey, ez), ex, ey, ez);
+    s.fx += f.x;
+    s.fy += f.y;
+    s.fz += f.z;
+    s.own_stress_weight_x -= dw * ex;
+    s.own_stress_weight_y -= dw * ey;
+    s.own_stress_weight_z -= dw * ez;
+    add_velocity_gradient_term(s.kappa, dw * inv_dj, vx, vy, vz, ex, ey, ez);
+    return PolymerPair{g, vx, vy, vz, viscous_part};
+  };
   for_each_cluster_entry_of(list, within.entries.data(), x, c, begin, mutual_begin,
                             [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
                                 const Lanes& r2) {
@@ -99,23 +125,34 @@ template <bool Polymer, bool Mutual>
       s.fy += along * g.ey;
       s.fz += along * g.ez;
     } else {
-      const auto [inv_r, ex, ey, ez, dw] = pair_geometry(kernel, rx, ry, rz, r2);
-      const double inv_dj = inv_d[j];
-      const Lanes vx = vix - vd[3 * j], vy = viy - vd[3 * j + 1], vz = viz - vd[3 * j + 2];
-      const Lanes viscous_part =
-          fluid_viscous_along(direction_dot(ex, ey, ez, vx, vy, vz), inv_r, dw, viscous_inv_di, inv_dj);
-      // The Π_j half of the stress term here; the Π_i half is Π_i/d_i² times own_stress_weight.
-      const Lanes3 f = stress_pair_force(viscous_part, dw, symmetric_times(stress + 6 * j, ex, ey, ez), ex, ey, ez);
-      s.fx += f.x;
-      s.fy += f.y;
-      s.fz += f.z;
-      s.own_stress_weight_x -= dw * ex;
-      s.own_stress_weight_y -= dw * ey;
-      s.own_stress_weight_z -= dw * ez;
-      add_velocity_gradient_term(s.kappa, dw * inv_dj, vx, vy, vz, ex, ey, ez);
+      (void)polymer_terms(j, rx, ry, rz, r2);
     }
   });
-  if constexpr (Mutual) {
+  if constexpr (Mutual && Polymer) {
+    const Lanes members = member_lanes(list.cluster_size(c));
+    std::array<Lanes, 6> pi_i;  // Π_i/d_i²
+    for (int k = 0; k < 6; ++k) pi_i[k] = lanes_of(m, [&](std::uint32_t i) { return stress[6 * i + k]; });
+    const Lanes inv_di = lanes_of(m, [&](std::uint32_t i) { return inv_d[i]; });
+    for_each_cluster_entry_of(list, within.entries.data(), x, c, mutual_begin, begin + within.fluid[c],
+                              [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+                                  const Lanes& r2) {
+      const PolymerPair t = polymer_terms(j, rx, ry, rz, r2);
+      const auto& [inv_r, ex, ey, ez, dw] = t.g;
+      // On j: −(viscous e − W'(Π_i + Π_j)·e), e = e_ij; its Π_j part is Π_j times Σ W' e.
+      const Lanes dw_members = dw * members, viscous_members = t.viscous_part * members;
+      const Lanes3 pi_i_e = symmetric_times(pi_i, ex, ey, ez);
+      Lanes* r = &reactions->of(list.lane_slot(j), 0);
+      r[0] += dw_members * pi_i_e.x - viscous_members * ex;
+      r[1] += dw_members * pi_i_e.y - viscous_members * ey;
+      r[2] += dw_members * pi_i_e.z - viscous_members * ez;
+      r[3] += dw_members * ex;
+      r[4] += dw_members * ey;
+      r[5] += dw_members * ez;
+      // κ_j's term −(W'/d_i) v_ji e_jiᵀ = −(W'/d_i) v_ij e_ijᵀ.
+      add_velocity_gradient_term(r + 6, dw_members * inv_di, t.vx, t.vy, t.vz, ex, ey, ez);
+    });
+  }
+  if constexpr (Mutual && !Polymer) {
     const Lanes members = member_lanes(list.cluster_size(c));
     for_each_cluster_entry_of(list, within.entries.data(), x, c, mutual_begin, begin + within.fluid[c],
                               [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
@@ -263,10 +300,9 @@ WallForces forces(System& system) {
                            "of another list or time)");
   const CutoffEntries& within = fresh ? system.within_cutoff : system.pruned.kept;
   const bool mutual = list.mutual_pairs();
-  if (Polymer && mutual) throw std::logic_error("compute_forces: mutual pairs are for a Newtonian matrix");
   // Mutual pairs: what earlier clusters of the block exerted (null without).
-  auto forces_of_cluster = [&](std::size_t c, Reactions& out, MutualReactions<3>* reactions) {
-    FluidPairSums sums = reactions ? fluid_pair_sums<Polymer, !Polymer>(list, within, x, c, fluid, reactions)
+  auto forces_of_cluster = [&](std::size_t c, Reactions& out, PairReactions<Polymer>* reactions) {
+    FluidPairSums sums = reactions ? fluid_pair_sums<Polymer, true>(list, within, x, c, fluid, reactions)
                                    : fluid_pair_sums<Polymer, false>(list, within, x, c, fluid, reactions);
     if (store_drag) add_boundary_pairs<Polymer, Spheres, true>(list, within, x, c, fluid, boundary, sphere_count, sums, out);
     else add_boundary_pairs<Polymer, Spheres, false>(list, within, x, c, fluid, boundary, sphere_count, sums, out);
@@ -283,11 +319,18 @@ WallForces forces(System& system) {
         const std::array<double, 6>& m = p.stress_over_density2[i];
         Mat3 pi_over_d2;  // Π_i/d_i²
         pi_over_d2 << m[0], m[3], m[4], m[3], m[1], m[5], m[4], m[5], m[2];
-        force += pi_over_d2 *
-                 Vec3(sums.own_stress_weight_x[lane], sums.own_stress_weight_y[lane], sums.own_stress_weight_z[lane]);
-        const auto& k = sums.kappa;
-        p.velocity_gradient[i] << k[0][lane], k[1][lane], k[2][lane], k[3][lane], k[4][lane], k[5][lane], k[6][lane],
-            k[7][lane], k[8][lane];
+        Vec3 own_weight(sums.own_stress_weight_x[lane], sums.own_stress_weight_y[lane], sums.own_stress_weight_z[lane]);
+        std::array<double, 9> kappa;
+        for (int q = 0; q < 9; ++q) kappa[q] = sums.kappa[q][lane];
+        if (reactions) {
+          const std::size_t slot = list.lane_slot(i);
+          own_weight += Vec3(sum_of_all_lanes(reactions->of(slot, 3)), sum_of_all_lanes(reactions->of(slot, 4)),
+                             sum_of_all_lanes(reactions->of(slot, 5)));
+          for (int q = 0; q < 9; ++q) kappa[q] += sum_of_all_lanes(reactions->of(slot, 6 + q));
+        }
+        force += pi_over_d2 * own_weight;
+        p.velocity_gradient[i] << kappa[0], kappa[1], kappa[2], kappa[3], kappa[4], kappa[5], kappa[6], kappa[7],
+            kappa[8];
       }
       p.acceleration[i] = force * inv_mass;
       if (store_drag)
@@ -298,7 +341,7 @@ WallForces forces(System& system) {
   const Reactions total =
       mutual ? parallel_accumulate_over<Reactions>(list.block_count(), [&](std::size_t b, Reactions& out) {
         const std::size_t first = list.block_begin(b), last = list.block_end(b);
-        MutualReactions<3> reactions(first, last);
+        PairReactions<Polymer> reactions(first, last);
         for (std::size_t c = first; c < last; ++c) forces_of_cluster(c, out, &reactions);
       }, 1)
              : parallel_accumulate_over<Reactions>(list.cluster_count(), [&](std::size_t c, Reactions& out) {

@@ -8,7 +8,9 @@
 
 namespace vesph {
 
-inline void add_velocity_gradient_term(std::array<Lanes, 9>& kappa, const Lanes& w_over_d, const Lanes& vx,
+// `kappa`: nine Lanes, indexable (an array of them, or a pass's lanes kept for a partner).
+template <class Nine>
+inline void add_velocity_gradient_term(Nine&& kappa, const Lanes& w_over_d, const Lanes& vx,
                                        const Lanes& vy, const Lanes& vz, const Lanes& ex, const Lanes& ey,
                                        const Lanes& ez) {
   const Lanes wx = w_over_d * vx, wy = w_over_d * vy, wz = w_over_d * vz;

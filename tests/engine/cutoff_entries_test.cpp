@@ -1,5 +1,6 @@
 // The density pass keeps, per cluster, exactly the listed entries with a member within the
-// cutoff (in the list's order), and the force pass over those gives, bit for bit, what it
+// cutoff (in the list's order; of the fluid ones all but the mirrored, which hold mutual
+// pairs again: NeighbourList::mutual_pairs), and the force pass over those gives, bit for bit, what it
 // gives over the whole list: accelerations, κ, the implicit drag, the wall reactions and
 // the sphere's force and torque, in a walled Oldroyd-B scene with a sphere.
 #include <gtest/gtest.h>
@@ -49,9 +50,13 @@ TEST(CutoffEntries, AreTheListedEntriesWithAMemberWithinTheCutoff) {
   for (std::size_t c = 0; c < list.cluster_count(); ++c) {
     const auto* first = within.entries.data();
     const std::vector<std::uint32_t> fluid(first + list.cluster_begin(c), first + list.cluster_begin(c) + within.fluid[c]);
+    const std::vector<std::uint32_t> mutual(first + list.cluster_begin(c) + within.fluid[c] - within.mutual[c],
+                                            first + list.cluster_begin(c) + within.fluid[c]);
     const std::vector<std::uint32_t> boundary(first + list.boundary_begin(c),
                                               first + list.boundary_begin(c) + within.boundary[c]);
-    ASSERT_EQ(fluid, near_entries(s, c, list.cluster_begin(c), list.boundary_begin(c))) << "cluster " << c;
+    // Every fluid entry but the mirrored ones (mutual pairs listed again), the mutual ones last.
+    ASSERT_EQ(fluid, near_entries(s, c, list.cluster_begin(c), list.mirrored_begin(c))) << "cluster " << c;
+    ASSERT_EQ(mutual, near_entries(s, c, list.mutual_begin(c), list.mirrored_begin(c))) << "cluster " << c;
     ASSERT_EQ(boundary, near_entries(s, c, list.boundary_begin(c), list.cluster_end(c))) << "cluster " << c;
     kept += fluid.size() + boundary.size();
     boundary_kept += boundary.size();
@@ -69,12 +74,13 @@ TEST(CutoffEntries, TheForcePassOverThemEqualsItOverTheWholeListBitForBit) {
   const Particles with_kept = s.particles;
   const Vec3 sphere_force = s.spheres->force[0], sphere_torque = s.spheres->torque[0];
 
-  // Every listed entry "kept": the force pass then runs over the whole list.
+  // Every listed entry "kept" (but the mirrored ones): the force pass then runs over the whole list.
   const NeighbourList& list = s.neighbours;
   CutoffEntries& within = s.within_cutoff;
   within.entries.assign(list.entries(), list.entries() + list.entry_count());
   for (std::size_t c = 0; c < list.cluster_count(); ++c) {
-    within.fluid[c] = static_cast<std::uint32_t>(list.boundary_begin(c) - list.cluster_begin(c));
+    within.fluid[c] = static_cast<std::uint32_t>(list.mirrored_begin(c) - list.cluster_begin(c));
+    within.mutual[c] = static_cast<std::uint32_t>(list.mirrored_begin(c) - list.mutual_begin(c));
     within.boundary[c] = static_cast<std::uint32_t>(list.cluster_end(c) - list.boundary_begin(c));
   }
   const WallForces whole = compute_forces(s);

@@ -1,8 +1,9 @@
-// Mutual pairs (NeighbourList::mutual_pairs, a Newtonian matrix): a pair whose members lie
-// in one block of clusters is evaluated once, its share written to both sides. Checked
-// against a brute-force minimum-image pair sum written here from MODEL.md's density and
-// momentum equations, against the one-sided list on a walled, sheared scene with a
-// sphere, and for its bits under one and two threads.
+// Mutual pairs (NeighbourList::mutual_pairs): a pair whose members lie in one block of
+// clusters is evaluated once, its share written to both sides. Checked against a
+// brute-force minimum-image pair sum written here from MODEL.md's density and momentum
+// equations (Newtonian), against the one-sided list on a walled, sheared scene with a
+// sphere (Newtonian and Oldroyd-B: forces, κ, drag, reactions), and for its bits under
+// one and two threads.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
@@ -39,12 +40,13 @@ Simulation disordered_periodic_box() {
   return sim;
 }
 
-// The paper's single-sphere box at dx 0.2 (about 10⁴ fluid particles, five blocks), sheared,
-// Newtonian, a few steps on: walls, a sphere and a disordered flow.
-Simulation sheared_sphere_scene() {
+// The paper's single-sphere box at dx 0.2 (about 10⁴ fluid particles, 16 blocks), sheared,
+// a few steps on: walls, a sphere, a disordered flow and (Oldroyd-B, De 1) stresses.
+Simulation sheared_sphere_scene(bool polymer) {
   test::SphereCase c;
   c.dx = 0.2;
   c.strain = 0.1;
+  c.deborah = polymer ? 1.0 : 0.0;
   Simulation sim(parse_scene_text(c.json()));
   sim.advance(3);
   return sim;
@@ -53,6 +55,7 @@ Simulation sheared_sphere_scene() {
 struct PassResults {
   std::vector<double> density;
   std::vector<Vec3> acceleration;
+  std::vector<Mat3> kappa;
   std::vector<std::array<double, 6>> drag;
   WallForces walls;
   std::vector<Vec3> sphere_force, sphere_torque;
@@ -65,6 +68,8 @@ PassResults run_passes(System& s) {
   const Particles& p = s.particles;
   r.density.assign(p.number_density.begin(), p.number_density.begin() + static_cast<std::ptrdiff_t>(p.fluid_count));
   r.acceleration.assign(p.acceleration.begin(), p.acceleration.begin() + static_cast<std::ptrdiff_t>(p.fluid_count));
+  if (!p.velocity_gradient.empty())
+    r.kappa.assign(p.velocity_gradient.begin(), p.velocity_gradient.begin() + static_cast<std::ptrdiff_t>(p.fluid_count));
   if (!p.boundary_drag.empty())
     r.drag.assign(p.boundary_drag.begin(), p.boundary_drag.begin() + static_cast<std::ptrdiff_t>(p.fluid_count));
   if (s.spheres) {
@@ -76,7 +81,7 @@ PassResults run_passes(System& s) {
 
 // The list of the same positions rebuilt with or without mutual pairs.
 void rebuild_list(System& s, bool mutual) {
-  s.neighbours.set_mutual_pairs(mutual);
+  s.neighbours.set_mutual_pairs(mutual, 256);
   s.neighbours.build(s.particles.position, s.particles.fluid_count, s.box(), s.kernel.cutoff(), s.neighbour_skin);
 }
 
@@ -128,8 +133,11 @@ TEST(MutualPairs, NewtonianPassesMatchABruteForcePairSum) {
   EXPECT_LT(worst_force, 1e-13);
 }
 
-TEST(MutualPairs, AgreeWithTheOneSidedListWithWallsAndASphere) {
-  Simulation sim = sheared_sphere_scene();
+class WalledScene : public ::testing::TestWithParam<bool> {};
+
+TEST_P(WalledScene, MutualPairsAgreeWithTheOneSidedListWithWallsAndASphere) {
+  const bool polymer = GetParam();
+  Simulation sim = sheared_sphere_scene(polymer);
   System& s = sim.system();
   ASSERT_TRUE(s.neighbours.mutual_pairs());
   ASSERT_GE(s.neighbours.block_count(), 3u);
@@ -148,22 +156,31 @@ TEST(MutualPairs, AgreeWithTheOneSidedListWithWallsAndASphere) {
   const double mass = s.equation_of_state.particle_mass, viscous = s.solvent.pair_coefficient();
   const auto& x = s.particles.position;
   const auto& v = s.particles.velocity;
-  double worst_density = 0.0, worst_force = 0.0, worst_drag = 0.0, largest_force = 0.0;
+  double worst_density = 0.0, worst_force = 0.0, worst_kappa = 0.0, worst_drag = 0.0, largest_force = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     worst_density = std::max(worst_density, std::abs(mutual.density[i] - one_sided.density[i]) / one_sided.density[i]);
-    // The scale of the sum's round-off: Σ_j |f_ij| over the fluid partners, and the force itself
-    // (the boundary terms, one-sided in both, are added to partial sums that differ).
+    // The scale of the sums' round-off: the magnitudes of their fluid terms, and the sum itself
+    // (the boundary terms, one-sided in both, are added to partial sums that differ). A
+    // term of the force: |viscous part| + |W'|(‖Π_i/d_i²‖ + ‖Π_j/d_j²‖); of κ: |W'| |v_ij|/d_j.
+    const Particles& p = s.particles;
+    auto stress_norm = [&](std::size_t k) {
+      if (!polymer) return std::sqrt(3.0) * std::abs(p.pressure_over_density2[k]);
+      const auto& m = p.stress_over_density2[k];
+      return std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2] + 2.0 * (m[3] * m[3] + m[4] * m[4] + m[5] * m[5]));
+    };
     double magnitude = (mass * one_sided.acceleration[i]).norm();
+    double kappa_magnitude = polymer ? one_sided.kappa[i].norm() : 0.0;
     for_each_partner(s.neighbours, x.data(), i, s.kernel.cutoff() * s.kernel.cutoff(),
                      [&](std::uint32_t j, const Vec3& r, double r2) {
       if (j >= n) return;
       const double rij = std::sqrt(r2), dw = s.kernel.derivative(rij);
       const Vec3 e = r / rij;
-      magnitude += std::abs(viscous * dw * e.dot(v[i] - v[j]) * s.particles.inverse_density[i] *
-                            s.particles.inverse_density[j] / rij -
-                            dw * (s.particles.pressure_over_density2[i] + s.particles.pressure_over_density2[j]));
+      magnitude += std::abs(viscous * dw * e.dot(v[i] - v[j]) * p.inverse_density[i] * p.inverse_density[j] / rij) +
+                   std::abs(dw) * (stress_norm(i) + stress_norm(j));
+      kappa_magnitude += std::abs(dw) * p.inverse_density[j] * (v[i] - v[j]).norm();
     });
     worst_force = std::max(worst_force, mass * (mutual.acceleration[i] - one_sided.acceleration[i]).norm() / magnitude);
+    if (polymer) worst_kappa = std::max(worst_kappa, (mutual.kappa[i] - one_sided.kappa[i]).norm() / kappa_magnitude);
     largest_force = std::max(largest_force, mass * one_sided.acceleration[i].norm());
     // The drag's terms, |c|(1 + ratio) e eᵀ with c ∝ 1/d_i², all share a sign on the diagonal:
     // its trace is the sum of their magnitudes, and d_i differs by round-off.
@@ -174,6 +191,7 @@ TEST(MutualPairs, AgreeWithTheOneSidedListWithWallsAndASphere) {
   }
   EXPECT_LT(worst_density, 1e-13);
   EXPECT_LT(worst_force, 1e-13);
+  EXPECT_LT(worst_kappa, 1e-13);
   EXPECT_LT(worst_drag, 1e-13);
   // The reactions: sums over every boundary pair, in another order of the clusters.
   const double reaction_scale = largest_force * static_cast<double>(n);
@@ -183,10 +201,14 @@ TEST(MutualPairs, AgreeWithTheOneSidedListWithWallsAndASphere) {
   EXPECT_LT((mutual.sphere_torque[0] - one_sided.sphere_torque[0]).norm(), 1e-13 * reaction_scale);
 }
 
+INSTANTIATE_TEST_SUITE_P(Matrix, WalledScene, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "OldroydB" : "Newtonian"; });
+
 // A block is one task, its clusters in order: the sums do not depend on the threads.
 TEST(MutualPairs, OneAndTwoThreadsGiveTheSameBits) {
-  for (const bool walled : {false, true}) {
-    Simulation sim = walled ? sheared_sphere_scene() : disordered_periodic_box();
+  for (const int scene : {0, 1, 2}) {
+    const char* name = scene == 0 ? "periodic" : scene == 1 ? "walled, Newtonian" : "walled, Oldroyd-B";
+    Simulation sim = scene == 0 ? disordered_periodic_box() : sheared_sphere_scene(scene == 2);
     System& s = sim.system();
     ASSERT_TRUE(s.neighbours.mutual_pairs());
     PassResults one, two;
@@ -198,24 +220,12 @@ TEST(MutualPairs, OneAndTwoThreadsGiveTheSameBits) {
       tbb::global_control cap(tbb::global_control::max_allowed_parallelism, 2);
       two = run_passes(s);
     }
-    EXPECT_EQ(one.density, two.density) << (walled ? "walled" : "periodic");
-    EXPECT_EQ(one.acceleration, two.acceleration) << (walled ? "walled" : "periodic");
-    EXPECT_EQ(one.walls.top, two.walls.top);
-    EXPECT_EQ(one.walls.bottom, two.walls.bottom);
-    EXPECT_EQ(one.sphere_force, two.sphere_force);
-  }
-}
-
-// Oldroyd-B keeps the one-sided list: its κ would need both sides' reactions.
-TEST(MutualPairs, AnOldroydBMatrixListsEveryPairFromBothSides) {
-  test::SphereCase c;
-  c.deborah = 1.0;
-  Simulation sim(parse_scene_text(c.json()));
-  const NeighbourList& list = sim.system().neighbours;
-  EXPECT_FALSE(list.mutual_pairs());
-  for (std::size_t cl = 0; cl < list.cluster_count(); ++cl) {
-    EXPECT_EQ(list.mutual_begin(cl), list.boundary_begin(cl));
-    EXPECT_EQ(list.mirrored_begin(cl), list.boundary_begin(cl));
+    EXPECT_EQ(one.density, two.density) << name;
+    EXPECT_EQ(one.acceleration, two.acceleration) << name;
+    EXPECT_EQ(one.kappa, two.kappa) << name;
+    EXPECT_EQ(one.walls.top, two.walls.top) << name;
+    EXPECT_EQ(one.walls.bottom, two.walls.bottom) << name;
+    EXPECT_EQ(one.sphere_force, two.sphere_force) << name;
   }
 }
 

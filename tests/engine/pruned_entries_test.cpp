@@ -59,7 +59,8 @@ DroppedPair closest_dropped(const System& s) {
     EXPECT_EQ(next, begin + n) << "cluster " << c << ": the copy is not a subsequence of the list";
   };
   for (std::size_t c = 0; c < list.cluster_count(); ++c) {
-    scan(c, list.cluster_begin(c), list.boundary_begin(c), kept.fluid[c]);
+    // The passes read every fluid entry but the mirrored ones (which hold mutual pairs again).
+    scan(c, list.cluster_begin(c), list.mirrored_begin(c), kept.fluid[c]);
     scan(c, list.boundary_begin(c), list.cluster_end(c), kept.boundary[c]);
   }
   return closest;
@@ -111,7 +112,7 @@ TEST(PrunedEntries, DensitiesBetweenPrunesAreTheWholeListsBitForBit) {
     for (std::size_t c = 0; c < list.cluster_count(); ++c) {
       const auto* copy = read_by_forces.entries.data();
       ASSERT_EQ(near(s, c, copy + list.cluster_begin(c), read_by_forces.fluid[c], keep),
-                near(s, c, list.entries() + list.cluster_begin(c), list.boundary_begin(c) - list.cluster_begin(c), keep))
+                near(s, c, list.entries() + list.cluster_begin(c), list.mirrored_begin(c) - list.cluster_begin(c), keep))
           << "step " << step << ", cluster " << c;
       ASSERT_EQ(near(s, c, copy + list.boundary_begin(c), read_by_forces.boundary[c], keep),
                 near(s, c, list.entries() + list.boundary_begin(c), list.cluster_end(c) - list.boundary_begin(c), keep))
@@ -139,21 +140,27 @@ TEST(PrunedEntries, AreTheListedEntriesWithinCutoffAndMarginAtThePrune) {
   compute_number_density(s);  // prunes at these positions
   const NeighbourList& list = s.neighbours;
   const double reach = s.kernel.cutoff() * (1.0 + 1e-9) + PrunedEntries::margin_of_skin * s.neighbour_skin;
-  std::size_t kept = 0, boundary_kept = 0;
+  std::size_t kept = 0, boundary_kept = 0, mutual_kept = 0;
   for (std::size_t c = 0; c < list.cluster_count(); ++c) {
     const auto* first = s.pruned.kept.entries.data();
     const std::vector<std::uint32_t> fluid(first + list.cluster_begin(c), first + list.cluster_begin(c) + s.pruned.kept.fluid[c]);
     const std::vector<std::uint32_t> boundary(first + list.boundary_begin(c),
                                               first + list.boundary_begin(c) + s.pruned.kept.boundary[c]);
     const std::uint32_t* all = list.entries();
-    ASSERT_EQ(fluid, near(s, c, all + list.cluster_begin(c), list.boundary_begin(c) - list.cluster_begin(c), reach))
+    ASSERT_EQ(fluid, near(s, c, all + list.cluster_begin(c), list.mirrored_begin(c) - list.cluster_begin(c), reach))
         << "cluster " << c;
+    // The last mutual[c] of them are the kept mutual entries.
+    ASSERT_EQ(s.pruned.kept.mutual[c],
+              near(s, c, all + list.mutual_begin(c), list.mirrored_begin(c) - list.mutual_begin(c), reach).size())
+        << "cluster " << c;
+    mutual_kept += s.pruned.kept.mutual[c];
     ASSERT_EQ(boundary, near(s, c, all + list.boundary_begin(c), list.cluster_end(c) - list.boundary_begin(c), reach))
         << "cluster " << c;
     kept += fluid.size() + boundary.size();
     boundary_kept += boundary.size();
   }
   EXPECT_GT(boundary_kept, 0u);
+  EXPECT_GT(mutual_kept, 0u);
   EXPECT_LT(static_cast<double>(kept), static_cast<double>(list.entry_count()));
   std::printf("  pruned to %zu of %zu entries (%.3f)\n", kept, list.entry_count(),
               static_cast<double>(kept) / static_cast<double>(list.entry_count()));
