@@ -28,6 +28,8 @@ struct CutoffEntries {
   double time = std::numeric_limits<double>::quiet_NaN();
 
   [[nodiscard]] bool found_for(std::size_t build, double at) const { return list_build == build && time == at; }
+  // How many of cluster c's kept fluid entries come before its mutual ones.
+  [[nodiscard]] std::size_t one_sided(std::size_t c) const { return fluid[c] - mutual[c]; }
   [[nodiscard]] std::size_t bytes() const {
     return (entries.capacity() + fluid.capacity() + boundary.capacity() + mutual.capacity()) * sizeof(std::uint32_t);
   }

@@ -325,8 +325,15 @@ void NeighbourList::build(const std::vector<Vec3>& x, const FluidSlots& fluid, c
     mutual_begin_[c] = cluster_offsets_[c] + one_sided_entries[c];
     mirrored_begin_[c] = mutual_begin_[c] + mutual_entries[c];
   }
+  built_mutual_ = mutual_;
   reference_positions_ = x;
   ++builds_;
+}
+
+void NeighbourList::set_mutual_pairs(bool on, std::size_t largest_block) {
+  if (largest_block == 0) throw std::invalid_argument("neighbour list: mutual pairs need blocks of at least 1 cluster");
+  mutual_ = on;
+  largest_block_ = largest_block;
 }
 
 bool NeighbourList::needs_rebuild(const std::vector<Vec3>& x, double elapsed) const {

@@ -76,11 +76,10 @@ class NeighbourList {
   // otherwise. A block's reactions stay in the block, so a pass runs each block's clusters
   // in order on one thread, and its sums do not depend on the thread count. Off (the
   // default): every fluid entry is one-sided, in the search's order.
-  void set_mutual_pairs(bool on, std::size_t largest_block = 256) {
-    mutual_ = on;
-    largest_block_ = largest_block;
-  }
-  [[nodiscard]] bool mutual_pairs() const { return mutual_; }
+  // For the next build (refused: a largest block of 0 clusters).
+  void set_mutual_pairs(bool on, std::size_t largest_block = 256);
+  // Whether the list as built has them (what the passes follow).
+  [[nodiscard]] bool mutual_pairs() const { return built_mutual_; }
   // `largest` clusters, fewer where that would leave fewer than 16 blocks to share among
   // threads, but at least 8. A function of the cluster count alone, so that the bits are
   // the same for any thread count.
@@ -163,7 +162,7 @@ class NeighbourList {
   double reach_ = 0.0;
   double shear_rate_ = 0.0, z_mid_ = 0.0;
   std::size_t builds_ = 0;
-  bool mutual_ = false;
+  bool mutual_ = false, built_mutual_ = false;
   std::size_t largest_block_ = 256, block_clusters_ = 1;
 };
 

@@ -18,7 +18,7 @@ struct EntrySource {
   const std::uint32_t* entries;
   const CutoffEntries* pruned;  // null: the whole list
   [[nodiscard]] std::size_t mutual_begin(const NeighbourList& list, std::size_t c) const {
-    return pruned ? list.cluster_begin(c) + pruned->fluid[c] - pruned->mutual[c] : list.mutual_begin(c);
+    return pruned ? list.cluster_begin(c) + pruned->one_sided(c) : list.mutual_begin(c);
   }
   [[nodiscard]] std::size_t fluid_end(const NeighbourList& list, std::size_t c) const {
     return pruned ? list.cluster_begin(c) + pruned->fluid[c] : list.mirrored_begin(c);
@@ -119,16 +119,15 @@ void compute_number_density(System& system) {
   const EntryCopy within_copy{within, Lanes(keep * keep)}, pruned_copy{pruned.kept, Lanes((keep + margin) * (keep + margin))};
   // Mutual pairs: what earlier clusters of the block added (null without).
   auto density_of_cluster = [&](std::size_t c, MutualReactions<1>* reactions) {
-    const Lanes density =
-        prune ? (reactions ? kernel_sums<true, true>(list, x, c, kernel, from, within_copy, pruned_copy, reactions)
-                           : kernel_sums<true, false>(list, x, c, kernel, from, within_copy, pruned_copy, reactions))
-              : (reactions ? kernel_sums<false, true>(list, x, c, kernel, from, within_copy, pruned_copy, reactions)
-                           : kernel_sums<false, false>(list, x, c, kernel, from, within_copy, pruned_copy, reactions));
+    auto sums = [&]<bool Prune>() {
+      return reactions ? kernel_sums<Prune, true>(list, x, c, kernel, from, within_copy, pruned_copy, reactions)
+                       : kernel_sums<Prune, false>(list, x, c, kernel, from, within_copy, pruned_copy, reactions);
+    };
+    const Lanes density = prune ? sums.template operator()<true>() : sums.template operator()<false>();
     const std::uint32_t* members = list.cluster_members(c);
     for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
       const std::size_t i = members[lane];
-      const double d =
-          reactions ? density[lane] + sum_of_all_lanes(reactions->of(list.lane_slot(i), 0)) : density[lane];
+      const double d = reactions ? density[lane] + reactions->sum(list.lane_slot(i), 0) : density[lane];
       p.number_density[i] = d;
       const double inverse = 1.0 / d;
       p.inverse_density[i] = inverse;

@@ -59,13 +59,14 @@ struct FluidPairSums {
   std::array<Lanes, 6> drag{};
 };
 
-// With mutual pairs a mutual entry's reaction, from the members only, goes to the partner's
-// lanes in `reactions`: Newtonian, its force (3 components); Oldroyd-B, its force less its
-// own Π_j part, the weight −Σ W' e_ji its Π_j multiplies, and its κ terms (3 + 3 + 9).
-// Flattened for the reason kernel_sums (density_phase.cpp) is.
+// What the partner of a mutual pair keeps (NeighbourList::mutual_pairs): Newtonian, its
+// force (3 components); Oldroyd-B, its force less its own Π_j part, the weight −Σ W' e_ji
+// its Π_j multiplies, and its κ terms (3 + 3 + 9).
 template <bool Polymer>
 using PairReactions = MutualReactions<Polymer ? 15 : 3>;
 
+// With mutual pairs a mutual entry's reaction, from the members only, goes to the partner's
+// lanes in `reactions`. Flattened for the reason kernel_sums (density_phase.cpp) is.
 template <bool Polymer, bool Mutual>
 [[gnu::flatten, gnu::noinline]] FluidPairSums fluid_pair_sums(const NeighbourList& list, const CutoffEntries& within,
                                                                const Vec3* x, std::size_t c, const FluidPairData in,
@@ -83,7 +84,7 @@ template <bool Polymer, bool Mutual>
   Lanes pi_scalar = 0.0;  // P_i/d_i² (Newtonian)
   if constexpr (!Polymer) pi_scalar = lanes_of(m, [&](std::uint32_t i) { return p_over_d2[i]; });
   FluidPairSums s;
-  const std::size_t begin = list.cluster_begin(c), mutual_begin = begin + within.fluid[c] - within.mutual[c];
+  const std::size_t begin = list.cluster_begin(c), mutual_begin = begin + within.one_sided(c);
   // The Newtonian pair force on the members, along e.
   auto pressure_and_viscous_along = [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
                                         const Lanes& r2) {
@@ -142,9 +143,10 @@ template <bool Polymer, bool Mutual>
       const Lanes dw_members = dw * members, viscous_members = t.viscous_part * members;
       const Lanes3 pi_i_e = symmetric_times(pi_i, ex, ey, ez);
       Lanes* r = &reactions->of(list.lane_slot(j), 0);
-      r[0] += dw_members * pi_i_e.x - viscous_members * ex;
-      r[1] += dw_members * pi_i_e.y - viscous_members * ey;
-      r[2] += dw_members * pi_i_e.z - viscous_members * ez;
+      const Lanes3 f_ij_own = stress_pair_force(viscous_members, dw_members, pi_i_e, ex, ey, ez);
+      r[0] -= f_ij_own.x;
+      r[1] -= f_ij_own.y;
+      r[2] -= f_ij_own.z;
       r[3] += dw_members * ex;
       r[4] += dw_members * ey;
       r[5] += dw_members * ez;
@@ -310,11 +312,8 @@ WallForces forces(System& system) {
     for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
       const std::size_t i = members[lane];
       Vec3 force(sums.fx[lane], sums.fy[lane], sums.fz[lane]);
-      if (reactions) {
-        const std::size_t slot = list.lane_slot(i);
-        force += Vec3(sum_of_all_lanes(reactions->of(slot, 0)), sum_of_all_lanes(reactions->of(slot, 1)),
-                      sum_of_all_lanes(reactions->of(slot, 2)));
-      }
+      const std::size_t slot = list.lane_slot(i);
+      if (reactions) force += Vec3(reactions->sum(slot, 0), reactions->sum(slot, 1), reactions->sum(slot, 2));
       if constexpr (Polymer) {
         const std::array<double, 6>& m = p.stress_over_density2[i];
         Mat3 pi_over_d2;  // Π_i/d_i²
@@ -323,10 +322,8 @@ WallForces forces(System& system) {
         std::array<double, 9> kappa;
         for (int q = 0; q < 9; ++q) kappa[q] = sums.kappa[q][lane];
         if (reactions) {
-          const std::size_t slot = list.lane_slot(i);
-          own_weight += Vec3(sum_of_all_lanes(reactions->of(slot, 3)), sum_of_all_lanes(reactions->of(slot, 4)),
-                             sum_of_all_lanes(reactions->of(slot, 5)));
-          for (int q = 0; q < 9; ++q) kappa[q] += sum_of_all_lanes(reactions->of(slot, 6 + q));
+          own_weight += Vec3(reactions->sum(slot, 3), reactions->sum(slot, 4), reactions->sum(slot, 5));
+          for (int q = 0; q < 9; ++q) kappa[q] += reactions->sum(slot, 6 + q);
         }
         force += pi_over_d2 * own_weight;
         p.velocity_gradient[i] << kappa[0], kappa[1], kappa[2], kappa[3], kappa[4], kappa[5], kappa[6], kappa[7],

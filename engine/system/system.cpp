@@ -58,8 +58,8 @@ void build_neighbour_list(System& s, const std::vector<Vec3>& positions) {
   s.neighbours.set_affine_shear(s.shear_rate, 0.5 * s.box().length.z());
   // Each pair of a block evaluated once. The lanes a pass keeps per thread for a block's
   // partners (3 components Newtonian, 15 Oldroyd-B: force, stress weight, κ) should stay
-  // in a core's cache: the step benchmark measured blocks of 256/512/1024 clusters at
-  // 57.6/56.1/55.1 ms Newtonian, and of 128/256/512/1024 at 103/100/101/104 ms Oldroyd-B.
+  // in a core's cache, which sets the largest block (the block sizes measured are in
+  // results/BENCHMARKS.md, "Mutual pairs").
   s.neighbours.set_mutual_pairs(true, s.polymer ? 256 : 512);
   const NeighbourList::FluidSlots fluid{s.particles.fluid_count, s.particles.ghost_fluid_count,
                                         s.domain ? s.domain->slab_width() : 0.0};

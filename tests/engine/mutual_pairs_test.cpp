@@ -22,15 +22,15 @@
 namespace vesph {
 namespace {
 
-// 20³ fluid particles, jittered off the lattice and moving at random: 1 000 clusters, so
-// four blocks of mutual pairs.
+// 20³ fluid particles, jittered off the lattice by up to 0.7 spacings (so that clusters
+// of fewer than 8 form) and moving at random: 1 000 clusters or so, in 16 or 17 blocks.
 Simulation disordered_periodic_box() {
   Simulation sim(parse_scene_text(
       R"({"box": [2.0, 2.0, 2.0], "dx": 0.1, "cutoff": 0.4, "boundaries": "periodic",
           "fluid": {"density": 1.0, "solvent_viscosity": 1.0, "sound_speed": 10.0}, "run": {"time": 1.0}})"));
   System& s = sim.system();
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> jitter(-0.03, 0.03);
+  std::uniform_real_distribution<double> jitter(-0.07, 0.07);
   std::normal_distribution<double> noise(0.0, 0.2);
   for (std::size_t i = 0; i < s.particles.fluid_count; ++i) {
     s.particles.position[i] = s.box().wrap(s.particles.position[i] + Vec3(jitter(rng), jitter(rng), jitter(rng)));
@@ -79,6 +79,15 @@ PassResults run_passes(System& s) {
   return r;
 }
 
+// Mutual entries of clusters with fewer than 8 members, whose unused lanes (repeating the
+// last member) must not reach the partner.
+std::size_t mutual_entries_of_partial_clusters(const NeighbourList& list) {
+  std::size_t n = 0;
+  for (std::size_t c = 0; c < list.cluster_count(); ++c)
+    if (list.cluster_size(c) < NeighbourList::cluster_width) n += list.mirrored_begin(c) - list.mutual_begin(c);
+  return n;
+}
+
 // The list of the same positions rebuilt with or without mutual pairs.
 void rebuild_list(System& s, bool mutual) {
   s.neighbours.set_mutual_pairs(mutual, 256);
@@ -90,6 +99,7 @@ TEST(MutualPairs, NewtonianPassesMatchABruteForcePairSum) {
   System& s = sim.system();
   ASSERT_TRUE(s.neighbours.mutual_pairs());
   ASSERT_GE(s.neighbours.block_count(), 3u);
+  ASSERT_GT(mutual_entries_of_partial_clusters(s.neighbours), 0u);
   const PassResults engine = run_passes(s);
 
   const std::size_t n = s.particles.fluid_count;
@@ -142,7 +152,14 @@ TEST_P(WalledScene, MutualPairsAgreeWithTheOneSidedListWithWallsAndASphere) {
   ASSERT_TRUE(s.neighbours.mutual_pairs());
   ASSERT_GE(s.neighbours.block_count(), 3u);
   rebuild_list(s, true);
-  const PassResults mutual = run_passes(s);
+  ASSERT_GT(mutual_entries_of_partial_clusters(s.neighbours), 0u);
+  const PassResults mutual = run_passes(s);  // prunes: reads the whole list
+  // Again at the same positions: the density pass reads its pruned copy, the force pass the
+  // cutoff entries, and the entries they leave out add exact zeros on both sides.
+  const PassResults mutual_from_copies = run_passes(s);
+  EXPECT_EQ(mutual.density, mutual_from_copies.density);
+  EXPECT_EQ(mutual.acceleration, mutual_from_copies.acceleration);
+  EXPECT_EQ(mutual.kappa, mutual_from_copies.kappa);
   std::size_t mutual_entries = 0, fluid_entries = 0;
   for (std::size_t c = 0; c < s.neighbours.cluster_count(); ++c) {
     mutual_entries += s.neighbours.mirrored_begin(c) - s.neighbours.mutual_begin(c);
@@ -226,6 +243,8 @@ TEST(MutualPairs, OneAndTwoThreadsGiveTheSameBits) {
     EXPECT_EQ(one.walls.top, two.walls.top) << name;
     EXPECT_EQ(one.walls.bottom, two.walls.bottom) << name;
     EXPECT_EQ(one.sphere_force, two.sphere_force) << name;
+    EXPECT_EQ(one.sphere_torque, two.sphere_torque) << name;
+    EXPECT_EQ(one.drag, two.drag) << name;
   }
 }
 
