@@ -143,6 +143,97 @@ TEST(MutualPairs, NewtonianPassesMatchABruteForcePairSum) {
   EXPECT_LT(worst_force, 1e-13);
 }
 
+// The Oldroyd-B passes in the same box with random conformations (c = I + a random symmetric
+// part, positive definite): m a_i = Σ_j [−W'(Π_i/d_i² + Π_j/d_j²)·e + 2(D+2)η_s W'(e·v_ij)/(r d_i d_j) e],
+// Π = P I − G(c − I), and κ_i = −Σ_j (W'/d_j) v_ij eᵀ, summed here pair by pair.
+TEST(MutualPairs, OldroydBForcesAndVelocityGradientMatchABruteForcePairSum) {
+  Simulation sim(parse_scene_text(
+      R"({"box": [2.0, 2.0, 2.0], "dx": 0.1, "cutoff": 0.4, "boundaries": "periodic",
+          "fluid": {"density": 1.0, "solvent_viscosity": 1.0, "sound_speed": 10.0,
+                    "polymer": {"viscosity": 0.5, "relaxation_time": 1.0}},
+          "numerics": {"conformation": "direct"}, "run": {"time": 1.0}})"));
+  System& s = sim.system();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.07, 0.07), part(-0.3, 0.3);
+  std::normal_distribution<double> noise(0.0, 0.2);
+  for (std::size_t i = 0; i < s.particles.fluid_count; ++i) {
+    s.particles.position[i] = s.box().wrap(s.particles.position[i] + Vec3(jitter(rng), jitter(rng), jitter(rng)));
+    s.particles.velocity[i] = Vec3(noise(rng), noise(rng), noise(rng));
+    Mat3 a;
+    a << part(rng), part(rng), part(rng), 0, part(rng), part(rng), 0, 0, part(rng);
+    s.particles.conformation[i] = Mat3::Identity() + 0.5 * (a + a.transpose());  // eigenvalues within 1 ± 0.9
+  }
+  sim.refresh();
+  ASSERT_TRUE(s.neighbours.mutual_pairs());
+  ASSERT_GT(mutual_entries_of_partial_clusters(s.neighbours), 0u);
+  const PassResults engine = run_passes(s);
+
+  const std::size_t n = s.particles.fluid_count;
+  const auto& x = s.particles.position;
+  const auto& v = s.particles.velocity;
+  const QuinticKernel& kernel = s.kernel;
+  const double rc = kernel.cutoff(), viscous = s.solvent.pair_coefficient(), mass = s.equation_of_state.particle_mass;
+  const double g = 0.5 / 1.0;  // G = η_p/λ
+  std::vector<double> d(n, kernel.value(0.0));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      const double r = s.box().separation(x[i], x[j]).norm();
+      if (j != i && r < rc) d[i] += kernel.value(r);
+    }
+  std::vector<Mat3> s_over_d2(n);  // Π/d²
+  for (std::size_t i = 0; i < n; ++i)
+    s_over_d2[i] = (s.equation_of_state.pressure(d[i]) * Mat3::Identity() -
+                    g * (s.particles.conformation[i] - Mat3::Identity())) / (d[i] * d[i]);
+  double worst_force = 0.0, worst_kappa = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 force = Vec3::Zero();
+    Mat3 kappa = Mat3::Zero();
+    double force_magnitude = 0.0, kappa_magnitude = 0.0;  // Σ_j of each term's size: the round-off's scale
+    for (std::size_t j = 0; j < n; ++j) {
+      const Vec3 rij = s.box().separation(x[i], x[j]);
+      const double r = rij.norm();
+      if (j == i || r >= rc) continue;
+      const Vec3 e = rij / r, vij = v[i] - v[j];
+      const double dw = kernel.derivative(r);
+      const double viscous_along = viscous * dw * e.dot(vij) / (r * d[i] * d[j]);
+      force += viscous_along * e - dw * (s_over_d2[i] + s_over_d2[j]) * e;
+      kappa -= (dw / d[j]) * vij * e.transpose();
+      force_magnitude += std::abs(viscous_along) + std::abs(dw) * (s_over_d2[i].norm() + s_over_d2[j].norm());
+      kappa_magnitude += std::abs(dw) / d[j] * vij.norm();
+    }
+    worst_force = std::max(worst_force, (mass * engine.acceleration[i] - force).norm() / force_magnitude);
+    worst_kappa = std::max(worst_kappa, (engine.kappa[i] - kappa).norm() / kappa_magnitude);
+  }
+  // ~250 terms each, summed in other orders, from inputs (d, Π) with their own few ulp.
+  EXPECT_LT(worst_force, 1e-13);
+  EXPECT_LT(worst_kappa, 1e-13);
+}
+
+// With walls and a sphere: d_i = W(0) + Σ_j W(r_ij) over every other particle, fluid, wall or
+// sphere shell, through the minimum image along x and y.
+TEST(MutualPairs, DensitiesWithWallsAndASphereMatchABruteForceKernelSum) {
+  Simulation sim = sheared_sphere_scene(false);
+  System& s = sim.system();
+  ASSERT_TRUE(s.neighbours.mutual_pairs());
+  const PassResults engine = run_passes(s);
+  const auto& x = s.particles.position;
+  const QuinticKernel& kernel = s.kernel;
+  double worst = 0.0;
+  std::size_t boundary_terms = 0;
+  for (std::size_t i = 0; i < s.particles.fluid_count; ++i) {
+    double d = kernel.value(0.0);
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const double r = s.box().separation(x[i], x[j]).norm();
+      if (j == i || r >= kernel.cutoff()) continue;
+      d += kernel.value(r);
+      boundary_terms += j >= s.particles.fluid_count ? 1 : 0;
+    }
+    worst = std::max(worst, std::abs(engine.density[i] - d) / d);
+  }
+  EXPECT_GT(boundary_terms, 0u);
+  EXPECT_LT(worst, 1e-13);
+}
+
 class WalledScene : public ::testing::TestWithParam<bool> {};
 
 TEST_P(WalledScene, MutualPairsAgreeWithTheOneSidedListWithWallsAndASphere) {
