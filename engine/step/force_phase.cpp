@@ -59,11 +59,10 @@ struct FluidPairSums {
   std::array<Lanes, 6> drag{};
 };
 
-// What the partner of a mutual pair keeps (NeighbourList::mutual_pairs): Newtonian, its
-// force (3 components); Oldroyd-B, its force less its own Π_j part, the weight −Σ W' e_ji
-// its Π_j multiplies, and its κ terms (3 + 3 + 9).
+// What the partner of a mutual pair keeps (NeighbourList::mutual_pairs): its force (3
+// components), and for Oldroyd-B its κ terms (9 more).
 template <bool Polymer>
-using PairReactions = MutualReactions<Polymer ? 15 : 3>;
+using PairReactions = MutualReactions<Polymer ? 12 : 3>;
 
 // With mutual pairs a mutual entry's reaction, from the members only, goes to the partner's
 // lanes in `reactions`. Flattened for the reason kernel_sums (density_phase.cpp) is.
@@ -98,6 +97,7 @@ template <bool Polymer, bool Mutual>
   struct PolymerPair {
     PairGeometry g;
     Lanes vx, vy, vz, viscous_part;
+    Lanes3 pi_j_e;  // (Π_j/d_j²)·e
   };
   auto polymer_terms = [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
     const PairGeometry g = pair_geometry(kernel, rx, ry, rz, r2);
@@ -107,7 +107,8 @@ template <bool Polymer, bool Mutual>
     const Lanes viscous_part =
         fluid_viscous_along(direction_dot(ex, ey, ez, vx, vy, vz), inv_r, dw, viscous_inv_di, inv_dj);
     // The Π_j half of the stress term here; the Π_i half is Π_i/d_i² times own_stress_weight.
-    const Lanes3 f = stress_pair_force(viscous_part, dw, symmetric_times(stress + 6 * j, ex, ey, ez), ex, ey, ez);
+    const Lanes3 pi_j_e = symmetric_times(stress + 6 * j, ex, ey, ez);
+    const Lanes3 f = stress_pair_force(viscous_part, dw, pi_j_e, ex, ey, ez);
     s.fx += f.x;
     s.fy += f.y;
     s.fz += f.z;
@@ -115,7 +116,7 @@ template <bool Polymer, bool Mutual>
     s.own_stress_weight_y -= dw * ey;
     s.own_stress_weight_z -= dw * ez;
     add_velocity_gradient_term(s.kappa, dw * inv_dj, vx, vy, vz, ex, ey, ez);
-    return PolymerPair{g, vx, vy, vz, viscous_part};
+    return PolymerPair{g, vx, vy, vz, viscous_part, pi_j_e};
   };
   for_each_cluster_entry_of(list, within.entries.data(), x, c, begin, mutual_begin,
                             [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
@@ -139,19 +140,18 @@ template <bool Polymer, bool Mutual>
                                   const Lanes& r2) {
       const PolymerPair t = polymer_terms(j, rx, ry, rz, r2);
       const auto& [inv_r, ex, ey, ez, dw] = t.g;
-      // On j: −(viscous e − W'(Π_i + Π_j)·e), e = e_ij; its Π_j part is Π_j times Σ W' e.
+      // On j: f_ji = −f_ij = −(viscous e − W'(Π_i + Π_j)·e), e = e_ij, the whole pair force
+      // (Π_j·e is at hand from the members' side).
       const Lanes dw_members = dw * members, viscous_members = t.viscous_part * members;
       const Lanes3 pi_i_e = symmetric_times(pi_i, ex, ey, ez);
+      const Lanes3 pair_stress_e{pi_i_e.x + t.pi_j_e.x, pi_i_e.y + t.pi_j_e.y, pi_i_e.z + t.pi_j_e.z};
       Lanes* r = &reactions->of(list.lane_slot(j), 0);
-      const Lanes3 f_ij_own = stress_pair_force(viscous_members, dw_members, pi_i_e, ex, ey, ez);
-      r[0] -= f_ij_own.x;
-      r[1] -= f_ij_own.y;
-      r[2] -= f_ij_own.z;
-      r[3] += dw_members * ex;
-      r[4] += dw_members * ey;
-      r[5] += dw_members * ez;
+      const Lanes3 f_ij = stress_pair_force(viscous_members, dw_members, pair_stress_e, ex, ey, ez);
+      r[0] -= f_ij.x;
+      r[1] -= f_ij.y;
+      r[2] -= f_ij.z;
       // κ_j's term −(W'/d_i) v_ji e_jiᵀ = −(W'/d_i) v_ij e_ijᵀ.
-      add_velocity_gradient_term(r + 6, dw_members * inv_di, t.vx, t.vy, t.vz, ex, ey, ez);
+      add_velocity_gradient_term(r + 3, dw_members * inv_di, t.vx, t.vy, t.vz, ex, ey, ez);
     });
   }
   if constexpr (Mutual && !Polymer) {
@@ -318,13 +318,12 @@ WallForces forces(System& system) {
         const std::array<double, 6>& m = p.stress_over_density2[i];
         Mat3 pi_over_d2;  // Π_i/d_i²
         pi_over_d2 << m[0], m[3], m[4], m[3], m[1], m[5], m[4], m[5], m[2];
-        Vec3 own_weight(sums.own_stress_weight_x[lane], sums.own_stress_weight_y[lane], sums.own_stress_weight_z[lane]);
+        const Vec3 own_weight(sums.own_stress_weight_x[lane], sums.own_stress_weight_y[lane],
+                              sums.own_stress_weight_z[lane]);
         std::array<double, 9> kappa;
         for (int q = 0; q < 9; ++q) kappa[q] = sums.kappa[q][lane];
-        if (reactions) {
-          own_weight += Vec3(reactions->sum(slot, 3), reactions->sum(slot, 4), reactions->sum(slot, 5));
-          for (int q = 0; q < 9; ++q) kappa[q] += reactions->sum(slot, 6 + q);
-        }
+        if (reactions)
+          for (int q = 0; q < 9; ++q) kappa[q] += reactions->sum(slot, 3 + q);
         force += pi_over_d2 * own_weight;
         p.velocity_gradient[i] << kappa[0], kappa[1], kappa[2], kappa[3], kappa[4], kappa[5], kappa[6], kappa[7],
             kappa[8];

@@ -57,7 +57,7 @@ System make_system(const SceneSpec& spec) {
 void build_neighbour_list(System& s, const std::vector<Vec3>& positions) {
   s.neighbours.set_affine_shear(s.shear_rate, 0.5 * s.box().length.z());
   // Each pair of a block evaluated once. The lanes a pass keeps per thread for a block's
-  // partners (3 components Newtonian, 15 Oldroyd-B: force, stress weight, κ) should stay
+  // partners (3 components Newtonian, 12 Oldroyd-B: force and κ) should stay
   // in a core's cache, which sets the largest block (the block sizes measured are in
   // results/BENCHMARKS.md, "Mutual pairs").
   s.neighbours.set_mutual_pairs(true, s.polymer ? 256 : 512);
