@@ -24,20 +24,48 @@ namespace {
 
 // 20³ fluid particles, jittered off the lattice by up to 0.7 spacings (so that clusters
 // of fewer than 8 form) and moving at random: 1 000 clusters or so, in 16 or 17 blocks.
-Simulation disordered_periodic_box() {
+// Oldroyd-B: random conformations c = I + a random symmetric part (eigenvalues within
+// 1 ± 0.9, positive definite), the direct scheme.
+Simulation disordered_periodic_box(bool polymer) {
   Simulation sim(parse_scene_text(
-      R"({"box": [2.0, 2.0, 2.0], "dx": 0.1, "cutoff": 0.4, "boundaries": "periodic",
-          "fluid": {"density": 1.0, "solvent_viscosity": 1.0, "sound_speed": 10.0}, "run": {"time": 1.0}})"));
+      std::string(R"({"box": [2.0, 2.0, 2.0], "dx": 0.1, "cutoff": 0.4, "boundaries": "periodic",
+          "fluid": {"density": 1.0, "solvent_viscosity": 1.0, "sound_speed": 10.0)") +
+      (polymer ? R"(, "polymer": {"viscosity": 0.5, "relaxation_time": 1.0})" : "") +
+      R"(}, "numerics": {"conformation": "direct"}, "run": {"time": 1.0}})"));
   System& s = sim.system();
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> jitter(-0.07, 0.07);
+  std::mt19937 rng(polymer ? 11 : 5);
+  std::uniform_real_distribution<double> jitter(-0.07, 0.07), part(-0.3, 0.3);
   std::normal_distribution<double> noise(0.0, 0.2);
   for (std::size_t i = 0; i < s.particles.fluid_count; ++i) {
     s.particles.position[i] = s.box().wrap(s.particles.position[i] + Vec3(jitter(rng), jitter(rng), jitter(rng)));
     s.particles.velocity[i] = Vec3(noise(rng), noise(rng), noise(rng));
+    if (!polymer) continue;
+    Mat3 a;
+    a << part(rng), part(rng), part(rng), 0, part(rng), part(rng), 0, 0, part(rng);
+    s.particles.conformation[i] = Mat3::Identity() + 0.5 * (a + a.transpose());
   }
   sim.refresh();
   return sim;
+}
+
+// max_i |a_i − b_i| / |b_i|.
+double largest_relative_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < b.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]) / std::abs(b[i]));
+  return worst;
+}
+
+// d_i = W(0) + Σ_j W(r_ij) for each fluid particle, over particles [0, partners) other than i
+// through the minimum image (x and y, and z where periodic), summed pair by pair.
+std::vector<double> brute_force_densities(const System& s, std::size_t partners) {
+  const auto& x = s.particles.position;
+  std::vector<double> d(s.particles.fluid_count, s.kernel.value(0.0));
+  for (std::size_t i = 0; i < d.size(); ++i)
+    for (std::size_t j = 0; j < partners; ++j) {
+      const double r = s.box().separation(x[i], x[j]).norm();
+      if (j != i && r < s.kernel.cutoff()) d[i] += s.kernel.value(r);
+    }
+  return d;
 }
 
 // The paper's single-sphere box at dx 0.2 (about 10⁴ fluid particles, 16 blocks), sheared,
@@ -95,7 +123,7 @@ void rebuild_list(System& s, bool mutual) {
 }
 
 TEST(MutualPairs, NewtonianPassesMatchABruteForcePairSum) {
-  Simulation sim = disordered_periodic_box();
+  Simulation sim = disordered_periodic_box(false);
   System& s = sim.system();
   ASSERT_TRUE(s.neighbours.mutual_pairs());
   ASSERT_GE(s.neighbours.block_count(), 3u);
@@ -107,17 +135,9 @@ TEST(MutualPairs, NewtonianPassesMatchABruteForcePairSum) {
   const auto& v = s.particles.velocity;
   const QuinticKernel& kernel = s.kernel;
   const double rc = kernel.cutoff();
-  // d_i = W(0) + Σ_j W(r_ij) over the minimum images within the cutoff.
-  std::vector<double> d(n, kernel.value(0.0));
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) {
-      const double r = s.box().separation(x[i], x[j]).norm();
-      if (j != i && r < rc) d[i] += kernel.value(r);
-    }
-  double worst_density = 0.0;
-  for (std::size_t i = 0; i < n; ++i) worst_density = std::max(worst_density, std::abs(engine.density[i] - d[i]) / d[i]);
+  const std::vector<double> d = brute_force_densities(s, n);
   // ~250 terms of O(d/250) each, summed in other orders: a few ulp of d.
-  EXPECT_LT(worst_density, 1e-13);
+  EXPECT_LT(largest_relative_difference(engine.density, d), 1e-13);
 
   // m a_i = Σ_j [2(D+2)η_s W'(e·v_ij)/(r d_i d_j) − W'(P_i/d_i² + P_j/d_j²)] e, P = c²(m d − ρ₀).
   const double viscous = s.solvent.pair_coefficient(), mass = s.equation_of_state.particle_mass;
@@ -147,23 +167,8 @@ TEST(MutualPairs, NewtonianPassesMatchABruteForcePairSum) {
 // part, positive definite): m a_i = Σ_j [−W'(Π_i/d_i² + Π_j/d_j²)·e + 2(D+2)η_s W'(e·v_ij)/(r d_i d_j) e],
 // Π = P I − G(c − I), and κ_i = −Σ_j (W'/d_j) v_ij eᵀ, summed here pair by pair.
 TEST(MutualPairs, OldroydBForcesAndVelocityGradientMatchABruteForcePairSum) {
-  Simulation sim(parse_scene_text(
-      R"({"box": [2.0, 2.0, 2.0], "dx": 0.1, "cutoff": 0.4, "boundaries": "periodic",
-          "fluid": {"density": 1.0, "solvent_viscosity": 1.0, "sound_speed": 10.0,
-                    "polymer": {"viscosity": 0.5, "relaxation_time": 1.0}},
-          "numerics": {"conformation": "direct"}, "run": {"time": 1.0}})"));
+  Simulation sim = disordered_periodic_box(true);
   System& s = sim.system();
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> jitter(-0.07, 0.07), part(-0.3, 0.3);
-  std::normal_distribution<double> noise(0.0, 0.2);
-  for (std::size_t i = 0; i < s.particles.fluid_count; ++i) {
-    s.particles.position[i] = s.box().wrap(s.particles.position[i] + Vec3(jitter(rng), jitter(rng), jitter(rng)));
-    s.particles.velocity[i] = Vec3(noise(rng), noise(rng), noise(rng));
-    Mat3 a;
-    a << part(rng), part(rng), part(rng), 0, part(rng), part(rng), 0, 0, part(rng);
-    s.particles.conformation[i] = Mat3::Identity() + 0.5 * (a + a.transpose());  // eigenvalues within 1 ± 0.9
-  }
-  sim.refresh();
   ASSERT_TRUE(s.neighbours.mutual_pairs());
   ASSERT_GT(mutual_entries_of_partial_clusters(s.neighbours), 0u);
   const PassResults engine = run_passes(s);
@@ -174,12 +179,8 @@ TEST(MutualPairs, OldroydBForcesAndVelocityGradientMatchABruteForcePairSum) {
   const QuinticKernel& kernel = s.kernel;
   const double rc = kernel.cutoff(), viscous = s.solvent.pair_coefficient(), mass = s.equation_of_state.particle_mass;
   const double g = 0.5 / 1.0;  // G = η_p/λ
-  std::vector<double> d(n, kernel.value(0.0));
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) {
-      const double r = s.box().separation(x[i], x[j]).norm();
-      if (j != i && r < rc) d[i] += kernel.value(r);
-    }
+  const std::vector<double> d = brute_force_densities(s, n);
+  EXPECT_LT(largest_relative_difference(engine.density, d), 1e-13);
   std::vector<Mat3> s_over_d2(n);  // Π/d²
   for (std::size_t i = 0; i < n; ++i)
     s_over_d2[i] = (s.equation_of_state.pressure(d[i]) * Mat3::Identity() -
@@ -216,22 +217,10 @@ TEST(MutualPairs, DensitiesWithWallsAndASphereMatchABruteForceKernelSum) {
   System& s = sim.system();
   ASSERT_TRUE(s.neighbours.mutual_pairs());
   const PassResults engine = run_passes(s);
-  const auto& x = s.particles.position;
-  const QuinticKernel& kernel = s.kernel;
-  double worst = 0.0;
-  std::size_t boundary_terms = 0;
-  for (std::size_t i = 0; i < s.particles.fluid_count; ++i) {
-    double d = kernel.value(0.0);
-    for (std::size_t j = 0; j < x.size(); ++j) {
-      const double r = s.box().separation(x[i], x[j]).norm();
-      if (j == i || r >= kernel.cutoff()) continue;
-      d += kernel.value(r);
-      boundary_terms += j >= s.particles.fluid_count ? 1 : 0;
-    }
-    worst = std::max(worst, std::abs(engine.density[i] - d) / d);
-  }
-  EXPECT_GT(boundary_terms, 0u);
-  EXPECT_LT(worst, 1e-13);
+  const std::vector<double> d = brute_force_densities(s, s.particles.position.size());
+  EXPECT_GT(largest_relative_difference(d, brute_force_densities(s, s.particles.fluid_count)), 0.1)
+      << "the walls and the sphere add to the densities near them";
+  EXPECT_LT(largest_relative_difference(engine.density, d), 1e-13);
 }
 
 class WalledScene : public ::testing::TestWithParam<bool> {};
@@ -316,7 +305,7 @@ INSTANTIATE_TEST_SUITE_P(Matrix, WalledScene, ::testing::Values(false, true),
 TEST(MutualPairs, OneAndTwoThreadsGiveTheSameBits) {
   for (const int scene : {0, 1, 2}) {
     const char* name = scene == 0 ? "periodic" : scene == 1 ? "walled, Newtonian" : "walled, Oldroyd-B";
-    Simulation sim = scene == 0 ? disordered_periodic_box() : sheared_sphere_scene(scene == 2);
+    Simulation sim = scene == 0 ? disordered_periodic_box(false) : sheared_sphere_scene(scene == 2);
     System& s = sim.system();
     ASSERT_TRUE(s.neighbours.mutual_pairs());
     PassResults one, two;

@@ -29,6 +29,15 @@ Simulation sheared_sphere_scene() {
   return Simulation(parse_scene_text(c.json()));
 }
 
+// The scene three steps on, its density pass just pruned (from the whole list) at these positions.
+Simulation pruned_three_steps_on() {
+  Simulation sim = sheared_sphere_scene();
+  sim.advance(3);
+  sim.system().pruned.kept.list_build = 0;
+  compute_number_density(sim.system());
+  return sim;
+}
+
 // The closest pair, over every lane, of the list's entries that the pruned copy dropped
 // (distance infinity when none): each must be at least `keep` at the current positions.
 struct DroppedPair {
@@ -133,11 +142,8 @@ TEST(PrunedEntries, DensitiesBetweenPrunesAreTheWholeListsBitForBit) {
 }
 
 TEST(PrunedEntries, AreTheListedEntriesWithinCutoffAndMarginAtThePrune) {
-  Simulation sim = sheared_sphere_scene();
+  Simulation sim = pruned_three_steps_on();
   System& s = sim.system();
-  sim.advance(3);
-  s.pruned.kept.list_build = 0;
-  compute_number_density(s);  // prunes at these positions
   const NeighbourList& list = s.neighbours;
   const double reach = s.kernel.cutoff() * (1.0 + 1e-9) + PrunedEntries::margin_of_skin * s.neighbour_skin;
   std::size_t kept = 0, boundary_kept = 0, mutual_kept = 0;
@@ -172,11 +178,8 @@ TEST(PrunedEntries, AreTheListedEntriesWithinCutoffAndMarginAtThePrune) {
 // budget the pass prunes again. A budget twice too generous would have let the first move
 // bring the pair a margin's worth within the cutoff.
 TEST(PrunedEntries, ADroppedPairMovedToTheEdgeOfTheBudgetStaysBeyondTheCutoff) {
-  Simulation sim = sheared_sphere_scene();
+  Simulation sim = pruned_three_steps_on();
   System& s = sim.system();
-  sim.advance(3);
-  s.pruned.kept.list_build = 0;
-  compute_number_density(s);  // pruned at these positions
   const double keep = s.kernel.cutoff() * (1.0 + 1e-9), margin = PrunedEntries::margin_of_skin * s.neighbour_skin;
   const DroppedPair pair = closest_dropped(s);
   ASSERT_GE(pair.distance, keep + margin);
