@@ -78,12 +78,12 @@ void full_step(benchmark::State& state) {
       prunes == 0 ? 0.0 : static_cast<double>(state.iterations()) / static_cast<double>(prunes);
   state.counters["bytes_per_particle"] = static_cast<double>(sim.system().particles.bytes()) / n;
   state.counters["list_bytes_per_particle"] =
-      static_cast<double>(sim.system().neighbours.bytes() + sim.system().within_cutoff.bytes() +
-                          sim.system().pruned.bytes()) / n;
+      static_cast<double>(sim.system().neighbours.bytes() + sim.system().pruned.bytes()) / n;
   state.SetLabel(label_of(matrix));
 }
 
-// The pieces of a step on their own (one thread, 97 336 particles): the density pass
+// The pieces of a step on their own (one thread, 97 336 particles, and 10⁶ for the pair
+// passes, where the per-particle cost grows with the size): the density pass
 // over the whole list (as when it prunes) and over its pruned copy (between prunes), the
 // force pass (+ κ for Oldroyd-B), a neighbour-list build, a whole refresh at a
 // rebuild (wrap, the spatial order, the list; the particles already in order, as after
@@ -92,9 +92,10 @@ void full_step(benchmark::State& state) {
 enum class Piece { density, density_between_prunes, forces, neighbour_build, neighbour_refresh, fluid_reorder };
 
 void step_piece(benchmark::State& state, Piece piece) {
-  const int matrix = static_cast<int>(state.range(0));
+  const int side = static_cast<int>(state.range(0));
+  const int matrix = static_cast<int>(state.range(1));
   tbb::global_control cap(tbb::global_control::max_allowed_parallelism, 1);
-  vesph::Simulation sim(periodic_box(46, matrix));
+  vesph::Simulation sim(periodic_box(side, matrix));
   sim.refresh();
   vesph::System& s = sim.system();
   std::vector<std::uint32_t> shuffled(s.particles.fluid_count);
@@ -118,15 +119,10 @@ void step_piece(benchmark::State& state, Piece piece) {
       benchmark::Counter(n * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["list_entries_per_particle"] = static_cast<double>(s.neighbours.entry_count()) / n;
   state.counters["pair_evaluations_per_particle"] = static_cast<double>(s.neighbours.pair_evaluations()) / n;
-  // The force pass evaluates only the entries the density pass kept (cutoff_entries.hpp).
-  std::size_t kept = 0;
-  for (std::size_t c = 0; c < s.neighbours.cluster_count(); ++c) kept += s.within_cutoff.fluid[c] + s.within_cutoff.boundary[c];
-  state.counters["force_pass_evaluations_per_particle"] =
-      static_cast<double>(kept * vesph::NeighbourList::cluster_width) / n;
-  // Between prunes the density pass evaluates the entries of its pruned copy.
+  // Between prunes both passes evaluate the entries of the pruned copy (pruned_entries.hpp).
   std::size_t pruned = 0;
   for (std::size_t c = 0; c < s.neighbours.cluster_count(); ++c) pruned += s.pruned.kept.fluid[c] + s.pruned.kept.boundary[c];
-  state.counters["density_pass_evaluations_per_particle"] =
+  state.counters["pass_evaluations_per_particle"] =
       static_cast<double>(pruned * vesph::NeighbourList::cluster_width) / n;
   // Mutual pairs: the fluid entries listed as mutual, and as mirrored (which no pass reads).
   std::size_t fluid = 0, mutual = 0, mirrored = 0;
@@ -139,13 +135,21 @@ void step_piece(benchmark::State& state, Piece piece) {
   state.counters["mirrored_entries"] = static_cast<double>(mirrored) / static_cast<double>(fluid);
   state.SetLabel(label_of(matrix));
 }
-BENCHMARK_CAPTURE(step_piece, density, Piece::density)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+// (side, polymer) for each piece.
+void pieces_at(benchmark::internal::Benchmark* b, std::vector<std::vector<int64_t>> side_matrix) {
+  b->ArgNames({"side", "polymer"})->Unit(benchmark::kMillisecond);
+  for (const auto& args : side_matrix) b->Args(args);
+}
+const std::vector<std::vector<int64_t>> pair_pass_sizes{{46, 0}, {46, 1}, {100, 0}};
+BENCHMARK_CAPTURE(step_piece, density, Piece::density)->Apply([](auto* b) { pieces_at(b, pair_pass_sizes); });
 BENCHMARK_CAPTURE(step_piece, density_between_prunes, Piece::density_between_prunes)
-    ->ArgName("polymer")->Arg(0)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(step_piece, forces, Piece::forces)->ArgName("polymer")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(step_piece, neighbour_build, Piece::neighbour_build)->ArgName("polymer")->Arg(0)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(step_piece, neighbour_refresh, Piece::neighbour_refresh)->ArgName("polymer")->Arg(0)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(step_piece, fluid_reorder, Piece::fluid_reorder)->ArgName("polymer")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+    ->Apply([](auto* b) { pieces_at(b, {{46, 0}, {100, 0}}); });
+BENCHMARK_CAPTURE(step_piece, forces, Piece::forces)->Apply([](auto* b) { pieces_at(b, pair_pass_sizes); });
+BENCHMARK_CAPTURE(step_piece, neighbour_build, Piece::neighbour_build)->Apply([](auto* b) { pieces_at(b, {{46, 0}}); });
+BENCHMARK_CAPTURE(step_piece, neighbour_refresh, Piece::neighbour_refresh)
+    ->Apply([](auto* b) { pieces_at(b, {{46, 0}}); });
+BENCHMARK_CAPTURE(step_piece, fluid_reorder, Piece::fluid_reorder)
+    ->Apply([](auto* b) { pieces_at(b, {{46, 0}, {46, 1}, {46, 2}}); });
 
 BENCHMARK(full_step)
     ->ArgNames({"side", "threads", "polymer"})

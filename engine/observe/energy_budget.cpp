@@ -73,7 +73,6 @@ template <bool Polymer, bool Spheres>
   const double* v = in.v;
   const Lanes3 vi = lane_vectors_of(m, v);
   const Lanes inv_di = lanes_of(m, [&](std::uint32_t i) { return in.inv_d[i]; });
-  const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
   const Lanes viscous_over_di = in.viscous * inv_di, viscous_over_di2 = viscous_over_di * inv_di;
   std::array<Lanes, 6> pi_i, tau_i;
   for (int k = 0; k < 6; ++k) {
@@ -103,10 +102,13 @@ template <bool Polymer, bool Spheres>
       s.polymer_fluid += dw * (vx * te.x + vy * te.y + vz * te.z);
     }
   });
-  for_each_cluster_entry(list, x, c, list.boundary_begin(c), list.cluster_end(c),
-                         [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
+  const Lanes3 xi = lane_vectors_of(m, x->data());
+  for_each_cluster_entry_of(list, list.entries(), x, c, list.boundary_begin(c), list.cluster_end(c),
+                            [&](std::size_t k, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+                                const Lanes& r2) {
     const auto [inv_r, ex, ey, ez, dw] = pair_geometry(in.kernel, rx, ry, rz, r2);
-    const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz);
+    const Vec3& shift = list.shift_of_image()[NeighbourList::image_of(list.entries()[k])];
+    const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, shift, vi, xi);
     const Lanes vx = vi.x - no_slip.velocity.x, vy = vi.y - no_slip.velocity.y, vz = vi.z - no_slip.velocity.z;
     const Vec3& sb = no_slip.rigid;
     const Lanes ux = vi.x - sb.x(), uy = vi.y - sb.y(), uz = vi.z - sb.z();  // v_i − S_b

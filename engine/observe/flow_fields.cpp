@@ -38,7 +38,6 @@ template <bool Spheres>
   const std::uint32_t* m = list.cluster_members(c);
   const Lanes3 vi = lane_vectors_of(m, v);
   const Lanes inv_di = lanes_of(m, [&](std::uint32_t i) { return inv_d[i]; });
-  const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
   ClusterFlowSums s;
   for (Lanes& k : s.kappa) k = 0.0;
 
@@ -50,11 +49,14 @@ template <bool Spheres>
     s.theta += fluid_pair_viscous_power(w, ex * vx + ey * vy + ez * vz, inv_r);
     add_velocity_gradient_term(s.kappa, w, vx, vy, vz, ex, ey, ez);
   });
-  for_each_cluster_entry(list, x, c, list.boundary_begin(c), list.cluster_end(c),
-                         [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
+  const Lanes3 xi = lane_vectors_of(m, x->data());
+  for_each_cluster_entry_of(list, list.entries(), x, c, list.boundary_begin(c), list.cluster_end(c),
+                            [&](std::size_t k, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+                                const Lanes& r2) {
     const auto [inv_r, ex, ey, ez, dw] = pair_geometry(kernel, rx, ry, rz, r2);
     const Lanes w = dw * inv_di;
-    const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz);
+    const Vec3& shift = list.shift_of_image()[NeighbourList::image_of(list.entries()[k])];
+    const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, shift, vi, xi);
     const Lanes vx = vi.x - no_slip.velocity.x, vy = vi.y - no_slip.velocity.y, vz = vi.z - no_slip.velocity.z;
     const Lanes e_rigid = ex * (vi.x - no_slip.rigid.x()) + ey * (vi.y - no_slip.rigid.y()) +
                           ez * (vi.z - no_slip.rigid.z());

@@ -27,24 +27,43 @@ class BoundaryPartner {
   // x_j − X for a sphere boundary particle.
   [[nodiscard]] const Vec3& offset(std::size_t j) const { return spheres_->offset[j - sphere_begin_]; }
 
-  // v_j* (and its extrapolation ratio) for boundary particle j seen by the fluid particles in the lanes: their
-  // velocities vi and heights zi, r = x_i − x_j through the pair's image.
-  // Spheres = false: the scene has none, so j is a wall particle.
-  template <bool Spheres>
-  [[nodiscard]] NoSlipVelocity velocity(std::size_t j, const Lanes3& vi, const Lanes& zi, const Lanes& rx, const Lanes& ry,
-                                const Lanes& rz) const {
-    if constexpr (Spheres) {
-      if (j >= sphere_begin_) {
-        const std::size_t k = sphere_of(j);
-        const Vec3& rj = offset(j);
-        return sphere_partner_velocity(rule_, vi, {rx + rj.x(), ry + rj.y(), rz + rj.z()}, rj, spheres_->radius,
-                                       spheres_->velocity[k], spheres_->spin[k]);
-      }
-    }
+  // The centre of sphere boundary particle j's sphere as the fluid particles of a pair see it,
+  // through the pair's image `shift`: X + (the particle's own periodic shift) + shift. Every
+  // boundary particle of the sphere seen through one image gives the same point, so the
+  // fluid's side of their pairs (sphere_side) is a function of the sphere and the image only,
+  // whichever of its particles a pass meets first.
+  [[nodiscard]] Vec3 centre_seen(std::size_t j, const Vec3& shift) const {
+    return spheres_->centre[sphere_of(j)] + (spheres_->image[j - sphere_begin_] + shift);
+  }
+  // The fluid particles at xi (lanes) against the sphere of boundary particle j, whose centre
+  // they see at `centre`.
+  [[nodiscard]] SphereFluidSide sphere_side(std::size_t j, const Vec3& centre, const Lanes3& xi) const {
+    const std::size_t k = sphere_of(j);
+    return sphere_fluid_side({xi.x - centre.x(), xi.y - centre.y(), xi.z - centre.z()}, spheres_->radius,
+                             spheres_->velocity[k], spheres_->spin[k]);
+  }
+  // v_j* (and its extrapolation ratio) for sphere boundary particle j seen by fluid particles
+  // with velocities vi and that side.
+  [[nodiscard]] NoSlipVelocity sphere_velocity(std::size_t j, const SphereFluidSide& fluid, const Lanes3& vi) const {
+    const std::size_t k = sphere_of(j);
+    return sphere_partner_velocity(rule_, vi, fluid, offset(j), spheres_->radius, spheres_->velocity[k],
+                                   spheres_->spin[k]);
+  }
+  // v_j* for wall particle j seen by fluid particles with velocities vi at heights zi.
+  [[nodiscard]] NoSlipVelocity wall_velocity(std::size_t j, const Lanes3& vi, const Lanes& zi) const {
     const bool top = j >= top_begin_;
     const Lanes fluid_distance = top ? top_ - zi : zi;
     const double wall_distance = top ? x_[j].z() - top_ : -x_[j].z();
     return wall_partner_velocity(rule_, vi, top ? v_top_ : v_bottom_, fluid_distance, wall_distance);
+  }
+  // Either, for boundary particle j seen through `shift` by fluid particles at xi with
+  // velocities vi. Spheres = false: the scene has none, so j is a wall particle.
+  template <bool Spheres>
+  [[nodiscard]] NoSlipVelocity velocity(std::size_t j, const Vec3& shift, const Lanes3& vi, const Lanes3& xi) const {
+    if constexpr (Spheres) {
+      if (j >= sphere_begin_) return sphere_velocity(j, sphere_side(j, centre_seen(j, shift), xi), vi);
+    }
+    return wall_velocity(j, vi, xi.z);
   }
 
  private:

@@ -16,7 +16,7 @@ namespace {
 // mutual pairs); the list's mirrored ones after them are not read.
 struct EntrySource {
   const std::uint32_t* entries;
-  const CutoffEntries* pruned;  // null: the whole list
+  const KeptEntries* pruned;  // the pruned copy between prunes; null: the whole list
   [[nodiscard]] std::size_t mutual_begin(const NeighbourList& list, std::size_t c) const {
     return pruned ? list.cluster_begin(c) + pruned->one_sided(c) : list.mutual_begin(c);
   }
@@ -28,39 +28,29 @@ struct EntrySource {
   }
 };
 
-// An entry kept when a lane is closer than `r2`: written in every case, the count
-// advancing only for those kept, so that the copy needs no branch.
-struct EntryCopy {
-  CutoffEntries& into;
-  Lanes r2;
-};
-
 // d_i = Σ_j W(r_ij) for each member of cluster c over its fluid and boundary partners,
-// the self term W(0) among them, read from `from`; and, as each entry's distances are at
-// hand, the entries the force pass of these positions reads copied without a branch:
-// between prunes those with a member within the cutoff into `within` (cutoff_entries.hpp),
-// on a prune (Prune) those within cutoff + margin into the pruned copy, which the force
-// pass then reads instead (its few extra entries add exact zeros). One copy a pass: a
-// second cost a prune pass 40 % more. A mutual entry (Mutual) also adds its W, from the
-// members only, to the partner's lanes in `reactions`. Flattened: the vector arithmetic is
-// only fast once every call in it is inlined, which GCC's size heuristics otherwise stop
-// short of.
+// the self term W(0) among them, read from `from`. On a prune (Prune, from the whole
+// list), as each entry's distances are at hand, those with a lane closer than `prune_r2`
+// are copied into `prune_into` without a branch: each is written, the count advancing only
+// for those kept. A mutual entry (Mutual) also adds its W, from the members only, to the
+// partner's lanes in `reactions`. Flattened: the vector arithmetic is only fast once every
+// call in it is inlined, which GCC's size heuristics otherwise stop short of.
 template <bool Prune, bool Mutual>
 [[gnu::flatten, gnu::noinline]] Lanes kernel_sums(const NeighbourList& list, const Vec3* x, std::size_t c,
                                                   const QuinticKernel kernel, const EntrySource from,
-                                                  const EntryCopy within, const EntryCopy pruned,
+                                                  KeptEntries& prune_into, const Lanes prune_r2,
                                                   MutualReactions<1>* reactions) {
   Lanes sum = 0.0;
   const std::uint32_t* entries = from.entries;
-  CutoffEntries& into = Prune ? pruned.into : within.into;
-  std::uint32_t* kept = into.entries.data();
-  const Lanes keep_r2 = Prune ? pruned.r2 : within.r2;
+  std::uint32_t* kept = prune_into.entries.data();
   const std::size_t fluid_begin = list.cluster_begin(c), boundary_begin = list.boundary_begin(c);
   std::size_t fluid_end = fluid_begin, boundary_end = boundary_begin;
   auto keep = [&](std::size_t k, const Lanes& r2) {
-    std::size_t& end = k < boundary_begin ? fluid_end : boundary_end;
-    kept[end] = entries[k];
-    end += stdx::any_of(r2 < keep_r2) ? 1 : 0;
+    if constexpr (Prune) {
+      std::size_t& end = k < boundary_begin ? fluid_end : boundary_end;
+      kept[end] = entries[k];
+      end += stdx::any_of(r2 < prune_r2) ? 1 : 0;
+    }
   };
   auto own_side = [&](std::size_t k, std::uint32_t, const Lanes&, const Lanes&, const Lanes&, const Lanes& r2) {
     sum += kernel.value(stdx::sqrt(r2));
@@ -81,13 +71,15 @@ template <bool Prune, bool Mutual>
     });
   }
   for_each_cluster_entry_of(list, entries, x, c, boundary_begin, from.boundary_end(list, c), own_side);
-  into.fluid[c] = static_cast<std::uint32_t>(fluid_end - fluid_begin);
-  into.mutual[c] = static_cast<std::uint32_t>(fluid_end - one_sided_end);
-  into.boundary[c] = static_cast<std::uint32_t>(boundary_end - boundary_begin);
+  if constexpr (Prune) {
+    prune_into.fluid[c] = static_cast<std::uint32_t>(fluid_end - fluid_begin);
+    prune_into.mutual[c] = static_cast<std::uint32_t>(fluid_end - one_sided_end);
+    prune_into.boundary[c] = static_cast<std::uint32_t>(boundary_end - boundary_begin);
+  }
   return sum;
 }
 
-void size_for(CutoffEntries& copy, const NeighbourList& list) {
+void size_for(KeptEntries& copy, const NeighbourList& list) {
   copy.entries.resize(list.entry_count());
   copy.fluid.resize(list.cluster_count());
   copy.boundary.resize(list.cluster_count());
@@ -103,25 +95,23 @@ void compute_number_density(System& system) {
   const EquationOfState eos = system.equation_of_state;
   const NeighbourList& list = system.neighbours;
   const OldroydB* polymer = system.polymer ? &*system.polymer : nullptr;
-  CutoffEntries& within = system.within_cutoff;
-  size_for(within, list);
-  // Kept: an entry with a lane closer than the cutoff, by a relative 1e-9 so that every
-  // entry dropped has q = r/h ≥ 3 beyond rounding, where W' is exactly zero.
-  const double keep = kernel.cutoff() * (1.0 + 1e-9);
-  // The pruned copy holds while no dropped pair has closed in by more than the margin, so
-  // each one dropped is still beyond `keep`, where W is exactly zero.
+  // The pruned copy holds while no dropped pair has closed in by more than the margin.
+  // Kept: an entry with a lane closer than cutoff + margin, by a relative 1e-9 of the
+  // cutoff, so that each one dropped is still beyond the cutoff with q = r/h ≥ 3 beyond
+  // rounding, where W and W' are exactly zero.
   PrunedEntries& pruned = system.pruned;
   const double margin = PrunedEntries::margin_of_skin * system.neighbour_skin;
-  const bool prune = pruned.kept.list_build != list.builds() || !(system.time >= pruned.kept.time) ||
-                     list.moved_beyond(p.position, pruned.positions, margin, system.time - pruned.kept.time);
+  const double keep = kernel.cutoff() * (1.0 + 1e-9) + margin;
+  const bool prune = pruned.kept.list_build != list.builds() || !(system.time >= pruned.kept.pruned_at) ||
+                     list.moved_beyond(p.position, pruned.positions, margin, system.time - pruned.kept.pruned_at);
   if (prune) size_for(pruned.kept, list);
   const EntrySource from{prune ? list.entries() : pruned.kept.entries.data(), prune ? nullptr : &pruned.kept};
-  const EntryCopy within_copy{within, Lanes(keep * keep)}, pruned_copy{pruned.kept, Lanes((keep + margin) * (keep + margin))};
+  const Lanes prune_r2(keep * keep);
   // Mutual pairs: what earlier clusters of the block added (null without).
   auto density_of_cluster = [&](std::size_t c, MutualReactions<1>* reactions) {
     auto sums = [&]<bool Prune>() {
-      return reactions ? kernel_sums<Prune, true>(list, x, c, kernel, from, within_copy, pruned_copy, reactions)
-                       : kernel_sums<Prune, false>(list, x, c, kernel, from, within_copy, pruned_copy, reactions);
+      return reactions ? kernel_sums<Prune, true>(list, x, c, kernel, from, pruned.kept, prune_r2, reactions)
+                       : kernel_sums<Prune, false>(list, x, c, kernel, from, pruned.kept, prune_r2, reactions);
     };
     const Lanes density = prune ? sums.template operator()<true>() : sums.template operator()<false>();
     const std::uint32_t* members = list.cluster_members(c);
@@ -150,11 +140,11 @@ void compute_number_density(System& system) {
   } else {
     parallel_over(list.cluster_count(), [&](std::size_t c) { density_of_cluster(c, nullptr); }, kClusterGrain);
   }
-  // The force pass of these positions reads the copy just made (compute_forces).
-  CutoffEntries& made = prune ? pruned.kept : within;
-  made.list_build = list.builds();
-  made.time = system.time;
+  // The force pass of these positions reads the pruned copy too (compute_forces).
+  pruned.density_pass_time = system.time;
   if (prune) {
+    pruned.kept.list_build = list.builds();
+    pruned.kept.pruned_at = system.time;
     pruned.positions = p.position;
     ++pruned.prunes;
   }

@@ -1,6 +1,7 @@
 #include "engine/step/force_phase.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -67,7 +68,7 @@ using PairReactions = MutualReactions<Polymer ? 12 : 3>;
 // With mutual pairs a mutual entry's reaction, from the members only, goes to the partner's
 // lanes in `reactions`. Flattened for the reason kernel_sums (density_phase.cpp) is.
 template <bool Polymer, bool Mutual>
-[[gnu::flatten, gnu::noinline]] FluidPairSums fluid_pair_sums(const NeighbourList& list, const CutoffEntries& within,
+[[gnu::flatten, gnu::noinline]] FluidPairSums fluid_pair_sums(const NeighbourList& list, const KeptEntries& kept,
                                                                const Vec3* x, std::size_t c, const FluidPairData in,
                                                                PairReactions<Polymer>* reactions) {
   const QuinticKernel kernel = in.kernel;
@@ -83,7 +84,7 @@ template <bool Polymer, bool Mutual>
   Lanes pi_scalar = 0.0;  // P_i/d_i² (Newtonian)
   if constexpr (!Polymer) pi_scalar = lanes_of(m, [&](std::uint32_t i) { return p_over_d2[i]; });
   FluidPairSums s;
-  const std::size_t begin = list.cluster_begin(c), mutual_begin = begin + within.one_sided(c);
+  const std::size_t begin = list.cluster_begin(c), mutual_begin = begin + kept.one_sided(c);
   // The Newtonian pair force on the members, along e.
   auto pressure_and_viscous_along = [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
                                         const Lanes& r2) {
@@ -118,7 +119,7 @@ template <bool Polymer, bool Mutual>
     add_velocity_gradient_term(s.kappa, dw * inv_dj, vx, vy, vz, ex, ey, ez);
     return PolymerPair{g, vx, vy, vz, viscous_part, pi_j_e};
   };
-  for_each_cluster_entry_of(list, within.entries.data(), x, c, begin, mutual_begin,
+  for_each_cluster_entry_of(list, kept.entries.data(), x, c, begin, mutual_begin,
                             [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
                                 const Lanes& r2) {
     if constexpr (!Polymer) {
@@ -135,7 +136,7 @@ template <bool Polymer, bool Mutual>
     std::array<Lanes, 6> pi_i;  // Π_i/d_i²
     for (int k = 0; k < 6; ++k) pi_i[k] = lanes_of(m, [&](std::uint32_t i) { return stress[6 * i + k]; });
     const Lanes inv_di = lanes_of(m, [&](std::uint32_t i) { return inv_d[i]; });
-    for_each_cluster_entry_of(list, within.entries.data(), x, c, mutual_begin, begin + within.fluid[c],
+    for_each_cluster_entry_of(list, kept.entries.data(), x, c, mutual_begin, begin + kept.fluid[c],
                               [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
                                   const Lanes& r2) {
       const PolymerPair t = polymer_terms(j, rx, ry, rz, r2);
@@ -156,7 +157,7 @@ template <bool Polymer, bool Mutual>
   }
   if constexpr (Mutual && !Polymer) {
     const Lanes members = member_lanes(list.cluster_size(c));
-    for_each_cluster_entry_of(list, within.entries.data(), x, c, mutual_begin, begin + within.fluid[c],
+    for_each_cluster_entry_of(list, kept.entries.data(), x, c, mutual_begin, begin + kept.fluid[c],
                               [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
                                   const Lanes& r2) {
       const auto [g, along_all] = pressure_and_viscous_along(j, rx, ry, rz, r2);
@@ -182,11 +183,11 @@ template <bool Polymer, bool Mutual>
 // torque are summed over the lanes once per run of them. Drag: the scene's no-slip rule
 // is taken implicitly in the kicks, so the pairs' viscous stiffness is summed too.
 template <bool Polymer, bool Spheres, bool Drag>
-[[gnu::flatten, gnu::noinline]] void add_boundary_pairs(const NeighbourList& list, const CutoffEntries& within,
+[[gnu::flatten, gnu::noinline]] void add_boundary_pairs(const NeighbourList& list, const KeptEntries& kept,
                                                         const Vec3* x, std::size_t c, const FluidPairData in,
                                                         const BoundaryPartner& boundary, std::size_t sphere_count,
                                                         FluidPairSums& s, Reactions& out) {
-  const std::size_t begin = list.boundary_begin(c), end = begin + within.boundary[c];
+  const std::size_t begin = list.boundary_begin(c), end = begin + kept.boundary[c];
   if (begin == end) return;
   const QuinticKernel kernel = in.kernel;
   const std::uint32_t* m = list.cluster_members(c);
@@ -194,7 +195,7 @@ template <bool Polymer, bool Spheres, bool Drag>
   const double* vd = in.v;
   const Lanes3 vi = lane_vectors_of(m, vd);
   const Lanes inv_di = lanes_of(m, [&](std::uint32_t i) { return in.inv_d[i]; });
-  const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
+  const Lanes3 xi = lane_vectors_of(m, x->data());
   const Lanes viscous_inv_di2 = in.viscous * inv_di * inv_di;
   // 2Π_i/d_i²: P_i/d_i² (Newtonian) or its six components (Oldroyd-B).
   std::array<Lanes, 6> two_stress;
@@ -207,6 +208,10 @@ template <bool Polymer, bool Spheres, bool Drag>
   constexpr std::size_t no_sphere = ~std::size_t{0};
   std::size_t run_sphere = no_sphere;
   Lanes3 run_force{0.0, 0.0, 0.0}, run_torque{0.0, 0.0, 0.0};
+  // The fluid's side of the pairs with the sphere last met, and where its centre was seen:
+  // the same for each of its boundary particles seen through the same image.
+  SphereFluidSide sphere_side;
+  Vec3 side_centre = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   auto end_run = [&] {
     if (run_sphere == no_sphere) return;
     if (out.sphere.empty()) out.sphere.assign(sphere_count, SphereReaction{});
@@ -217,12 +222,24 @@ template <bool Polymer, bool Spheres, bool Drag>
                                           sum_of_lanes(run_torque.z, members));
     run_force = run_torque = {0.0, 0.0, 0.0};
   };
-  for_each_cluster_entry_of(list, within.entries.data(), x, c, begin, end,
-                            [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+  for_each_cluster_entry_of(list, kept.entries.data(), x, c, begin, end,
+                            [&](std::size_t k, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
                                 const Lanes& r2) {
     const auto [inv_r, ex, ey, ez, dw] = pair_geometry(kernel, rx, ry, rz, r2);
     const bool sphere = Spheres && boundary.is_sphere(j);
-    const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, vi, zi, rx, ry, rz);
+    const NoSlipVelocity no_slip = [&] {
+      if constexpr (Spheres) {
+        if (sphere) {
+          const Vec3 centre = boundary.centre_seen(j, list.shift_of_image()[NeighbourList::image_of(kept.entries[k])]);
+          if (centre != side_centre) {  // NaN at first: never equal
+            sphere_side = boundary.sphere_side(j, centre, xi);
+            side_centre = centre;
+          }
+          return boundary.sphere_velocity(j, sphere_side, vi);
+        }
+      }
+      return boundary.wall_velocity(j, vi, xi.z);
+    }();
     const Lanes3& vj = no_slip.velocity;
     const Lanes vx = vi.x - vj.x, vy = vi.y - vj.y, vz = vi.z - vj.z;
     const Lanes viscous_coefficient = boundary_viscous_coefficient(inv_r, dw, viscous_inv_di2);
@@ -294,20 +311,19 @@ WallForces forces(System& system) {
 
   const bool store_drag = !p.boundary_drag.empty();
   const NeighbourList& list = system.neighbours;
-  // The density pass's copy of these positions: the entries within the cutoff, or, when it
-  // has just pruned, the pruned ones (a few more, which add exact zeros: the same bits).
-  const bool fresh = system.within_cutoff.found_for(list.builds(), system.time);
-  if (!fresh && !system.pruned.kept.found_for(list.builds(), system.time))
-    throw std::logic_error("compute_forces: the density pass has not run on these positions (its cutoff entries are "
+  // The density pass's pruned copy of these positions' entries (those it dropped add exact
+  // zeros here too: the same bits as the whole list).
+  if (!system.pruned.holds_for(list.builds(), system.time))
+    throw std::logic_error("compute_forces: the density pass has not run on these positions (its pruned entries are "
                            "of another list or time)");
-  const CutoffEntries& within = fresh ? system.within_cutoff : system.pruned.kept;
+  const KeptEntries& kept = system.pruned.kept;
   const bool mutual = list.mutual_pairs();
   // Mutual pairs: what earlier clusters of the block exerted (null without).
   auto forces_of_cluster = [&](std::size_t c, Reactions& out, PairReactions<Polymer>* reactions) {
-    FluidPairSums sums = reactions ? fluid_pair_sums<Polymer, true>(list, within, x, c, fluid, reactions)
-                                   : fluid_pair_sums<Polymer, false>(list, within, x, c, fluid, reactions);
-    if (store_drag) add_boundary_pairs<Polymer, Spheres, true>(list, within, x, c, fluid, boundary, sphere_count, sums, out);
-    else add_boundary_pairs<Polymer, Spheres, false>(list, within, x, c, fluid, boundary, sphere_count, sums, out);
+    FluidPairSums sums = reactions ? fluid_pair_sums<Polymer, true>(list, kept, x, c, fluid, reactions)
+                                   : fluid_pair_sums<Polymer, false>(list, kept, x, c, fluid, reactions);
+    if (store_drag) add_boundary_pairs<Polymer, Spheres, true>(list, kept, x, c, fluid, boundary, sphere_count, sums, out);
+    else add_boundary_pairs<Polymer, Spheres, false>(list, kept, x, c, fluid, boundary, sphere_count, sums, out);
     const std::uint32_t* members = list.cluster_members(c);
     for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
       const std::size_t i = members[lane];

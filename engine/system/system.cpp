@@ -30,7 +30,6 @@ System make_system(const SceneSpec& spec) {
            .shear_rate = spec.shear_rate,
            .neighbour_skin = spec.numerics.neighbour_skin * spec.cutoff,
            .neighbours = {},
-           .within_cutoff = {},
            .pruned = {},
            .neighbours_built_at = 0.0,
            .domain = nullptr};

@@ -11,7 +11,6 @@
 #include "engine/fluid/oldroyd_b.hpp"
 #include "engine/fluid/solvent.hpp"
 #include "engine/kernel/quintic.hpp"
-#include "engine/neighbour/cutoff_entries.hpp"
 #include "engine/neighbour/neighbour_list.hpp"
 #include "engine/neighbour/pruned_entries.hpp"
 #include "engine/scene/scene_spec.hpp"
@@ -41,8 +40,7 @@ struct System {
   double shear_rate = 0.0;  // γ̇ the walls impose (0: unsheared); the neighbour list discounts its affine motion
   double neighbour_skin = 0.0;  // the neighbour list's reach beyond the cutoff (length)
   NeighbourList neighbours;
-  CutoffEntries within_cutoff;  // the density pass's, which the force pass of the same positions reads
-  PrunedEntries pruned;         // the density pass's own, between list builds
+  PrunedEntries pruned;  // the density pass's, which both passes read between prunes
   double neighbours_built_at = 0.0;  // time of the last neighbour-list build
   // Absent ⇒ the whole box on this process. Present: this rank's slab of a run over
   // several (decompose_over_ranks), shared by the copies a test makes of a System.

@@ -68,6 +68,14 @@ std::vector<double> brute_force_densities(const System& s, std::size_t partners)
   return d;
 }
 
+// The brute-force densities of the fluid among itself, checked against the passes' (~250 terms
+// of O(d/250) each, summed in other orders: a few ulp of d); the force checks build on them.
+std::vector<double> checked_fluid_densities(const System& s, const std::vector<double>& engine_density) {
+  std::vector<double> d = brute_force_densities(s, s.particles.fluid_count);
+  EXPECT_LT(largest_relative_difference(engine_density, d), 1e-13);
+  return d;
+}
+
 // The paper's single-sphere box at dx 0.2 (about 10⁴ fluid particles, 16 blocks), sheared,
 // a few steps on: walls, a sphere, a disordered flow and (Oldroyd-B, De 1) stresses.
 Simulation sheared_sphere_scene(bool polymer) {
@@ -135,9 +143,7 @@ TEST(MutualPairs, NewtonianPassesMatchABruteForcePairSum) {
   const auto& v = s.particles.velocity;
   const QuinticKernel& kernel = s.kernel;
   const double rc = kernel.cutoff();
-  const std::vector<double> d = brute_force_densities(s, n);
-  // ~250 terms of O(d/250) each, summed in other orders: a few ulp of d.
-  EXPECT_LT(largest_relative_difference(engine.density, d), 1e-13);
+  const std::vector<double> d = checked_fluid_densities(s, engine.density);
 
   // m a_i = Σ_j [2(D+2)η_s W'(e·v_ij)/(r d_i d_j) − W'(P_i/d_i² + P_j/d_j²)] e, P = c²(m d − ρ₀).
   const double viscous = s.solvent.pair_coefficient(), mass = s.equation_of_state.particle_mass;
@@ -179,8 +185,7 @@ TEST(MutualPairs, OldroydBForcesAndVelocityGradientMatchABruteForcePairSum) {
   const QuinticKernel& kernel = s.kernel;
   const double rc = kernel.cutoff(), viscous = s.solvent.pair_coefficient(), mass = s.equation_of_state.particle_mass;
   const double g = 0.5 / 1.0;  // G = η_p/λ
-  const std::vector<double> d = brute_force_densities(s, n);
-  EXPECT_LT(largest_relative_difference(engine.density, d), 1e-13);
+  const std::vector<double> d = checked_fluid_densities(s, engine.density);
   std::vector<Mat3> s_over_d2(n);  // Π/d²
   for (std::size_t i = 0; i < n; ++i)
     s_over_d2[i] = (s.equation_of_state.pressure(d[i]) * Mat3::Identity() -
@@ -234,12 +239,11 @@ TEST_P(WalledScene, MutualPairsAgreeWithTheOneSidedListWithWallsAndASphere) {
   rebuild_list(s, true);
   ASSERT_GT(mutual_entries_of_partial_clusters(s.neighbours), 0u);
   const PassResults mutual = run_passes(s);  // prunes: reads the whole list
-  // Again at the same positions: the density pass reads its pruned copy, the force pass the
-  // cutoff entries, and the entries they leave out add exact zeros on both sides.
-  const PassResults mutual_from_copies = run_passes(s);
-  EXPECT_EQ(mutual.density, mutual_from_copies.density);
-  EXPECT_EQ(mutual.acceleration, mutual_from_copies.acceleration);
-  EXPECT_EQ(mutual.kappa, mutual_from_copies.kappa);
+  // Again at the same positions: the density pass reads its pruned copy instead of the whole
+  // list, and the entries it leaves out add exact zeros on both sides of a mutual pair. (The
+  // force pass reads that copy both times; pruned_entries_test holds it to the whole list.)
+  const PassResults mutual_from_copy = run_passes(s);
+  EXPECT_EQ(mutual.density, mutual_from_copy.density);
   std::size_t mutual_entries = 0, fluid_entries = 0;
   for (std::size_t c = 0; c < s.neighbours.cluster_count(); ++c) {
     mutual_entries += s.neighbours.mirrored_begin(c) - s.neighbours.mutual_begin(c);

@@ -5,8 +5,8 @@
 // 1/d, and the entries the force pass reads, equal bit for bit those of a pass over the
 // whole list at the same positions (Π/d² follows from d; the step's last half kick has
 // moved c on since its pass); the pruned copy is read at some steps and renewed at
-// others. And the copy holds the listed entries within cutoff + margin at its prune, in
-// the list's order.
+// others. The copy holds the listed entries within cutoff + margin at its prune, in the
+// list's order, and the force pass over it gives, bit for bit, what the whole list gives.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,14 +17,15 @@
 
 #include "engine/run/simulation.hpp"
 #include "engine/step/density_phase.hpp"
+#include "engine/step/force_phase.hpp"
 #include "tests/engine/sphere_scenes.hpp"
 
 namespace vesph {
 namespace {
 
-Simulation sheared_sphere_scene() {
+Simulation sheared_sphere_scene(double deborah = 1.0) {
   test::SphereCase c;
-  c.deborah = 1.0;
+  c.deborah = deborah;
   c.strain = 0.5;
   return Simulation(parse_scene_text(c.json()));
 }
@@ -47,7 +48,7 @@ struct DroppedPair {
 };
 DroppedPair closest_dropped(const System& s) {
   const NeighbourList& list = s.neighbours;
-  const CutoffEntries& kept = s.pruned.kept;
+  const KeptEntries& kept = s.pruned.kept;
   const auto& x = s.particles.position;
   DroppedPair closest;
   auto scan = [&](std::size_t c, std::size_t begin, std::size_t end, std::uint32_t n) {
@@ -103,20 +104,19 @@ TEST(PrunedEntries, DensitiesBetweenPrunesAreTheWholeListsBitForBit) {
   const double keep = s.kernel.cutoff() * (1.0 + 1e-9), margin = PrunedEntries::margin_of_skin * s.neighbour_skin;
   double least_slack = std::numeric_limits<double>::infinity();  // of a dropped pair beyond `keep`, in margins
   for (int step = 0; step < 60; ++step) {
-    const double pruned_at = s.pruned.kept.time;
+    const double pruned_at = s.pruned.kept.pruned_at;
     const std::size_t build = s.neighbours.builds();
     sim.advance(1);
     // The step's last density pass: at the positions the particles have now.
-    if (s.neighbours.builds() == build) (s.pruned.kept.time == pruned_at ? read : renewed) += 1;
+    if (s.neighbours.builds() == build) (s.pruned.kept.pruned_at == pruned_at ? read : renewed) += 1;
     const double closest = closest_dropped(s).distance;
     ASSERT_GE(closest, keep) << "step " << step << ": a dropped pair within the cutoff";
     least_slack = std::min(least_slack, (closest - keep) / margin);
     const Particles stepped = s.particles;
-    // What the force pass of these positions reads: every listed entry with a member
-    // within the cutoff, in the list's order (others add exact zeros).
-    const CutoffEntries& read_by_forces =
-        s.within_cutoff.found_for(s.neighbours.builds(), s.time) ? s.within_cutoff : s.pruned.kept;
-    ASSERT_TRUE(read_by_forces.found_for(s.neighbours.builds(), s.time)) << "step " << step;
+    // The copy both passes of these positions read holds every listed entry with a member
+    // within the cutoff now, in the list's order (the others it holds add exact zeros).
+    const KeptEntries& read_by_forces = s.pruned.kept;
+    ASSERT_TRUE(s.pruned.holds_for(s.neighbours.builds(), s.time)) << "step " << step;
     const NeighbourList& list = s.neighbours;
     for (std::size_t c = 0; c < list.cluster_count(); ++c) {
       const auto* copy = read_by_forces.entries.data();
@@ -170,6 +170,90 @@ TEST(PrunedEntries, AreTheListedEntriesWithinCutoffAndMarginAtThePrune) {
   EXPECT_LT(static_cast<double>(kept), static_cast<double>(list.entry_count()));
   std::printf("  pruned to %zu of %zu entries (%.3f)\n", kept, list.entry_count(),
               static_cast<double>(kept) / static_cast<double>(list.entry_count()));
+}
+
+// The force pass over the pruned copy, at steps where the copy was made at earlier
+// positions and at steps where the density pass has just renewed it, against the same pass
+// with every listed entry "kept" (but the mirrored ones, which hold mutual pairs again):
+// accelerations, κ, the implicit drag, the wall reactions and the sphere's force and
+// torque, bit for bit, for either matrix; the copy has dropped fluid, wall and sphere
+// entries. The test's extra passes follow the step's last half kick, so the run goes on
+// from their (equal) forces rather than the step's own; the comparison does not depend on it.
+class ForcePassOverThePrunedCopy : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ForcePassOverThePrunedCopy, EqualsItOverTheWholeListBitForBit) {
+  Simulation sim = sheared_sphere_scene(GetParam() ? 1.0 : 0.0);
+  System& s = sim.system();
+  ASSERT_EQ(s.polymer.has_value(), GetParam());
+  ASSERT_FALSE(s.particles.boundary_drag.empty());
+  const std::size_t first_sphere = s.particles.first_sphere_boundary();
+  std::size_t read = 0, renewed = 0;
+  for (int step = 0; step < 12; ++step) {
+    sim.advance(1);
+    const std::size_t prunes = s.pruned.prunes;
+    compute_number_density(s);  // the step's own pass again: the copy holds (same positions)
+    ASSERT_EQ(s.pruned.prunes, prunes);
+    (s.pruned.kept.pruned_at == s.time ? renewed : read) += 1;
+    const WallForces pruned = compute_forces(s);
+    const Particles with_pruned = s.particles;
+    const Vec3 sphere_force = s.spheres->force[0], sphere_torque = s.spheres->torque[0];
+
+    const PrunedEntries copy = s.pruned;
+    const NeighbourList& list = s.neighbours;
+    KeptEntries& all = s.pruned.kept;
+    std::size_t dropped_fluid = 0, dropped_wall = 0, dropped_sphere = 0;
+    auto sphere_entries = [&](const std::uint32_t* e, std::size_t n) {
+      return static_cast<std::size_t>(
+          std::count_if(e, e + n, [&](std::uint32_t k) { return NeighbourList::index_of(k) >= first_sphere; }));
+    };
+    for (std::size_t c = 0; c < list.cluster_count(); ++c) {
+      const std::size_t fluid = list.mirrored_begin(c) - list.cluster_begin(c);
+      const std::size_t boundary = list.cluster_end(c) - list.boundary_begin(c);
+      const std::size_t sphere_listed = sphere_entries(list.entries() + list.boundary_begin(c), boundary);
+      const std::size_t sphere_kept = sphere_entries(all.entries.data() + list.boundary_begin(c), all.boundary[c]);
+      dropped_fluid += fluid - all.fluid[c];
+      dropped_sphere += sphere_listed - sphere_kept;
+      dropped_wall += (boundary - sphere_listed) - (all.boundary[c] - sphere_kept);
+      all.fluid[c] = static_cast<std::uint32_t>(fluid);
+      all.mutual[c] = static_cast<std::uint32_t>(list.mirrored_begin(c) - list.mutual_begin(c));
+      all.boundary[c] = static_cast<std::uint32_t>(boundary);
+    }
+    all.entries.assign(list.entries(), list.entries() + list.entry_count());
+    ASSERT_GT(dropped_fluid, list.entry_count() / 10) << "step " << step;
+    ASSERT_GT(dropped_wall, 0u) << "step " << step;
+    ASSERT_GT(dropped_sphere, 0u) << "step " << step;
+    const WallForces whole = compute_forces(s);
+    s.pruned = copy;
+    auto same = [](const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(Vec3)) == 0; };
+    EXPECT_TRUE(same(pruned.bottom, whole.bottom)) << "step " << step;
+    EXPECT_TRUE(same(pruned.top, whole.top)) << "step " << step;
+    EXPECT_TRUE(same(sphere_force, s.spheres->force[0])) << "step " << step;
+    EXPECT_TRUE(same(sphere_torque, s.spheres->torque[0])) << "step " << step;
+    ASSERT_TRUE(same_bits(with_pruned.acceleration, s.particles.acceleration)) << "step " << step;
+    ASSERT_TRUE(same_bits(with_pruned.velocity_gradient, s.particles.velocity_gradient)) << "step " << step;
+    ASSERT_TRUE(same_bits(with_pruned.boundary_drag, s.particles.boundary_drag)) << "step " << step;
+    s.particles = with_pruned;
+  }
+  EXPECT_GT(read, 3u) << "steps whose copy was made at earlier positions";
+  EXPECT_GT(renewed, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Matrix, ForcePassOverThePrunedCopy, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "OldroydB" : "Newtonian"; });
+
+// Positions of another time, or of another list build, than the density pass saw: the force
+// pass refuses them.
+TEST(PrunedEntries, AForcePassWithoutTheDensityPassOfItsPositionsIsRefused) {
+  Simulation sim = sheared_sphere_scene();
+  System& s = sim.system();
+  sim.advance(1);
+  EXPECT_NO_THROW((void)compute_forces(s));
+  s.time += 1e-3;
+  EXPECT_THROW((void)compute_forces(s), std::logic_error);
+  s.time -= 1e-3;
+  EXPECT_NO_THROW((void)compute_forces(s));
+  build_neighbour_list(s, s.particles.position);
+  EXPECT_THROW((void)compute_forces(s), std::logic_error) << "a list built since the density pass";
 }
 
 // The dropped pair nearest the cutoff, its two particles moved straight at each other by

@@ -1,9 +1,11 @@
 // Prescribed sphere motion and the rigid-field no-slip: fluid in rigid motion with a
-// sphere exerts no force or torque on it (to round-off, for both no-slip rules), a
+// sphere exerts no force or torque on it (to round-off, for both no-slip rules, with the
+// sphere inside the box or across its periodic edges), a
 // held sphere stays put and reports what holds it, and the scene keys are checked.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_json.hpp"
@@ -15,24 +17,33 @@ namespace {
 
 // A sphere of radius 1 spun about its fixed centre in a fully periodic Newtonian box
 // wide enough (6.4 > 2(a + r_cut)) that every fluid particle within reach of its shells
-// sees it through one image.
-std::string spun_sphere_scene(const std::string& no_slip) {
+// sees it through one image: at the box's centre, or across a corner of x and y, where
+// its boundary particles are wrapped into the box apart from its centre and the fluid
+// sees them, and the centre, through periodic images.
+std::string spun_sphere_scene(const std::string& no_slip, bool across_the_corner = false) {
+  const std::string placement =
+      across_the_corner ? R"("placement": "explicit", "positions": [[0.2, 6.3, 3.2]])" : R"("placement": "center")";
   return R"({"box": [6.4, 6.4, 6.4], "dx": 0.4, "boundaries": "periodic",
     "fluid": {"density": 1.0, "solvent_viscosity": 2.0, "sound_speed": 10.0},
-    "spheres": {"radius": 1.0, "placement": "center", "motion": "spinning", "spin": [0.3, 1.0, -0.5]},
+    "spheres": {"radius": 1.0, )" + placement + R"(, "motion": "spinning", "spin": [0.3, 1.0, -0.5]},
     "numerics": {"no_slip": ")" + no_slip + R"("}, "run": {"time": 0.01}})";
 }
 
-class RigidMotion : public ::testing::TestWithParam<std::string> {};
+class RigidMotion : public ::testing::TestWithParam<std::tuple<std::string, bool>> {};
 
 // The viscous pair terms are linear in the velocities and the pressure terms do not
 // depend on them, so the force and torque of the rigid state less those of the state
 // at rest are the viscous response to rigid motion, which must vanish. The scale is the
 // Stokes torque 8πηa³|Ω| (and 6πηa|V|): the surface-point form gave 0.18 of it.
 TEST_P(RigidMotion, FluidMovingRigidlyWithTheSphereExertsNoForceOrTorque) {
-  Simulation sim(parse_scene_text(spun_sphere_scene(GetParam())));
+  Simulation sim(parse_scene_text(spun_sphere_scene(std::get<0>(GetParam()), std::get<1>(GetParam()))));
   System& s = sim.system();
   RigidSpheres& sp = *s.spheres;
+  if (std::get<1>(GetParam())) {
+    std::size_t wrapped = 0;
+    for (const Vec3& image : sp.image) wrapped += image.squaredNorm() > 0.0;
+    ASSERT_GT(wrapped, sp.image.size() / 10) << "the sphere's boundary particles wrapped apart from its centre";
+  }
   const Vec3 centre = sp.centre[0], spin = sp.spin[0], translation(0.4, -0.2, 0.7);
   const double eta = 2.0, a = 1.0;
   // Sphere moving with V, Ω; the fluid with it (rigidly) or at rest.
@@ -56,7 +67,11 @@ TEST_P(RigidMotion, FluidMovingRigidlyWithTheSphereExertsNoForceOrTorque) {
   EXPECT_LT((t2 - t0).dot(spin), -0.3 * torque_scale * spin.norm());
 }
 
-INSTANTIATE_TEST_SUITE_P(NoSlip, RigidMotion, ::testing::Values("capped", "floored"));
+INSTANTIATE_TEST_SUITE_P(NoSlip, RigidMotion,
+                         ::testing::Combine(::testing::Values("capped", "floored"), ::testing::Bool()),
+                         [](const auto& info) {
+                           return std::get<0>(info.param) + (std::get<1>(info.param) ? "_AcrossTheCorner" : "_Centred");
+                         });
 
 TEST(SphereMotion, HeldSphereStaysPutAndReportsTheTorqueThatHoldsIt) {
   test::SphereCase c;
