@@ -3,6 +3,8 @@
 // each listed partner's data read once and broadcast against all of them, so the
 // pair arithmetic runs on contiguous registers instead of gathered loads. Included
 // only by sources compiled for the build machine's vector width (core/lanes.hpp).
+#include <cstdint>
+
 #include "engine/core/lanes.hpp"
 #include "engine/kernel/quintic.hpp"
 #include "engine/neighbour/neighbour_list.hpp"
@@ -26,8 +28,19 @@ struct PairGeometry {
   return {inv_r, rx * inv_r, ry * inv_r, rz * inv_r, kernel.derivative(rij)};
 }
 
+// The entries a pass reads are a stream of about 150 B per particle, read in runs (each
+// cluster's range, less the entries a pass skips or a copy left out). In a box too large for
+// the last-level cache, asking for them 2 kB (512 entries, one or two clusters) ahead makes a
+// 10⁶-particle Newtonian step 4–6 % cheaper, and a 10⁵ one 1–3 %; the hardware's own
+// prefetch alone falls behind (results/BENCHMARKS.md, "Prefetching the entries"). A prefetch
+// never faults, so the address may lie past the array; it is formed as an integer for that.
+inline void prefetch_entries_ahead(const std::uint32_t* entry) {
+  constexpr std::uintptr_t ahead = 512 * sizeof(std::uint32_t);
+  __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(entry) + ahead));
+}
+
 // Calls body(k, j, rx, ry, rz, r2) for entries [k_begin, k_end) of `entries` (the
-// list's, or a CutoffEntries' copy of some of cluster c's), j the partner and r =
+// list's, or a KeptEntries' copy of some of cluster c's), j the partner and r =
 // x_member − x_j through the entry's image in the lanes. Entries beyond the cutoff and
 // each member against itself are not skipped: the kernel and its derivative vanish
 // exactly there, so every body must contribute zero at them.
@@ -40,6 +53,7 @@ inline void for_each_cluster_entry_of(const NeighbourList& list, const std::uint
   const Lanes zi = lanes_of(m, [&](std::uint32_t i) { return x[i].z(); });
   const Vec3* shift = list.shift_of_image().data();
   for (std::size_t k = k_begin; k < k_end; ++k) {
+    prefetch_entries_ahead(entries + k);
     const std::uint32_t e = entries[k];
     const std::uint32_t j = NeighbourList::index_of(e);
     const Vec3 xj = x[j] + shift[NeighbourList::image_of(e)];
