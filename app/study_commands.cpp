@@ -187,9 +187,11 @@ SingleRunResult run_single_of_plan(const studies::StudyPlan& plan, std::size_t i
     std::optional<DirectoryLock> run_lock;  // one process (one partition's rank 0) per run
     if (ranks) on_rank_zero(*ranks, [&] { run_lock.emplace(dir.string()); });
     else run_lock.emplace(dir.string());
-    studies::RunnerOptions options{true, retry_failed, stop_signal};
-    options.only_run = index;
-    options.ranks = ranks;
+    const studies::RunnerOptions options{.quiet = true,
+                                         .retry_failed = retry_failed,
+                                         .stop_requested = stop_signal,
+                                         .only_run = index,
+                                         .ranks = ranks};
     const auto report = studies::run_study(plan, out_dir, options);
     if (!report.write_error.empty()) {
       result = {SingleRunOutcome::not_written, report.write_error};
@@ -251,7 +253,12 @@ int run_study_file(const nlohmann::json& document, const std::string& file, cons
                 out_dir.c_str());
   const DirectoryLock lock(out_dir);  // one writer per study directory
   note_study_file(out_dir, file);
-  return finish_study(plan, out_dir, quiet, studies::run_study(plan, out_dir, {quiet, retry_failed, stop_signal}));
+  const studies::RunnerOptions options{.quiet = quiet,
+                                       .retry_failed = retry_failed,
+                                       .stop_requested = stop_signal,
+                                       .only_run = std::nullopt,
+                                       .ranks = nullptr};
+  return finish_study(plan, out_dir, quiet, studies::run_study(plan, out_dir, options));
 }
 
 int finish_study(const studies::StudyPlan& plan, const std::string& out_dir, bool quiet,

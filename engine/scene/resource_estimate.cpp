@@ -10,11 +10,10 @@
 
 namespace vesph {
 namespace {
-// Measured resident memory (Oldroyd-B, r_cut = 4dx, a walled box, 2 threads): 2.14 kB per
-// added fluid particle between 13 and 35 thousand, most of it the neighbour list and its two
-// copies for the passes (the entries within the cutoff, the pruned entries), which grow as
-// (r_cut/dx)³.
-constexpr double kBytesPerFluidParticle = 2200.0;
+// Measured resident memory (Oldroyd-B, r_cut = 4dx, a walled box, 2 threads): 1.62 kB per
+// added fluid particle between 13 and 35 thousand, most of it the neighbour list and the
+// passes' pruned copy of it, which grow as (r_cut/dx)³; the estimate keeps a margin.
+constexpr double kBytesPerFluidParticle = 1800.0;
 constexpr double kBytesPerBoundaryParticle = 200.0;
 constexpr double kBaseBytes = 40e6;  // the binary, TBB, HDF5
 constexpr double kMaxSteps = 1e10;

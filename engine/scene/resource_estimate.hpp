@@ -12,7 +12,7 @@ namespace vesph {
 
 struct ResourceEstimate {
   double fluid_particles = 0.0, wall_particles = 0.0, sphere_particles = 0.0;
-  double memory_bytes = 0.0;  // resident, measured: about 2.2 kB per fluid particle at r_cut = 4dx
+  double memory_bytes = 0.0;  // resident, measured: about 1.6 kB per fluid particle at r_cut = 4dx
   double steps = 0.0, samples = 0.0;
   double time_step = 0.0;
   std::string time_step_limited_by;  // which limit sets it (acoustic, viscous, …)
