@@ -28,10 +28,10 @@ class BoundaryPartner {
   [[nodiscard]] const Vec3& offset(std::size_t j) const { return spheres_->offset[j - sphere_begin_]; }
 
   // The centre of sphere boundary particle j's sphere as the fluid particles of a pair see it,
-  // through the pair's image `shift`: X + (the particle's own periodic shift) + shift. Every
-  // boundary particle of the sphere seen through one image gives the same point, so the
-  // fluid's side of their pairs (sphere_side) is a function of the sphere and the image only,
-  // whichever of its particles a pass meets first.
+  // through the pair's image `shift`: X + (the particle's own periodic shift) + shift. The
+  // boundary particles of the sphere seen through one image give the same point (or one an
+  // ulp away, where a particle's wrap into the box rounded), so a pass can take the fluid's
+  // side of their pairs (sphere_side) once for a run of them and again where the point differs.
   [[nodiscard]] Vec3 centre_seen(std::size_t j, const Vec3& shift) const {
     return spheres_->centre[sphere_of(j)] + (spheres_->image[j - sphere_begin_] + shift);
   }

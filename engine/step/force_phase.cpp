@@ -209,8 +209,11 @@ template <bool Polymer, bool Spheres, bool Drag>
   std::size_t run_sphere = no_sphere;
   Lanes3 run_force{0.0, 0.0, 0.0}, run_torque{0.0, 0.0, 0.0};
   // The fluid's side of the pairs with the sphere last met, and where its centre was seen:
-  // the same for each of its boundary particles seen through the same image.
+  // the same for each of its boundary particles seen through the same image. It is taken
+  // again whenever the sphere or the centre differs, so each pair's side is that of its
+  // own sphere and centre, whichever entries the pruned copy kept.
   SphereFluidSide sphere_side;
+  std::size_t side_sphere = no_sphere;
   Vec3 side_centre = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   auto end_run = [&] {
     if (run_sphere == no_sphere) return;
@@ -230,9 +233,11 @@ template <bool Polymer, bool Spheres, bool Drag>
     const NoSlipVelocity no_slip = [&] {
       if constexpr (Spheres) {
         if (sphere) {
+          const std::size_t body = boundary.sphere_of(j);
           const Vec3 centre = boundary.centre_seen(j, list.shift_of_image()[NeighbourList::image_of(kept.entries[k])]);
-          if (centre != side_centre) {  // NaN at first: never equal
+          if (body != side_sphere || centre != side_centre) {
             sphere_side = boundary.sphere_side(j, centre, xi);
+            side_sphere = body;
             side_centre = centre;
           }
           return boundary.sphere_velocity(j, sphere_side, vi);

@@ -248,9 +248,10 @@ TEST(PrunedEntries, AForcePassWithoutTheDensityPassOfItsPositionsIsRefused) {
   System& s = sim.system();
   sim.advance(1);
   EXPECT_NO_THROW((void)compute_forces(s));
-  s.time += 1e-3;
+  const double seen = s.time;
+  s.time = seen + 1e-3;
   EXPECT_THROW((void)compute_forces(s), std::logic_error);
-  s.time -= 1e-3;
+  s.time = seen;
   EXPECT_NO_THROW((void)compute_forces(s));
   build_neighbour_list(s, s.particles.position);
   EXPECT_THROW((void)compute_forces(s), std::logic_error) << "a list built since the density pass";
