@@ -48,12 +48,4 @@ struct SphereFluidSide {
           ratio, sj};
 }
 
-// The same from x_i − X directly.
-[[nodiscard]] inline NoSlipVelocity sphere_partner_velocity(const NoSlipRule& rule, const Lanes3& fluid_velocity,
-                                                            const Lanes3& fluid_from_centre, const Vec3& boundary_from_centre,
-                                                            double radius, const Vec3& centre_velocity, const Vec3& spin) {
-  return sphere_partner_velocity(rule, fluid_velocity, sphere_fluid_side(fluid_from_centre, radius, centre_velocity, spin),
-                                 boundary_from_centre, radius, centre_velocity, spin);
-}
-
 }  // namespace vesph

@@ -103,7 +103,9 @@ TEST_P(NoSlipForms, SphereVelocityFollowsTheModelInEveryBranch) {
       from_centre[l] = distance * Vec3(u(rng), u(rng), u(rng)).normalized();
     }
     const Lanes3 got =
-        sphere_partner_velocity(rule, lanes3(v), lanes3(from_centre), boundary_from_centre, radius, centre_velocity, spin).velocity;
+        sphere_partner_velocity(rule, lanes3(v), sphere_fluid_side(lanes3(from_centre), radius, centre_velocity, spin),
+                                boundary_from_centre, radius, centre_velocity, spin)
+            .velocity;
     for (std::size_t l = 0; l < kLanes; ++l) {
       const Vec3 expected =
           reference_sphere_velocity(rule, v[l], from_centre[l], boundary_from_centre, radius, centre_velocity, spin);
@@ -148,8 +150,10 @@ TEST_P(NoSlipForms, LinearProfileAndRigidMotionGiveExactBoundaryVelocities) {
     const Vec3 boundary_from_centre = (radius - d_j) * Vec3(u(rng), u(rng), u(rng)).normalized();
     std::array<Vec3, kLanes> rigid{};
     for (std::size_t l = 0; l < kLanes; ++l) rigid[l] = centre_velocity + spin.cross(from_centre[l]);
-    const Lanes3 sphere = sphere_partner_velocity(rule, lanes3(rigid), lanes3(from_centre), boundary_from_centre,
-                                                  radius, centre_velocity, spin).velocity;
+    const Lanes3 sphere =
+        sphere_partner_velocity(rule, lanes3(rigid), sphere_fluid_side(lanes3(from_centre), radius, centre_velocity, spin),
+                                boundary_from_centre, radius, centre_velocity, spin)
+            .velocity;
     const Vec3 expected_sphere = centre_velocity + spin.cross(boundary_from_centre);
     for (std::size_t l = 0; l < kLanes; ++l) {
       const Vec3 exact_wall = rule.form == NoSlipForm::floored
