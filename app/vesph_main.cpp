@@ -37,6 +37,7 @@
 #include "engine/io/write_error.hpp"
 #include "engine/scene/resource_estimate.hpp"
 #include "engine/scene/scene_warnings.hpp"
+#include "engine/scene/sound_speed_choice.hpp"
 #include "engine/step/instability.hpp"
 #include "engine/system/system.hpp"
 #include "engine/io/atomic_file.hpp"
@@ -75,6 +76,7 @@ void print_scene(const vesph::SceneSpec& spec, bool allow_large) {
                                     ", De " + std::to_string(spec.deborah()))
                                        .c_str()
                                  : "");
+  std::printf("  %s\n", vesph::sound_speed_account(spec).c_str());
   std::printf("  background pressure c_s^2 (rho0 - rho_ref) = %.4g (rho_ref %.6g)\n",
               spec.fluid.sound_speed * spec.fluid.sound_speed * (spec.fluid.density - spec.fluid.reference_density),
               spec.fluid.reference_density);

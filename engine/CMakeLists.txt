@@ -7,6 +7,7 @@ add_library(vesph_engine
   scene/sphere_parse.cpp
   scene/resource_estimate.cpp
   scene/scene_warnings.cpp
+  scene/sound_speed_choice.cpp
   scene/sphere_placement.cpp
   solids/sphere_shells.cpp
   solids/rigid_spheres.cpp

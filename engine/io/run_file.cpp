@@ -9,6 +9,7 @@
 #include "engine/io/version.hpp"
 #include "engine/io/quantity_units.hpp"
 #include "engine/scene/scene_json.hpp"
+#include "engine/scene/sound_speed_choice.hpp"
 #include "engine/fluid/oldroyd_b.hpp"
 
 namespace vesph {
@@ -173,6 +174,19 @@ nlohmann::json stationarity_json(const RunResult& result) {
           {"drifting", drifting}};
 }
 
+// c_s, how it was set, and the compressibility law's bias on η_r at its K.
+nlohmann::json sound_speed_json(const SceneSpec& spec) {
+  nlohmann::json j{{"value", spec.fluid.sound_speed}};
+  if (const auto& how = spec.fluid.sound_speed_choice)
+    j["chosen"] = {{"limited_by", how->limited_by}, {"tolerance", how->tolerance}};
+  if (spec.shear_rate > 0.0) {
+    const double k = compressibility_stiffness(spec, spec.fluid.sound_speed);
+    j["stiffness"] = k;  // K = ρ0c_s²/(η_tγ̇)
+    j["compressibility_bias"] = kMeasuredCompressibility.bias(k);
+  }
+  return j;
+}
+
 }  // namespace
 
 std::string summary_json(const System& system, const RunResult& result) {
@@ -193,6 +207,7 @@ std::string summary_json(const System& system, const RunResult& result) {
   j["shear_rate"] = system.spec.shear_rate;
   j["deborah"] = system.spec.deborah();
   j["total_viscosity"] = system.spec.fluid.total_viscosity();
+  j["sound_speed"] = sound_speed_json(system.spec);
   if (system.spheres) {
     const RigidSpheres& s = *system.spheres;
     j["spheres"] = {{"count", s.count()},

@@ -28,11 +28,17 @@ const KeyTable& fluid_keys() {
       "The matrix fluid.",
       {{"density", KeyKind::positive, "ρ0, the rest density"},
        {"solvent_viscosity", KeyKind::positive, "η_s, the solvent (Newtonian) viscosity"},
-       {"sound_speed", KeyKind::positive, "c_s, the artificial sound speed of P = c_s²(ρ − ρ_ref); V_w/c_s is the Mach number"},
+       {"sound_speed", KeyKind::positive,
+        "c_s, the artificial sound speed of P = c_s²(ρ − ρ_ref); left out, the engine chooses it (sheared scenes): the "
+        "smallest c_s whose measured compressibility bias on η_r is within sound_speed_tolerance, with ρ0c_s² ≥ 10 N1 "
+        "and V_w/c_s ≤ 0.24"},
+       {"sound_speed_tolerance", KeyKind::positive,
+        "where sound_speed is left out: the compressibility bias on η_r the chosen c_s allows (default 0.005, "
+        "0.0045–0.025: K from 10 to the top of the range the law was measured over)"},
        {"reference_density", KeyKind::positive,
         "ρ_ref ≤ ρ0; default: 0.9ρ0, or nearer ρ0 where ten times the flow's stresses are less than 0.1ρ0c_s²"},
        {"polymer", KeyKind::object, "the Oldroyd-B polymer; absent: a Newtonian matrix", {}, &polymer_keys()}},
-      {"density", "solvent_viscosity", "sound_speed"}};
+      {"density", "solvent_viscosity"}};
   return t;
 }
 

@@ -5,6 +5,7 @@
 #include "engine/scene/json_reader.hpp"
 #include "engine/scene/scene_keys.hpp"
 #include "engine/scene/scene_spec.hpp"
+#include "engine/scene/sound_speed_choice.hpp"
 #include "engine/scene/sphere_parse.hpp"
 
 namespace vesph {
@@ -86,11 +87,29 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
 
   std::optional<double> deborah;  // resolved into λ once the shear rate is known
   bool reference_density_given = false;  // otherwise set from the flow once the shear rate is known
+  std::optional<double> sound_speed_tolerance;  // set when c_s is left to the engine
   {
     auto fluid = scene.object("fluid");
     spec.fluid.density = fluid.positive("density");
     spec.fluid.solvent_viscosity = fluid.positive("solvent_viscosity");
-    spec.fluid.sound_speed = fluid.positive("sound_speed");
+    if (fluid.has("sound_speed")) {
+      spec.fluid.sound_speed = fluid.positive("sound_speed");
+      if (fluid.has("sound_speed_tolerance"))
+        throw SceneError(fluid.key_path("sound_speed_tolerance"),
+                         "applies only where sound_speed is left out (the engine then chooses c_s to meet it)");
+    } else {
+      sound_speed_tolerance = kDefaultSoundSpeedTolerance;
+      if (fluid.has("sound_speed_tolerance")) {
+        const double t = fluid.positive("sound_speed_tolerance");
+        if (t < kMinSoundSpeedTolerance || t > kMaxSoundSpeedTolerance)
+          throw SceneError(fluid.key_path("sound_speed_tolerance"),
+                           "must lie between " + std::to_string(kMinSoundSpeedTolerance) + " and " +
+                               std::to_string(kMaxSoundSpeedTolerance) +
+                               ": the compressibility law was measured for K = rho0 c_s^2/(eta_t gamma) 5-320 "
+                               "(give sound_speed itself for a stiffer or softer matrix)");
+        sound_speed_tolerance = t;
+      }
+    }
     reference_density_given = fluid.has("reference_density");
     if (reference_density_given) spec.fluid.reference_density = fluid.positive("reference_density");
     if (reference_density_given && spec.fluid.reference_density > spec.fluid.density)
@@ -122,6 +141,15 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
     if (spec.shear_rate <= 0.0)
       throw SceneError("fluid.polymer.deborah", "needs a positive shear_rate (λ = De/γ̇)");
     spec.fluid.polymer->relaxation_time = *deborah / spec.shear_rate;
+  }
+  if (sound_speed_tolerance) {
+    if (spec.shear_rate <= 0.0)
+      throw SceneError("fluid.sound_speed",
+                       "needed without a shear rate: the engine chooses c_s from the flow's stresses, and a scene "
+                       "without shear has none");
+    const ChosenSoundSpeed chosen = choose_sound_speed(spec, *sound_speed_tolerance);
+    spec.fluid.sound_speed = chosen.sound_speed;
+    spec.fluid.sound_speed_choice = chosen.how;
   }
   if (!reference_density_given) spec.fluid.reference_density = default_reference_density(spec);
   spec.initial_velocity =

@@ -18,10 +18,17 @@ struct PolymerSpec {
   [[nodiscard]] double modulus() const { return viscosity / relaxation_time; }  // G = η_p/λ
 };
 
+// How the engine chose c_s where the scene left it out (engine/scene/sound_speed_choice.hpp).
+struct SoundSpeedChoice {
+  double tolerance = 0.0;  // the compressibility bias on η_r allowed
+  std::string limited_by;  // the clause that set c_s: "compressibility", "normal stress" or "Mach number"
+};
+
 struct FluidSpec {
   double density = 1.0;            // ρ0
   double solvent_viscosity = 0.0;  // η_s
   double sound_speed = 0.0;        // c_s
+  std::optional<SoundSpeedChoice> sound_speed_choice;  // absent ⇒ the scene gave c_s
   double reference_density = 0.9;  // ρ_ref in P = c_s²(ρ − ρ_ref)
   std::optional<PolymerSpec> polymer;  // absent ⇒ Newtonian matrix
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "engine/fluid/steady_shear.hpp"
+#include "engine/scene/sound_speed_choice.hpp"
 
 namespace vesph {
 
@@ -36,25 +37,31 @@ std::vector<std::string> scene_warnings(const SceneSpec& spec) {
       out.emplace_back(b);
     }
   }
-  // A sphere's η_r against K = ρ0c_s²/(η_tγ̇) (results/sound_speed/, single-sphere box, default
-  // numerics): −2.9 % at K 5 and −1.3 % at K 20 against K 80 (the fluid compresses around the
-  // sphere), within 0.3 % from K 80 to 320, and 1–2 % off again from K ≈ 1 280 (a disordered
-  // SPH fluid's viscosity grows with K).
-  if (spec.spheres && spec.shear_rate > 0.0 && spec.boundaries == Boundaries::walls) {
-    const double k = spec.fluid.density * spec.fluid.sound_speed * spec.fluid.sound_speed /
-                     (spec.fluid.total_viscosity() * spec.shear_rate);
-    constexpr double kLowest = 40.0, kHighest = 1000.0;
-    if (k < kLowest || k > kHighest) {
-      char b[500];
+  // A sphere's η_r against K = ρ0c_s²/(η_tγ̇) (results/sound_speed/): below K ≈ 80 the matrix
+  // compresses round the sphere (the measured law of sound_speed_choice.hpp); from K ≈ 1 280 it
+  // is 1–2 % off the other way (a disordered SPH fluid's viscosity grows with K).
+  if (spec.spheres && spec.shear_rate > 0.0 && spec.boundaries == Boundaries::walls &&
+      !spec.fluid.sound_speed_choice) {
+    const double k = compressibility_stiffness(spec, spec.fluid.sound_speed);
+    constexpr double kWarnedBias = 0.01, kHighest = 1000.0;
+    const double lowest = kMeasuredCompressibility.stiffness_for(kWarnedBias);
+    if (k < lowest || k > kHighest) {
+      char b[600];
       std::snprintf(b, sizeof b,
                     "fluid.sound_speed: rho0 c_s^2/(eta_t gamma) = %.3g is %s; measured around a sphere, eta_r is "
-                    "then biased by more than 1 %% (%s); keep it between %.0f and %.0f (c_s %.3g to %.3g here)",
-                    k, k < kLowest ? "low" : "high",
-                    k < kLowest ? "the fluid compresses round the sphere: -1.3 % at 20, -2.9 % at 5"
-                                : "a disordered SPH fluid's viscosity grows with it: 1-2 % at 1280",
-                    kLowest, kHighest, spec.fluid.sound_speed * std::sqrt(kLowest / k),
+                    "then biased by more than 1 %% (%s); keep it between %.0f and %.0f (c_s %.3g to %.3g here), or "
+                    "leave sound_speed out for the engine to choose",
+                    k, k < lowest ? "low" : "high",
+                    k < lowest ? "the fluid compresses round the sphere" : "a disordered SPH fluid's viscosity grows with it",
+                    lowest, kHighest, spec.fluid.sound_speed * std::sqrt(lowest / k),
                     spec.fluid.sound_speed * std::sqrt(kHighest / k));
-      out.emplace_back(b);
+      if (k < lowest) {
+        char bias[80];
+        std::snprintf(bias, sizeof bias, " (the law's bias here: %+.1f %%)", 100 * kMeasuredCompressibility.bias(k));
+        out.emplace_back(std::string(b) + bias);
+      } else {
+        out.emplace_back(b);
+      }
     }
   }
   if (spec.numerics.particle_shifting > 0.0)

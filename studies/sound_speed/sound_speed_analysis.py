@@ -38,6 +38,11 @@ VARIANTS = {
     "background + shifting": {"boundary_pressure": "background", "particle_shifting": 1.0},
 }
 SHIFTED = FORMS + ["background + shifting"]
+# The compressibility law's K = 5 ... 320 (c_s = sqrt(K eta_t gamma / rho0)), each scene with the default
+# boundary pressure; the values the series above already run are reused.
+LAW_STIFFNESS = [5, 10, 20, 40, 80, 160, 320]
+LAW_SPEEDS = [round(math.sqrt(k * ETA_GAMMA), 4) for k in LAW_STIFFNESS]
+LAW_SCENES = ["sphere_free", "sphere_held", "sphere_free_fine", "sphere_oldroyd_b"]
 
 # (scene, sound speeds, boundary-pressure forms, label); a table of what is run.
 SERIES = [
@@ -48,19 +53,34 @@ SERIES = [
     ("sphere_oldroyd_b", HIGH_SPEEDS, FORMS, "free sphere, a/dx 2.5, Oldroyd-B De 1"),
     ("pure_fluid_disordered", [16.92] + HIGH_SPEEDS, SHIFTED, "pure fluid from a disordered start, L_z/dx 16"),
 ]
+LABELS = dict((s[0], s[3]) for s in SERIES)
 
 
-def run(scene_name, sound_speed, form):
+def run(scene_name, sound_speed, form, may_fail=False):
+    """The run's output directory; with may_fail, None when the run stopped (its message kept in OUT/NAME.stopped).
+    A sound speed of None leaves it out of the scene, for the engine to choose."""
     scene = json.load(open(os.path.join(SCENES, scene_name + ".json")))
-    scene["fluid"]["sound_speed"] = sound_speed
+    if sound_speed is None:
+        del scene["fluid"]["sound_speed"]
+    else:
+        scene["fluid"]["sound_speed"] = sound_speed
     scene.setdefault("numerics", {}).update(VARIANTS[form])
-    out = os.path.join(OUT, f"{scene_name}_c{sound_speed:g}_{form.replace(' + ', '_')}")
+    speed = "chosen" if sound_speed is None else f"c{sound_speed:g}"
+    out = os.path.join(OUT, f"{scene_name}_{speed}_{form.replace(' + ', '_')}")
+    if may_fail and os.path.exists(out + ".stopped"):
+        return None
     if not os.path.exists(os.path.join(out, "summary.json")):
         os.makedirs(OUT, exist_ok=True)
         with open(out + ".json", "w") as f:
             json.dump(scene, f, indent=1)
         print(f"running {os.path.basename(out)}", flush=True)
-        subprocess.run([VESPH, "run", out + ".json", "--out", out, "--quiet"], check=True)
+        done = subprocess.run([VESPH, "run", out + ".json", "--out", out, "--quiet"], check=not may_fail,
+                              stderr=subprocess.PIPE, text=True)
+        sys.stderr.write(done.stderr)
+        if done.returncode != 0:
+            with open(out + ".stopped", "w") as f:
+                f.write(done.stderr.strip().splitlines()[-1] if done.stderr.strip() else f"exit {done.returncode}")
+            return None
     return out
 
 
@@ -159,6 +179,79 @@ def figure(results, path):
     fig.savefig(path, dpi=120)
 
 
+def fit_compressibility_law(law_rows):
+    """Fits eta_r(K) = eta_inf,s (1 - b K^-p) to every law series s at once (one b and p, an eta_inf
+    per series), weighted by the standard errors: a grid in (p, b), eta_inf,s in closed form. Also
+    fits each series alone, to show how far the one law holds. Returns the law and K(0.3 %)."""
+    def fit(series):
+        ps = np.arange(0.2, 2.0001, 0.005)
+        bs = np.arange(0.0, 1.0001, 0.0005)
+        chi2 = np.zeros((len(ps), len(bs)))
+        for rows in series.values():
+            k = np.array([r["stiffness"] for r in rows])
+            y = np.array([r["measured"]["eta_r"] for r in rows])
+            w = 1.0 / np.array([r["measured"]["eta_r_stderr"] for r in rows]) ** 2
+            f = 1.0 - bs[None, :, None] * k[None, None, :] ** -ps[:, None, None]  # (p, b, point)
+            inf = (w * y * f).sum(-1) / (w * f * f).sum(-1)
+            chi2 += (w * (y - inf[..., None] * f) ** 2).sum(-1)
+        i, j = np.unravel_index(np.argmin(chi2), chi2.shape)
+        p, b = float(ps[i]), float(bs[j])
+        best = {"b": b, "p": p, "chi2": float(chi2[i, j]), "eta_inf": {}}
+        for name, rows in series.items():
+            k = np.array([r["stiffness"] for r in rows])
+            y = np.array([r["measured"]["eta_r"] for r in rows])
+            w = 1.0 / np.array([r["measured"]["eta_r_stderr"] for r in rows]) ** 2
+            f = 1.0 - b * k ** -p
+            best["eta_inf"][name] = float((w * y * f).sum() / (w * f * f).sum())
+        best["dof"] = sum(len(rows) for rows in series.values()) - 2 - len(series)
+        return best
+
+    series = {}
+    for r in law_rows:
+        if "measured" in r:
+            series.setdefault(r["scene"], []).append(r)
+    joint = fit(series)
+    tolerance = 0.003
+    joint["stiffness_for_0.3_percent"] = (joint["b"] / tolerance) ** (1.0 / joint["p"])
+    joint["separate"] = {name: fit({name: rows}) for name, rows in series.items()}
+    joint["bias_percent"] = {name: [{"stiffness": r["stiffness"],
+                                     "measured": 100 * (r["measured"]["eta_r"] / joint["eta_inf"][name] - 1),
+                                     "stderr": 100 * r["measured"]["eta_r_stderr"] / joint["eta_inf"][name],
+                                     "law": -100 * joint["b"] * r["stiffness"] ** -joint["p"]} for r in rows]
+                             for name, rows in series.items()}
+    return joint
+
+
+def law_table(law, stopped):
+    lines = ["**compressibility law: eta_r(K) = eta_inf (1 - b K^-p), K = rho0 c_s^2/(eta_t gamma) 5-320, one b and p**", "",
+             f'joint fit: b = {law["b"]:.4f}, p = {law["p"]:.3f}, chi2/dof = {law["chi2"]:.1f}/{law["dof"]}; '
+             f'K for a bias of 0.3 %: {law["stiffness_for_0.3_percent"]:.0f}', "",
+             "| series | eta_inf | b alone | p alone | " + " | ".join(f"K {k}" for k in LAW_STIFFNESS) + " |",
+             "|---|---|---|---|" + "---|" * len(LAW_STIFFNESS)]
+    for name, points in law["bias_percent"].items():
+        alone = law["separate"][name]
+        cells = {round(pt["stiffness"]): f'{pt["measured"]:+.2f} ± {pt["stderr"]:.2f} ({pt["law"]:+.2f})' for pt in points}
+        cells.update({round(r["stiffness"]): "unstable" for r in stopped if r["scene"] == name})
+        lines.append(f'| {LABELS[name]} | {law["eta_inf"][name]:.4f} | {alone["b"]:.4f} | {alone["p"]:.3f} | ' +
+                     " | ".join(cells.get(k, "-") for k in LAW_STIFFNESS) + " |")
+    lines += ["", "cells: measured bias % against the series' eta_inf ± its standard error (the law's value)"]
+    return "\n".join(lines) + "\n"
+
+
+def chosen_table(chosen):
+    lines = ["**sound speed left to the engine (default tolerance), window strain 3-15**", "",
+             "| series | chosen c_s | limited by | K | law's bias | eta_r | against the law's eta_inf | wall eta 3-9 | 9-15 | drift % (sigma) | wall s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for c in chosen:
+        m, s = c["measured"], c["sound_speed"]
+        sigma = m["drift_sigma"] if not isinstance(m["drift_sigma"], (int, float)) else f'{m["drift_sigma"]:+.1f}'
+        lines.append(f'| {LABELS[c["scene"]]} | {s["value"]:.4g} | {s["chosen"]["limited_by"]} | {s["stiffness"]:.0f} | '
+                     f'{100 * s["compressibility_bias"]:+.2f} % | {m["eta_r"]:.4f} ± {m["eta_r_stderr"]:.4f} | '
+                     f'{c["against_eta_inf_percent"]:+.2f} % | {m["wall_viscosity_3_9"]:.3f} | {m["wall_viscosity_9_15"]:.3f} | '
+                     f'{m["drift_percent"]:+.2f} ({sigma}) | {m["wall_seconds"]:.1f} |')
+    return "\n".join(lines) + "\n"
+
+
 def main():
     results = []
     for scene, speeds, forms, label in SERIES:
@@ -167,13 +260,40 @@ def main():
                 out = run(scene, c, form)
                 results.append({"scene": scene, "label": label, "sound_speed": c, "form": form,
                                 "stiffness": c * c / ETA_GAMMA, "measured": measure(out)})
+    law_rows = []
+    for scene in LAW_SCENES:
+        for c in LAW_SPEEDS:
+            known = [r for r in results if r["scene"] == scene and r["form"] == "background" and r["sound_speed"] == c]
+            if known:
+                law_rows.append(known[0])
+                continue
+            row = {"scene": scene, "label": LABELS[scene], "sound_speed": c, "form": "background",
+                   "stiffness": c * c / ETA_GAMMA}
+            out = run(scene, c, "background", may_fail=True)
+            if out is None:  # too soft to run: kept in the table as what stopped it, left out of the fit
+                row["stopped"] = open(os.path.join(OUT, f"{scene}_c{c:g}_background.stopped")).read()
+            else:
+                row["measured"] = measure(out)
+            law_rows.append(row)
+    law = fit_compressibility_law(law_rows)
+    # Each law scene with fluid.sound_speed left out: what the engine chose, and eta_r against the law's eta_inf.
+    chosen = []
+    for scene in LAW_SCENES:
+        out = run(scene, None, "background")
+        summary = json.load(open(os.path.join(out, "summary.json")))
+        m = measure(out)
+        chosen.append({"scene": scene, "sound_speed": summary["sound_speed"], "measured": m,
+                       "against_eta_inf_percent": 100 * (m["eta_r"] / law["eta_inf"][scene] - 1)})
     os.makedirs(RESULTS, exist_ok=True)
     with open(os.path.join(RESULTS, "sound_speed.json"), "w") as f:
         json.dump(results, f, indent=1)
+    with open(os.path.join(RESULTS, "compressibility_law.json"), "w") as f:
+        json.dump({"law": law, "runs": law_rows, "chosen": chosen}, f, indent=1)
     with open(os.path.join(RESULTS, "tables.md"), "w") as f:
         f.write("<!-- written by studies/sound_speed/sound_speed_analysis.py -->\n\n")
-        for scene, label in dict((s[0], s[3]) for s in SERIES).items():
+        for scene, label in LABELS.items():
             f.write(table([r for r in results if r["scene"] == scene], label) + "\n")
+        f.write(law_table(law, [r for r in law_rows if "stopped" in r]) + "\n" + chosen_table(chosen))
     figure(results, os.path.join(RESULTS, "sound_speed.png"))
     print(f"wrote {RESULTS}/sound_speed.json, tables.md and sound_speed.png")
 

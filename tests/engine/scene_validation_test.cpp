@@ -144,7 +144,23 @@ TEST(SceneValidation, RejectsBadInputNamingTheKey) {
   const std::vector<Case> cases = {
       {"unknown top-level key", [](auto& j) { j["shear_rat"] = 1; }, "shear_rat"},
       {"unknown nested key", [](auto& j) { j["fluid"]["polymer"]["viscosty"] = 1; }, "fluid.polymer.viscosty"},
-      {"missing key", [](auto& j) { j["fluid"].erase("sound_speed"); }, "fluid.sound_speed"},
+      {"missing key", [](auto& j) { j["fluid"].erase("density"); }, "fluid.density"},
+      {"no sound speed and no shear to choose it from",
+       [](auto& j) {
+         j["fluid"].erase("sound_speed");
+         j.erase("shear_rate");
+         j["initial_velocity"] = "rest";
+         j["run"] = {{"time", 1.0}};
+       },
+       "fluid.sound_speed"},
+      {"a sound-speed tolerance beside a given sound speed", [](auto& j) { j["fluid"]["sound_speed_tolerance"] = 0.01; },
+       "fluid.sound_speed_tolerance"},
+      {"a sound-speed tolerance outside the law's range",
+       [](auto& j) {
+         j["fluid"].erase("sound_speed");
+         j["fluid"]["sound_speed_tolerance"] = 0.2;
+       },
+       "fluid.sound_speed_tolerance"},
       {"missing run", [](auto& j) { j.erase("run"); }, "run"},
       {"wrong type", [](auto& j) { j["dx"] = "0.1"; }, "dx"},
       {"box not 3 numbers", [](auto& j) { j["box"] = {1, 2}; }, "box"},

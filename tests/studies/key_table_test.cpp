@@ -131,6 +131,8 @@ std::vector<json> scenes_with_every_key() {
   by_time["run"] = {{"time", 1}, {"average_from_time", 0.5}, {"sample_every_time", 0.1},
                     {"checkpoint_every_time", 0.5}, {"snapshot_every_time", 0.5}};
   by_time["fluid"]["polymer"] = {{"viscosity", 0.5}, {"deborah", 1}};
+  by_time["fluid"].erase("sound_speed");  // left to the engine
+  by_time["fluid"]["sound_speed_tolerance"] = 0.01;
   by_time["spheres"].erase("count");
   by_time["spheres"]["volume_fraction"] = 0.01;
   by_time["spheres"]["repulsion"] = {{"shear_rate_star", 1.27}};
