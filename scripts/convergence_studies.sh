@@ -12,3 +12,9 @@ bash scripts/build.sh
 names=("$@")
 [ ${#names[@]} -eq 0 ] && names=(startup_couette_convergence single_sphere_convergence sound_speed_convergence)
 bash scripts/study_results.sh results/convergence "${names[@]}"
+# The single sphere's error budget: the compressibility law's correction and the total error.
+for name in "${names[@]}"; do
+  if [ "$name" = single_sphere_convergence ]; then
+    /usr/bin/python3 studies/convergence/single_sphere_convergence_analysis.py
+  fi
+done

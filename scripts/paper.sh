@@ -6,8 +6,9 @@
 # results/paper/<name>/. Hours of computing (each study's description states its cost
 # and expected error); give the same command again to continue.
 # The η_r(De) figures carry the single sphere (results/studies/single_sphere_de_sweep) and a
-# band of the largest relative uncertainty of η_r the single-sphere convergence study
-# measured; the plateau figure gathers the lowest De of every paper study that has finished.
+# band of the error of η_r at the paper studies' resolution (a/dx 2.5) against the converged
+# single-sphere value, the largest over De (results/convergence/single_sphere_convergence/
+# error_budget.json); the plateau figure gathers the lowest De of every paper study that has finished.
 # Usage: bash scripts/paper.sh [fig01_phi005_de_sweep …]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,8 +26,7 @@ bash scripts/study_results.sh results/paper "${names[@]/#/paper/}"
 
 band=$(/usr/bin/python3 -c '
 import json
-d = json.load(open("results/convergence/single_sphere_convergence/study.json"))
-print(max(g["quantities"]["relative_viscosity"]["relative_uncertainty"] for g in d["convergence"]["groups"]))')
+print(json.load(open("results/convergence/single_sphere_convergence/error_budget.json"))["paper_setting_error"])')
 for name in "${names[@]}"; do
   out=out/studies/paper/$name
   [ -f "$out/study.json" ] || continue

@@ -46,22 +46,19 @@ std::vector<std::string> scene_warnings(const SceneSpec& spec) {
     constexpr double kWarnedBias = 0.01, kHighest = 1000.0;
     const double lowest = kMeasuredCompressibility.stiffness_for(kWarnedBias);
     if (k < lowest || k > kHighest) {
-      char b[600];
+      char reason[120], b[700];
+      if (k < lowest)
+        std::snprintf(reason, sizeof reason, "the fluid compresses round the sphere: the law's bias here is %+.1f %%",
+                      100 * kMeasuredCompressibility.bias(k));
+      else
+        std::snprintf(reason, sizeof reason, "a disordered SPH fluid's viscosity grows with it: 1-2 %% at 1280");
       std::snprintf(b, sizeof b,
                     "fluid.sound_speed: rho0 c_s^2/(eta_t gamma) = %.3g is %s; measured around a sphere, eta_r is "
                     "then biased by more than 1 %% (%s); keep it between %.0f and %.0f (c_s %.3g to %.3g here), or "
                     "leave sound_speed out for the engine to choose",
-                    k, k < lowest ? "low" : "high",
-                    k < lowest ? "the fluid compresses round the sphere" : "a disordered SPH fluid's viscosity grows with it",
-                    lowest, kHighest, spec.fluid.sound_speed * std::sqrt(lowest / k),
-                    spec.fluid.sound_speed * std::sqrt(kHighest / k));
-      if (k < lowest) {
-        char bias[80];
-        std::snprintf(bias, sizeof bias, " (the law's bias here: %+.1f %%)", 100 * kMeasuredCompressibility.bias(k));
-        out.emplace_back(std::string(b) + bias);
-      } else {
-        out.emplace_back(b);
-      }
+                    k, k < lowest ? "low" : "high", reason, lowest, kHighest,
+                    spec.fluid.sound_speed * std::sqrt(lowest / k), spec.fluid.sound_speed * std::sqrt(kHighest / k));
+      out.emplace_back(b);
     }
   }
   if (spec.numerics.particle_shifting > 0.0)
