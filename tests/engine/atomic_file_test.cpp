@@ -1,0 +1,120 @@
+// What an output path may be: a regular file (or none) is replaced atomically, a stream is
+// written in place, a symbolic link's target is replaced and the link kept, anything else is
+// refused naming the path. Run as root, a rename over /dev/null would make it a regular file.
+#include "engine/io/atomic_file.hpp"
+
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "engine/io/write_error.hpp"
+
+namespace vesph {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("vesph_atomic_test_" + std::to_string(::getpid()));
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+std::string contents(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(AtomicFile, ARegularFileIsReplacedAndNoTemporaryIsLeft) {
+  TempDir dir;
+  const fs::path file = dir.path / "sub" / "out.json";
+  write_text_atomically(file.string(), "one");
+  write_text_atomically(file.string(), "two");
+  EXPECT_EQ(contents(file), "two");
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(file.parent_path())) entries += e.path() != file;
+  EXPECT_EQ(entries, 0u) << "a temporary file was left beside the output";
+}
+
+TEST(AtomicFile, ADeviceStaysADevice) {
+  write_text_atomically("/dev/null", "discarded");
+  EXPECT_TRUE(fs::is_character_file(fs::status("/dev/null")));
+  // /dev/full reports a full disk: a write error naming the path, and the device kept.
+  try {
+    write_text_atomically("/dev/full", std::string(1 << 16, 'x'));
+    ADD_FAILURE() << "writing /dev/full should fail";
+  } catch (const WriteError& e) {
+    EXPECT_EQ(e.path(), "/dev/full");
+  }
+  EXPECT_TRUE(fs::is_character_file(fs::status("/dev/full")));
+}
+
+TEST(AtomicFile, AFifoIsWrittenInPlace) {
+  TempDir dir;
+  const fs::path fifo = dir.path / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string read;
+  std::thread reader([&] { read = contents(fifo); });
+  write_text_atomically(fifo.string(), "through the pipe");
+  reader.join();
+  EXPECT_EQ(read, "through the pipe");
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(fifo)));
+}
+
+TEST(AtomicFile, ASymbolicLinksTargetIsReplacedAndTheLinkKept) {
+  TempDir dir;
+  fs::create_directories(dir.path / "real");
+  const fs::path target = dir.path / "real" / "out.json", link = dir.path / "link.json";
+  write_text_atomically(target.string(), "old");
+  fs::create_symlink("real/out.json", link);  // relative, as users make them
+  write_text_atomically(link.string(), "new");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+  EXPECT_EQ(contents(target), "new");
+  // A dangling link: the file it names is created.
+  const fs::path dangling = dir.path / "dangling.json";
+  fs::create_symlink("real/later.json", dangling);
+  write_text_atomically(dangling.string(), "created");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dangling)));
+  EXPECT_EQ(contents(dir.path / "real" / "later.json"), "created");
+}
+
+TEST(AtomicFile, ADescriptorsLinkIsWrittenThroughNotReplaced) {
+  // /dev/stdout is /proc/self/fd/1: with the output redirected to a file, replacing that file
+  // would leave the shell writing to an unlinked one. A link into /proc is written through.
+  TempDir dir;
+  const fs::path file = dir.path / "log.txt", link = dir.path / "stdout";
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  ASSERT_GE(fd, 0);
+  struct stat before {};
+  ASSERT_EQ(::fstat(fd, &before), 0);
+  fs::create_symlink("/proc/self/fd/" + std::to_string(fd), link);
+  write_text_atomically(link.string(), "written through");
+  struct stat after {};
+  ASSERT_EQ(::stat(file.c_str(), &after), 0);
+  ::close(fd);
+  EXPECT_EQ(after.st_ino, before.st_ino) << "the file was replaced, not written";
+  EXPECT_EQ(contents(file), "written through");
+}
+
+TEST(AtomicFile, ADirectoryIsRefusedNamingThePath) {
+  TempDir dir;
+  try {
+    write_text_atomically(dir.path.string(), "x");
+    ADD_FAILURE() << "a directory should be refused";
+  } catch (const WriteError& e) {
+    EXPECT_EQ(e.path(), dir.path.string());
+    EXPECT_NE(std::string(e.what()).find("directory"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_directory(dir.path));
+}
+
+}  // namespace
+}  // namespace vesph
