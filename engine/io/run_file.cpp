@@ -174,6 +174,20 @@ nlohmann::json stationarity_json(const RunResult& result) {
           {"drifting", drifting}};
 }
 
+// This invocation's time in the run by phase (core/phase_clock.hpp); "other" is what no phase
+// holds (progress reports, reading a checkpoint, the window's statistics).
+nlohmann::json phase_seconds_json(const RunResult& result) {
+  nlohmann::json j;
+  double phases = 0.0;
+  for (const auto& [phase, name] : kPhaseNames) {
+    j[name] = result.phase_clock.seconds(phase);
+    phases += result.phase_clock.seconds(phase);
+  }
+  j["other"] = result.run_seconds - phases;
+  j["run"] = result.run_seconds;
+  return j;
+}
+
 // c_s, how it was set, and the compressibility law's bias on η_r at its K.
 nlohmann::json sound_speed_json(const SceneSpec& spec) {
   nlohmann::json j{{"value", spec.fluid.sound_speed}};
@@ -204,6 +218,7 @@ std::string summary_json(const System& system, const RunResult& result) {
   j["neighbour_list_builds"] = result.neighbour_builds;
   j["mpi_ranks"] = result.ranks;  // the slabs the run was cut into (mpirun), 1 for one process
   j["wall_seconds"] = result.wall_seconds;
+  j["phase_seconds"] = phase_seconds_json(result);
   j["shear_rate"] = system.spec.shear_rate;
   j["deborah"] = system.spec.deborah();
   j["total_viscosity"] = system.spec.fluid.total_viscosity();

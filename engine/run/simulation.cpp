@@ -134,6 +134,7 @@ RunResult Simulation::run(const std::function<void(double)>& progress) {
 
 RunResult Simulation::run(const RunControl& control) {
   const auto start = std::chrono::steady_clock::now();
+  system_.clock.reset();  // the phases of this run, not of the set-up before it
   const RunSpec& spec = system_.spec.run;
   const double gamma = system_.shear_rate;
   RunResult result;
@@ -183,21 +184,25 @@ RunResult Simulation::run(const RunControl& control) {
     }
     mean_forces.bottom /= static_cast<double>(steps_per_sample_);
     mean_forces.top /= static_cast<double>(steps_per_sample_);
-    // The observers' pair sums read the ghosts as the step's last half kick left them.
-    if (system_.domain) system_.domain->exchange_sample_fields(system_.particles);
-    const StateAverages averages = average_state(system_, true);
-    micro.evaluate(system_);
-    const SampleState state{system_,
-                            mean_forces,
-                            averages,
-                            micro.last_fields(),
-                            micro.last_budget(),
-                            in_averaging_window(system_.time, sample_interval, spec.average_from)};
-    std::vector<double> row;
-    own.sample(state, row);
-    micro.sample(state, row);
-    result.series.append(row);
+    {
+      const auto timed = system_.clock.time(Phase::sampling);
+      // The observers' pair sums read the ghosts as the step's last half kick left them.
+      if (system_.domain) system_.domain->exchange_sample_fields(system_.particles);
+      const StateAverages averages = average_state(system_, true);
+      micro.evaluate(system_);
+      const SampleState state{system_,
+                              mean_forces,
+                              averages,
+                              micro.last_fields(),
+                              micro.last_budget(),
+                              in_averaging_window(system_.time, sample_interval, spec.average_from)};
+      std::vector<double> row;
+      own.sample(state, row);
+      micro.sample(state, row);
+      result.series.append(row);
+    }
     if (control.progress) control.progress(static_cast<double>(sample + 1) / samples_, gamma > 0 ? gamma * system_.time : system_.time);
+    const auto timed = system_.clock.time(Phase::output);
     if (snapshot_every > 0 && (sample + 1) % snapshot_every == 0)
       control.snapshot(system_, micro, static_cast<std::size_t>((sample + 1) / snapshot_every - 1));
     if (checkpoint_every > 0 && (sample + 1) % checkpoint_every == 0 && sample + 1 < samples_)
@@ -205,6 +210,8 @@ RunResult Simulation::run(const RunControl& control) {
   }
   finish(result, sample_interval);
   result.wall_seconds = spent();
+  result.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.phase_clock = system_.clock;
   return result;
 }
 

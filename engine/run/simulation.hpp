@@ -27,6 +27,8 @@ struct RunResult {
   std::size_t neighbour_builds = 0;
   int ranks = 1;  // the slabs along y (MPI ranks) the run was cut into; 1: one process
   double wall_seconds = 0.0;
+  double run_seconds = 0.0;  // this invocation's time in run(), which phase_clock breaks down
+  PhaseClock phase_clock;    // the phases' share of run_seconds
   double window_begin = 0.0, window_end = 0.0;  // times
   std::int64_t resumed_from_sample = -1;         // ≥ 0 when the run continued a checkpoint
   std::optional<Microstructure> microstructure;

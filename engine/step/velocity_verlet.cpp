@@ -14,6 +14,7 @@
 namespace vesph {
 
 void VelocityVerlet::refresh_neighbours(System& system) {
+  const auto timed = system.clock.time(Phase::neighbours);
   Particles& p = system.particles;
   SlabDomain* domain = system.domain.get();
   // Ghosts are not wrapped: migrate drops them, and their owners send them again wrapped.
@@ -35,13 +36,25 @@ void VelocityVerlet::refresh_neighbours(System& system) {
 }
 
 VelocityVerlet::WallReactions VelocityVerlet::evaluate(System& system) {
-  compute_number_density(system);
-  if (system.domain) system.domain->exchange_pair_fields(system.particles);
+  {
+    const auto timed = system.clock.time(Phase::density);
+    compute_number_density(system);
+    if (system.domain) system.domain->exchange_pair_fields(system.particles);
+  }
   WallReactions r;
-  r.fluid = compute_forces(system);
-  if (system.domain) sum_fluid_reactions(*system.domain, r.fluid, system.spheres ? &*system.spheres : nullptr);
-  r.fluid += add_body_pair_forces(system);
-  if (system.spheres) r.contact = compute_sphere_contacts(system);
+  {
+    const auto timed = system.clock.time(Phase::forces);
+    r.fluid = compute_forces(system);
+    if (system.domain) sum_fluid_reactions(*system.domain, r.fluid, system.spheres ? &*system.spheres : nullptr);
+  }
+  {
+    const auto timed = system.clock.time(Phase::body_pairs);
+    r.fluid += add_body_pair_forces(system);
+  }
+  if (system.spheres) {
+    const auto timed = system.clock.time(Phase::spheres);
+    r.contact = compute_sphere_contacts(system);
+  }
   return r;
 }
 
@@ -53,6 +66,15 @@ WallForces VelocityVerlet::prepare(System& system) const {
 
 
 void VelocityVerlet::half_kick(System& system, double h) {
+  kick_fluid(system, h);
+  if (system.spheres) {
+    const auto timed = system.clock.time(Phase::spheres);
+    kick_spheres_with_lubrication(system, h);
+  }
+}
+
+void VelocityVerlet::kick_fluid(System& system, double h) {
+  const auto timed = system.clock.time(Phase::integration);
   Particles& p = system.particles;
   const bool drag = !p.boundary_drag.empty();
   auto kick = [&](std::size_t i) { p.velocity[i] += h * drag_filtered_acceleration(p.acceleration[i], p.boundary_drag[i], h); };
@@ -80,23 +102,30 @@ void VelocityVerlet::half_kick(System& system, double h) {
   } else {
     parallel_over(p.fluid_count, [&](std::size_t i) { p.velocity[i] += h * p.acceleration[i]; });
   }
-  if (system.spheres) kick_spheres_with_lubrication(system, h);
 }
 
 WallForces VelocityVerlet::step(System& system, double dt) const {
   Particles& p = system.particles;
   if (system.shifting) {
+    const auto timed = system.clock.time(Phase::integration);
     std::vector<Vec3> displacement;  // at the positions and densities the step starts from
     particle_shift(system, dt, displacement);
     parallel_over(p.fluid_count, [&](std::size_t i) { p.position[i] += displacement[i]; });
   }
   half_kick(system, 0.5 * dt);
-  parallel_over(p.fluid_count, [&](std::size_t i) { p.position[i] += dt * p.velocity[i]; });
-  const double shift = dt * system.walls.speed;
-  for (std::size_t j = p.first_bottom_wall(); j < p.first_top_wall(); ++j) p.position[j].x() -= shift;
-  for (std::size_t j = p.first_top_wall(); j < p.first_sphere_boundary(); ++j) p.position[j].x() += shift;
+  {
+    const auto timed = system.clock.time(Phase::integration);
+    parallel_over(p.fluid_count, [&](std::size_t i) { p.position[i] += dt * p.velocity[i]; });
+    const double shift = dt * system.walls.speed;
+    for (std::size_t j = p.first_bottom_wall(); j < p.first_top_wall(); ++j) p.position[j].x() -= shift;
+    for (std::size_t j = p.first_top_wall(); j < p.first_sphere_boundary(); ++j) p.position[j].x() += shift;
+  }
   // The repulsion's wall reaction is its mean over the drift's sub-steps.
-  const WallForces contact = system.spheres ? drift_spheres_with_contacts(system, dt) : WallForces{};
+  WallForces contact;
+  if (system.spheres) {
+    const auto timed = system.clock.time(Phase::spheres);
+    contact = drift_spheres_with_contacts(system, dt);
+  }
   system.time += dt;
   bool rebuild = system.neighbours.needs_rebuild(p.position, system.time - system.neighbours_built_at);
   if (system.domain) rebuild = system.domain->any(rebuild);  // every rank rebuilds at the same step

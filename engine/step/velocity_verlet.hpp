@@ -25,6 +25,8 @@ class VelocityVerlet {
     WallForces contact;  // of the sphere–wall repulsion at this instant
   };
   static void half_kick(System& system, double h);
+  // The fluid's half kick, with the conformation update where there is a polymer.
+  static void kick_fluid(System& system, double h);
   // Densities, forces, κ and sphere contacts at the current state.
   static WallReactions evaluate(System& system);
 };

@@ -8,6 +8,7 @@
 
 #include "engine/boundary/boundary_pressure.hpp"
 #include "engine/boundary/no_slip_rule.hpp"
+#include "engine/core/phase_clock.hpp"
 #include "engine/fluid/equation_of_state.hpp"
 #include "engine/fluid/oldroyd_b.hpp"
 #include "engine/fluid/particle_shifting.hpp"
@@ -51,6 +52,7 @@ struct System {
   std::shared_ptr<SlabDomain> domain;
   double time = 0.0;
   std::int64_t step = 0;
+  PhaseClock clock;  // the wall time of each phase (core/phase_clock.hpp)
 
   [[nodiscard]] const Box& box() const { return spec.box; }
 };

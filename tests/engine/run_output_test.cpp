@@ -39,6 +39,20 @@ TEST(RunOutput, WritesSummaryAndHdf5WithTheDocumentedLayout) {
   }
   for (const char* key : {"steps", "time_step", "particles", "wall_seconds"}) EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["steps"].get<std::int64_t>(), r.steps);
+  // The run's time by phase: every phase named, none negative, together no more than the run;
+  // a scene without spheres spends nothing on them, and every step evaluates forces.
+  const auto& phases = j["phase_seconds"];
+  double sum = 0.0;
+  for (const auto& [phase, name] : kPhaseNames) {
+    ASSERT_TRUE(phases.contains(name)) << name;
+    EXPECT_GE(phases[name].get<double>(), 0.0) << name;
+    sum += phases[name].get<double>();
+  }
+  EXPECT_LE(sum, phases["run"].get<double>());
+  EXPECT_GE(phases["other"].get<double>(), 0.0);
+  EXPECT_EQ(phases["spheres"].get<double>(), 0.0);
+  EXPECT_GT(phases["forces"].get<double>(), 0.0);
+  EXPECT_GT(phases["sampling"].get<double>(), 0.0);
 
   const std::string file = dir / "run.h5";
   const std::size_t nf = sim.system().particles.fluid_count, n = sim.system().particles.size();
