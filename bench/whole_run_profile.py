@@ -13,7 +13,8 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 VESPH = os.environ.get("VESPH", os.path.join(ROOT, "build", "vesph"))
-PHASES = ["neighbours", "density", "forces", "body_pairs", "spheres", "integration", "sampling", "output", "other"]
+PHASES = ["neighbours", "density", "forces", "body_pairs", "spheres", "integration", "checks", "sampling", "output",
+          "other"]
 
 
 def scene_variants():
@@ -63,7 +64,7 @@ def main():
         mean = lambda key: sum(r["phase_seconds"][key] for r in runs) / len(runs)
         total = mean("run")
         per = lambda seconds: 1e9 * seconds / (steps * fluid)
-        step_seconds = (total - mean("sampling") - mean("output") - mean("other")) / steps
+        step_seconds = (total - mean("sampling") - mean("output") - mean("other")) / steps  # checks included
         cells = [f'{per(mean(p)):.0f} ({100 * mean(p) / total:.1f} %)' for p in PHASES]
         lines.append(f"| {label} | {steps} | {samples} | {steps / samples:.0f} | {total:.2f} | {per(total):.0f} | " +
                      " | ".join(cells) + f" | {mean('sampling') / samples / step_seconds:.2f} |")

@@ -1,5 +1,5 @@
 #pragma once
-// Where a run's wall time goes: each phase of the step, the samples and the output, summed
+// Where a run's wall time goes: each phase of the step, its checks, the samples and the output, summed
 // over the run (this invocation; a resumed run counts from its resume). A whole run costs more
 // than its steps by the sampling passes, the list rebuilds under shear and the output; the
 // clock says how much, per run, in summary.json "phase_seconds".
@@ -17,10 +17,11 @@ enum class Phase : std::size_t {
   body_pairs,   // boundary particles of different bodies
   spheres,      // sphere contacts, lubrication and the spheres' drift
   integration,  // the half kicks (with the conformation update), the drift, particle shifting
+  checks,       // the stability and force-limit checks after each step
   sampling,     // the observers' passes at each sample
   output,       // checkpoints and snapshots
 };
-inline constexpr std::size_t kPhaseCount = 8;
+inline constexpr std::size_t kPhaseCount = 9;
 
 // The table of names summary.json writes, by phase.
 inline constexpr std::array<std::pair<Phase, const char*>, kPhaseCount> kPhaseNames{{
@@ -30,6 +31,7 @@ inline constexpr std::array<std::pair<Phase, const char*>, kPhaseCount> kPhaseNa
     {Phase::body_pairs, "body_pairs"},
     {Phase::spheres, "spheres"},
     {Phase::integration, "integration"},
+    {Phase::checks, "checks"},
     {Phase::sampling, "sampling"},
     {Phase::output, "output"},
 }};

@@ -106,6 +106,7 @@ Simulation::Simulation(const SceneSpec& spec, std::shared_ptr<RankTransport> ran
 
 int Simulation::step_once(const RunControl* control) {
   last_wall_forces_ = integrator_.step(system_, dt_);
+  const auto timed = system_.clock.time(Phase::checks);
   return checked_on_every_rank(system_, [&] { check_step(); }, control ? &control->stop_requested : nullptr);
 }
 
