@@ -49,7 +49,7 @@ void emit(const nlohmann::json& j, const std::string& out) {
     std::cout << j.dump(2) << "\n";
   } else {
     write_text_atomically(out, j.dump(2) + "\n");  // names the file and errno when it cannot
-    std::printf("wrote %s\n", out.c_str());
+    if (!written_in_place(out)) std::printf("wrote %s\n", out.c_str());
   }
 }
 
@@ -141,6 +141,8 @@ int run_viscosity_law(const LawArgs& a) {
   nlohmann::json j = {
       {"data", {{"source", std::filesystem::path(a.results).filename().string()}, {"points", data.volume_fraction.size()}}}};
   if (!data.note.empty()) j["data"]["note"] = data.note;
+  j["data"]["volume_fraction"] = data.volume_fraction;
+  if (!data.requested_volume_fraction.empty()) j["data"]["requested_volume_fraction"] = data.requested_volume_fraction;
   j["fits"] = nlohmann::json::object();
   const double phi_max = *std::max_element(data.volume_fraction.begin(), data.volume_fraction.end());
   const auto phi = fitting::spaced(0.0, phi_max * 1.15, 100, false);

@@ -20,7 +20,7 @@ int print_schema(const std::string& which, const std::string& out) {
     return 0;
   }
   write_text_atomically(out, text);
-  std::printf("wrote %s\n", out.c_str());
+  if (!written_in_place(out)) std::printf("wrote %s\n", out.c_str());
   return 0;
 }
 

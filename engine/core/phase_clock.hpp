@@ -11,13 +11,13 @@
 namespace vesph {
 
 enum class Phase : std::size_t {
-  neighbours,   // wrapping, spatial reorder, migration and ghosts, the list build
+  neighbours,   // the rebuild test, wrapping, spatial reorder, migration and ghosts, the list build, halo moves
   density,      // the number-density pass and its halo exchange
   forces,       // the force pass (pressure, viscous, polymer stress, boundary pairs) and its reactions
   body_pairs,   // boundary particles of different bodies
   spheres,      // sphere contacts, lubrication and the spheres' drift
   integration,  // the half kicks (with the conformation update), the drift, particle shifting
-  checks,       // the stability and force-limit checks after each step
+  checks,       // the stability and force-limit checks after each step (over ranks: with the wait to agree)
   sampling,     // the observers' passes at each sample
   output,       // checkpoints and snapshots
 };

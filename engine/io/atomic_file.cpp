@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 #include <filesystem>
@@ -16,11 +17,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Whether a path lies under /proc: its links are the kernel's (/dev/stdout is
-// /proc/self/fd/1), naming an open descriptor rather than a file to replace.
-bool under_proc(const fs::path& p) {
-  auto it = p.begin();
-  return p.is_absolute() && ++it != p.end() && *it == "proc";
+// Whether a path's directory lies under /proc once its links are followed: the kernel's links
+// there (/dev/stdout is /proc/self/fd/1, /dev/fd/N, bash's >(…)) name an open descriptor
+// rather than a file to replace.
+bool in_proc(const fs::path& p) {
+  std::error_code ec;
+  fs::path dir = fs::weakly_canonical(p.has_parent_path() ? p.parent_path() : fs::path("."), ec);
+  if (ec) dir = p.parent_path();
+  auto it = dir.begin();
+  return dir.is_absolute() && it != dir.end() && ++it != dir.end() && *it == "proc";
 }
 
 // What writing `path` means: written in place (a stream), replaced atomically (a regular file
@@ -35,7 +40,7 @@ OutputTarget output_target(const std::string& path) {
   constexpr int kMaxLinks = 40;  // as the kernel's ELOOP limit
   for (int hops = 0;; ++hops) {
     if (hops == kMaxLinks) throw WriteError(path, ELOOP, "following its symbolic links");
-    if (under_proc(p)) return {OutputTarget::Kind::stream, path};
+    if (in_proc(p)) return {OutputTarget::Kind::stream, path};
     std::error_code ec;
     if (!fs::is_symlink(fs::symlink_status(p, ec)) || ec) break;
     const fs::path link = fs::read_symlink(p, ec);
@@ -86,9 +91,21 @@ void write_atomically(const std::string& path, const std::function<void(const st
   }
 }
 
+bool written_in_place(const std::string& path) {
+  return path == "-" || output_target(path).kind == OutputTarget::Kind::stream;
+}
+
 void write_text_atomically(const std::string& path, const std::string& text) {
+  if (path == "-") {  // through the process's own standard output, at its offset
+    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+      throw WriteError(path, errno, "the standard output");
+    return;
+  }
+  const bool stream = written_in_place(path);
   write_atomically(path, [&](const std::string& file) {
-    std::ofstream out(file, std::ios::binary);
+    // A stream is appended to, not truncated: /dev/stdout redirected to a file already holds
+    // what the process printed before.
+    std::ofstream out(file, stream ? std::ios::binary | std::ios::app : std::ios::binary);
     out << text;
     out.close();
     if (!out) throw WriteError(path, errno);

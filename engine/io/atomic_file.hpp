@@ -12,6 +12,12 @@ namespace vesph {
 // is refused with a WriteError naming the path.
 void write_atomically(const std::string& path, const std::function<void(const std::string& file)>& write);
 
+// Text to `path` as above; "-" goes through the process's standard output, and a stream is
+// appended to rather than truncated.
 void write_text_atomically(const std::string& path, const std::string& text);
+
+// Whether `path` is written in place (a stream or "-"), where a caller's "wrote PATH" message
+// would land in the output itself.
+[[nodiscard]] bool written_in_place(const std::string& path);
 
 }  // namespace vesph

@@ -197,6 +197,7 @@ nlohmann::json sound_speed_json(const SceneSpec& spec) {
     const double k = compressibility_stiffness(spec, spec.fluid.sound_speed);
     j["stiffness"] = k;  // K = ρ0c_s²/(η_tγ̇)
     j["compressibility_bias"] = kMeasuredCompressibility.bias(k);
+    if (!law_measured_at(k)) j["compressibility_bias_extrapolated"] = true;  // K outside the law's 5–320
   }
   return j;
 }

@@ -34,7 +34,7 @@ const KeyTable& fluid_keys() {
         "and V_w/c_s ≤ 0.24"},
        {"sound_speed_tolerance", KeyKind::positive,
         "where sound_speed is left out: the compressibility bias on η_r the chosen c_s allows (default 0.005, "
-        "0.0045–0.025: K from 10 to the top of the range the law was measured over)"},
+        "0.0045–0.025: K from 12 to the top of the range the law was measured over)"},
        {"reference_density", KeyKind::positive,
         "ρ_ref ≤ ρ0; default: 0.9ρ0, or nearer ρ0 where ten times the flow's stresses are less than 0.1ρ0c_s²"},
        {"polymer", KeyKind::object, "the Oldroyd-B polymer; absent: a Newtonian matrix", {}, &polymer_keys()}},

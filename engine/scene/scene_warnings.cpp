@@ -40,11 +40,12 @@ std::vector<std::string> scene_warnings(const SceneSpec& spec) {
   // A sphere's η_r against K = ρ0c_s²/(η_tγ̇) (results/sound_speed/): below K ≈ 80 the matrix
   // compresses round the sphere (the measured law of sound_speed_choice.hpp); from K ≈ 1 280 it
   // is 1–2 % off the other way (a disordered SPH fluid's viscosity grows with K).
-  if (spec.spheres && spec.shear_rate > 0.0 && spec.boundaries == Boundaries::walls &&
-      !spec.fluid.sound_speed_choice) {
+  if (spec.spheres && spec.shear_rate > 0.0 && spec.boundaries == Boundaries::walls) {
     const double k = compressibility_stiffness(spec, spec.fluid.sound_speed);
     constexpr double kWarnedBias = 0.01, kHighest = 1000.0;
-    const double lowest = kMeasuredCompressibility.stiffness_for(kWarnedBias);
+    // A chosen c_s meets the tolerance from below by construction; from above it is warned
+    // about like a given one (the Mach clause can push K past the disorder threshold).
+    const double lowest = spec.fluid.sound_speed_choice ? 0.0 : kMeasuredCompressibility.stiffness_for(kWarnedBias);
     if (k < lowest || k > kHighest) {
       char reason[120], b[700];
       if (k < lowest)
@@ -56,8 +57,9 @@ std::vector<std::string> scene_warnings(const SceneSpec& spec) {
                     "fluid.sound_speed: rho0 c_s^2/(eta_t gamma) = %.3g is %s; measured around a sphere, eta_r is "
                     "then biased by more than 1 %% (%s); keep it between %.0f and %.0f (c_s %.3g to %.3g here), or "
                     "leave sound_speed out for the engine to choose",
-                    k, k < lowest ? "low" : "high", reason, lowest, kHighest,
-                    spec.fluid.sound_speed * std::sqrt(lowest / k), spec.fluid.sound_speed * std::sqrt(kHighest / k));
+                    k, k < lowest ? "low" : "high", reason, kMeasuredCompressibility.stiffness_for(kWarnedBias), kHighest,
+                    spec.fluid.sound_speed * std::sqrt(kMeasuredCompressibility.stiffness_for(kWarnedBias) / k),
+                    spec.fluid.sound_speed * std::sqrt(kHighest / k));
       out.emplace_back(b);
     }
   }

@@ -13,6 +13,8 @@ double CompressibilityLaw::stiffness_for(double tolerance) const {
   return std::pow(coefficient / tolerance, 1.0 / exponent);
 }
 
+bool law_measured_at(double stiffness) { return stiffness >= kLawLowestStiffness && stiffness <= kLawHighestStiffness; }
+
 double compressibility_stiffness(const SceneSpec& spec, double sound_speed) {
   return spec.fluid.density * sound_speed * sound_speed / (spec.fluid.total_viscosity() * spec.shear_rate);
 }
@@ -46,8 +48,9 @@ std::string sound_speed_account(const SceneSpec& spec) {
   }
   if (spec.shear_rate > 0.0) {
     const double k = compressibility_stiffness(spec, spec.fluid.sound_speed);
-    std::snprintf(text, sizeof text, ", rho0 c_s^2/(eta_t gamma) = %.4g: measured compressibility bias %+.2f %% on eta_r",
-                  k, 100 * kMeasuredCompressibility.bias(k));
+    std::snprintf(text, sizeof text, ", rho0 c_s^2/(eta_t gamma) = %.4g: %s compressibility bias %+.2f %% on eta_r", k,
+                  law_measured_at(k) ? "measured" : "extrapolated (the law was measured for K 5-320)",
+                  100 * kMeasuredCompressibility.bias(k));
     out += text;
   }
   return out;

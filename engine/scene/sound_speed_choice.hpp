@@ -30,14 +30,16 @@ struct CompressibilityLaw {
 // so the bias is first order in c_s⁻¹ (in the Mach number at a given flow), not the O(K⁻¹) of a
 // weakly compressible continuum.
 inline constexpr CompressibilityLaw kMeasuredCompressibility{0.0920, 0.525};
-// The top of the stiffness range the law was measured over (K 5–320).
-inline constexpr double kLawHighestStiffness = 320.0;
+// The stiffness range the law was measured over.
+inline constexpr double kLawLowestStiffness = 5.0, kLawHighestStiffness = 320.0;
+// Whether K lies in that range (outside it the law's bias is an extrapolation).
+[[nodiscard]] bool law_measured_at(double stiffness);
 
 // The bias on η_r a chosen c_s allows by default, and the range a scene may ask for. The least
 // is the law's bias at the top of its range (0.445 % at K 320, rounded up): a tighter tolerance
 // would need a stiffer matrix than was measured, where a disordered SPH fluid's viscosity
-// biases η_r the other way by 1–2 % (K 1 280). The most keeps K above 10: a held sphere's
-// matrix at K 5 went unstable (density 0.70 ρ0).
+// biases η_r the other way by 1–2 % (K 1 280). The most keeps K above 10 (it gives K 12): a
+// held sphere's matrix at K 5 went unstable (density 0.70 ρ0).
 inline constexpr double kDefaultSoundSpeedTolerance = 0.005;
 inline constexpr double kMinSoundSpeedTolerance = 0.0045, kMaxSoundSpeedTolerance = 0.025;
 inline constexpr double kSoftestStableStiffness = 10.0;

@@ -127,10 +127,14 @@ WallForces VelocityVerlet::step(System& system, double dt) const {
     contact = drift_spheres_with_contacts(system, dt);
   }
   system.time += dt;
-  bool rebuild = system.neighbours.needs_rebuild(p.position, system.time - system.neighbours_built_at);
-  if (system.domain) rebuild = system.domain->any(rebuild);  // every rank rebuilds at the same step
+  bool rebuild = false;
+  {
+    const auto timed = system.clock.time(Phase::neighbours);
+    rebuild = system.neighbours.needs_rebuild(p.position, system.time - system.neighbours_built_at);
+    if (system.domain) rebuild = system.domain->any(rebuild);  // every rank rebuilds at the same step
+    if (!rebuild && system.domain) system.domain->exchange_kinematics(p);
+  }
   if (rebuild) refresh_neighbours(system);
-  else if (system.domain) system.domain->exchange_kinematics(p);
   // The step reports the repulsion's mean over the drift, not its value at the end.
   WallForces walls = evaluate(system).fluid;
   half_kick(system, 0.5 * dt);

@@ -29,8 +29,18 @@ nlohmann::json read_study(const std::string& dir) {
 struct StudyPoint {
   double phi = 0.0, de = 0.0;
   bool has_phi = false, has_de = false;
+  double placed_phi = 0.0;  // the φ the runs placed (summary.json spheres.volume_fraction); 0 when none finished
   double mean = 0.0, stderr_ = 0.0;
 };
+
+// The φ a point's finished members placed: spheres come in whole numbers, so it differs from
+// the φ asked for, and every member of a point places the same count.
+double placed_volume_fraction(const nlohmann::json& point) {
+  for (const auto& m : point.value("members", nlohmann::json::array()))
+    if (m.contains("summary") && m["summary"].contains("spheres") && m["summary"]["spheres"].contains("volume_fraction"))
+      return m["summary"]["spheres"]["volume_fraction"].get<double>();
+  return 0.0;
+}
 
 std::vector<StudyPoint> study_points(const std::string& dir, const std::string& quantity) {
   const nlohmann::json study = read_study(dir);
@@ -42,6 +52,7 @@ std::vector<StudyPoint> study_points(const std::string& dir, const std::string& 
     const auto& params = p.value("parameters", nlohmann::json::object());
     if (params.contains("spheres.volume_fraction")) s.phi = params["spheres.volume_fraction"].get<double>(), s.has_phi = true;
     if (params.contains("fluid.polymer.deborah")) s.de = params["fluid.polymer.deborah"].get<double>(), s.has_de = true;
+    s.placed_phi = placed_volume_fraction(p);
     const auto& stats = p.value("statistics", nlohmann::json::object());
     if (!stats.contains(quantity))
       throw DataError(dir + "/study.json: a point has no statistics for '" + quantity + "'");
@@ -94,12 +105,17 @@ PhiData read_phi_data(const std::string& path) {
   }
   bool any_de = false;
   for (const auto& [phi, p] : lowest_de) {
-    d.volume_fraction.push_back(phi);
+    if (!(p.placed_phi > 0.0))
+      throw DataError(path + "/study.json: the point at spheres.volume_fraction " + std::to_string(phi) +
+                      " has no finished run that says which volume fraction it placed");
+    d.requested_volume_fraction.push_back(phi);
+    d.volume_fraction.push_back(p.placed_phi);
     d.relative_viscosity.push_back(p.mean);
     d.stderr_.push_back(p.stderr_);
     any_de |= p.has_de;
   }
-  if (any_de) d.note = "the lowest De of the study at each volume fraction";
+  d.note = std::string("volume_fraction: the runs' placed phi (requested_volume_fraction: what each point asked for)") +
+           (any_de ? "; the lowest De of the study at each volume fraction" : "");
   if (std::any_of(d.stderr_.begin(), d.stderr_.end(), [](double e) { return !(e > 0.0); })) d.stderr_.clear();
   return checked(std::move(d));
 }

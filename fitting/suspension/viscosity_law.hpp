@@ -14,6 +14,9 @@ struct PhiData {
   std::string source;
   std::vector<double> volume_fraction, relative_viscosity, stderr_;  // stderr_ empty or per point
   std::string note;  // how the points were chosen (e.g. the De used from a study)
+  // From a study: the φ each point asked for (spheres.volume_fraction), beside the placed φ
+  // the fit uses (volume_fraction, from the runs' summaries); empty for a CSV.
+  std::vector<double> requested_volume_fraction;
 };
 
 enum class ViscosityLaw { quadratic, krieger_dougherty, maron_pierce };

@@ -66,7 +66,8 @@ def main():
                               "corrected": v / (1.0 - b * k ** -p)})
         corrected.sort(key=lambda c: c["stiffness"])
         mean = sum(c["corrected"] for c in corrected) / len(corrected)
-        law_spread = math.sqrt(sum((c["corrected"] - mean) ** 2 for c in corrected) / (len(corrected) - 1)) / mean
+        law_spread = (math.sqrt(sum((c["corrected"] - mean) ** 2 for c in corrected) / (len(corrected) - 1)) / mean
+                      if len(corrected) > 1 else float("nan"))
         v0, e0 = value(base)
 
         def change(path):
@@ -147,8 +148,8 @@ def write_readme(out):
         for x in sorted(g["runs"], key=lambda x: x["wall_seconds"]):
             lines.append(f'| {g["parameters"]["fluid.polymer.deborah"]} | {x["setting"]} | {x["eta_r"]:.4f} | '
                          f'{pct(x["error"])} | {x["wall_seconds"]:.1f} |')
-    lines += ["", "Cheapest run within each error (the error includes the converged value's own uncertainty, "
-              "the total error above):", "", "| De | " + " | ".join(f"{pct(t)}" for t in THRESHOLDS) + " |",
+    lines += ["", "Cheapest run within each error against the converged value (that value is itself uncertain by "
+              "the total error above, so a threshold below it is not resolved):", "", "| De | " + " | ".join(f"{pct(t)}" for t in THRESHOLDS) + " |",
               "|---|" + "---|" * len(THRESHOLDS)]
     for g in out["groups"]:
         cells = []

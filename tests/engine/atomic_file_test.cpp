@@ -6,12 +6,13 @@
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "engine/io/write_error.hpp"
 
@@ -45,27 +46,39 @@ TEST(AtomicFile, ARegularFileIsReplacedAndNoTemporaryIsLeft) {
 }
 
 TEST(AtomicFile, ADeviceStaysADevice) {
-  write_text_atomically("/dev/null", "discarded");
-  EXPECT_TRUE(fs::is_character_file(fs::status("/dev/null")));
+  // A character device made for the test (as root, which CI is) rather than the real
+  // /dev/null: a regression that renamed over it harms only this copy.
+  TempDir dir;
+  const fs::path null_device = dir.path / "null";
+  if (::mknod(null_device.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0) GTEST_SKIP() << "mknod needs root";
+  write_text_atomically(null_device.string(), "discarded");
+  EXPECT_TRUE(fs::is_character_file(fs::symlink_status(null_device)));
   // /dev/full reports a full disk: a write error naming the path, and the device kept.
+  const fs::path full_device = dir.path / "full";
+  ASSERT_EQ(::mknod(full_device.c_str(), S_IFCHR | 0666, makedev(1, 7)), 0);
   try {
-    write_text_atomically("/dev/full", std::string(1 << 16, 'x'));
-    ADD_FAILURE() << "writing /dev/full should fail";
+    write_text_atomically(full_device.string(), std::string(1 << 16, 'x'));
+    ADD_FAILURE() << "writing a full device should fail";
   } catch (const WriteError& e) {
-    EXPECT_EQ(e.path(), "/dev/full");
+    EXPECT_EQ(e.path(), full_device.string());
+    EXPECT_EQ(e.error_number(), ENOSPC) << e.what();
   }
-  EXPECT_TRUE(fs::is_character_file(fs::status("/dev/full")));
+  EXPECT_TRUE(fs::is_character_file(fs::symlink_status(full_device)));
 }
 
 TEST(AtomicFile, AFifoIsWrittenInPlace) {
   TempDir dir;
   const fs::path fifo = dir.path / "pipe";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  std::string read;
-  std::thread reader([&] { read = contents(fifo); });
+  // The read end opened first, without blocking: the write then finds a reader, and a
+  // regression that renamed over the FIFO fails the checks below instead of hanging.
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
   write_text_atomically(fifo.string(), "through the pipe");
-  reader.join();
-  EXPECT_EQ(read, "through the pipe");
+  char buffer[64] = {};
+  const ssize_t n = ::read(reader, buffer, sizeof buffer - 1);
+  ::close(reader);
+  EXPECT_EQ(std::string(buffer, n > 0 ? static_cast<std::size_t>(n) : 0), "through the pipe");
   EXPECT_TRUE(fs::is_fifo(fs::symlink_status(fifo)));
 }
 
@@ -97,6 +110,9 @@ TEST(AtomicFile, ADescriptorsLinkIsWrittenThroughNotReplaced) {
   ASSERT_EQ(::fstat(fd, &before), 0);
   fs::create_symlink("/proc/self/fd/" + std::to_string(fd), link);
   write_text_atomically(link.string(), "written through");
+  // The same through /dev/fd, the other name of the descriptors.
+  const fs::path dev_fd = "/dev/fd/" + std::to_string(fd);
+  EXPECT_TRUE(written_in_place(dev_fd.string()));
   struct stat after {};
   ASSERT_EQ(::stat(file.c_str(), &after), 0);
   ::close(fd);
@@ -111,7 +127,7 @@ TEST(AtomicFile, ADirectoryIsRefusedNamingThePath) {
     ADD_FAILURE() << "a directory should be refused";
   } catch (const WriteError& e) {
     EXPECT_EQ(e.path(), dir.path.string());
-    EXPECT_NE(std::string(e.what()).find("directory"), std::string::npos) << e.what();
+    EXPECT_EQ(e.detail(), "it is a directory") << e.what();  // refused, not a failed rename
   }
   EXPECT_TRUE(fs::is_directory(dir.path));
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/fluid/steady_shear.hpp"
+#include "engine/scene/scene_error.hpp"
 #include "engine/scene/scene_json.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/scene/scene_warnings.hpp"
@@ -31,7 +32,11 @@ nlohmann::json sphere_box() {
     "run": { "strain": 6, "average_from_strain": 3 } })");
 }
 
-double stiffness_of(const SceneSpec& s) { return compressibility_stiffness(s, s.fluid.sound_speed); }
+// K = ρ0c_s²/(η_tγ̇), written out here rather than through the engine's own function.
+double stiffness_of(const SceneSpec& s) {
+  return s.fluid.density * s.fluid.sound_speed * s.fluid.sound_speed /
+         ((s.fluid.solvent_viscosity + (s.fluid.polymer ? s.fluid.polymer->viscosity : 0.0)) * s.shear_rate);
+}
 
 TEST(SoundSpeedChoice, TheLawsConstantsAreTheCommittedFit) {
   std::ifstream in(std::string(VESPH_SOURCE_DIR) + "/results/sound_speed/compressibility_law.json");
@@ -64,6 +69,24 @@ TEST(SoundSpeedChoice, CompressibilityBindsInTheSphereBoxAtTheLawsStiffness) {
               1e-9);
 }
 
+TEST(SoundSpeedChoice, TheToleranceRangeIsInclusiveAndRefusedOutside) {
+  for (const double t : {kMinSoundSpeedTolerance, kMaxSoundSpeedTolerance}) {
+    auto j = sphere_box();
+    j["fluid"]["sound_speed_tolerance"] = t;
+    EXPECT_NO_THROW((void)parse_scene_text(j.dump())) << t;
+  }
+  for (const double t : {0.004, 0.03}) {
+    auto j = sphere_box();
+    j["fluid"]["sound_speed_tolerance"] = t;
+    try {
+      (void)parse_scene_text(j.dump());
+      ADD_FAILURE() << "accepted " << t;
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.key(), "fluid.sound_speed_tolerance");
+    }
+  }
+}
+
 TEST(SoundSpeedChoice, TheNormalStressBindsAtHighWeissenberg) {
   auto j = sphere_box();
   j["fluid"] = {{"density", 1.0}, {"solvent_viscosity", 5.75}, {"polymer", {{"viscosity", 2.71}, {"deborah", 1.0}}}};
@@ -87,6 +110,11 @@ TEST(SoundSpeedChoice, TheMachNumberBindsInAWideGapOfALightlyViscousFluid) {
   EXPECT_EQ(s.fluid.sound_speed_choice->limited_by, "Mach number");
   EXPECT_NEAR(s.wall_speed() / s.fluid.sound_speed, kMaxChosenMach, 1e-12);
   EXPECT_GT(stiffness_of(s), kMeasuredCompressibility.stiffness_for(kDefaultSoundSpeedTolerance));
+  // K ≈ 17 000 here: beyond the law's range, so said, and warned about as too stiff.
+  EXPECT_FALSE(law_measured_at(stiffness_of(s)));
+  const auto warnings = scene_warnings(s);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("high"), std::string::npos) << warnings[0];
 }
 
 TEST(SoundSpeedChoice, TheResolvedSceneReplaysTheChoiceExactly) {

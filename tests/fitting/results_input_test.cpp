@@ -15,23 +15,47 @@ std::string make_study() {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "study.json") << R"({"study": "t", "points": [
     {"parameters": {"spheres.volume_fraction": 0.1, "fluid.polymer.deborah": 1.0},
+     "members": [{"status": "done", "summary": {"spheres": {"count": 6, "volume_fraction": 0.0982}}}],
      "statistics": {"relative_viscosity": {"mean": 1.40, "std": 0.02, "stderr": 0.01, "n": 4},
                     "mean_conformation_excess": {"mean": 2.3, "stderr": 0.05, "n": 4}}},
     {"parameters": {"spheres.volume_fraction": 0.1, "fluid.polymer.deborah": 0.1},
+     "members": [{"status": "done", "summary": {"spheres": {"count": 6, "volume_fraction": 0.0982}}}],
      "statistics": {"relative_viscosity": {"mean": 1.30, "std": 0.02, "stderr": 0.01, "n": 4},
                     "mean_conformation_excess": {"mean": 0.021, "stderr": 0.001, "n": 4}}},
     {"parameters": {"spheres.volume_fraction": 0.05, "fluid.polymer.deborah": 0.1},
+     "members": [{"status": "pending"}, {"status": "done", "summary": {"spheres": {"count": 4, "volume_fraction": 0.0654}}}],
      "statistics": {"relative_viscosity": {"mean": 1.14, "std": 0.02, "stderr": 0.01, "n": 4},
                     "mean_conformation_excess": {"mean": 0.020, "stderr": 0.001, "n": 4}}}]})";
   return dir.string();
 }
 
-TEST(ResultsInput, StudyGivesTheLowestDeOfEachVolumeFraction) {
+TEST(ResultsInput, StudyGivesTheLowestDeOfEachVolumeFractionAtThePlacedPhi) {
   const PhiData d = read_phi_data(make_study());
   ASSERT_EQ(d.volume_fraction.size(), 2u);
-  EXPECT_DOUBLE_EQ(d.volume_fraction[0], 0.05);
+  // Whole spheres: the runs placed 0.0654 and 0.0982 where 0.05 and 0.1 were asked for; the
+  // law is fitted to what was simulated, and the request is kept beside it.
+  EXPECT_DOUBLE_EQ(d.volume_fraction[0], 0.0654);
+  EXPECT_DOUBLE_EQ(d.volume_fraction[1], 0.0982);
+  ASSERT_EQ(d.requested_volume_fraction.size(), 2u);
+  EXPECT_DOUBLE_EQ(d.requested_volume_fraction[0], 0.05);
   EXPECT_DOUBLE_EQ(d.relative_viscosity[1], 1.30);  // De = 0.1, not 1
-  EXPECT_FALSE(d.note.empty());
+  EXPECT_NE(d.note.find("placed"), std::string::npos) << d.note;
+}
+
+TEST(ResultsInput, AStudyPointWithoutAFinishedRunIsRefused) {
+  const auto dir = std::filesystem::temp_directory_path() / "vesph_results_input_unfinished";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "study.json") << R"({"study": "t", "points": [
+    {"parameters": {"spheres.volume_fraction": 0.05}, "members": [{"status": "done", "summary": {"spheres": {"volume_fraction": 0.0654}}}],
+     "statistics": {"relative_viscosity": {"mean": 1.14, "stderr": 0.01, "n": 1}}},
+    {"parameters": {"spheres.volume_fraction": 0.1}, "members": [{"status": "pending"}],
+     "statistics": {"relative_viscosity": {"mean": 1.3, "stderr": 0.01, "n": 1}}}]})";
+  try {
+    (void)read_phi_data(dir.string());
+    FAIL();
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("placed"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ResultsInput, StudyScalingDataAreGroupedByVolumeFraction) {
