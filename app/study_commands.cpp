@@ -172,7 +172,8 @@ int run_one_of_study(const nlohmann::json& document, const std::string& file, co
                    stop_signal(), run.id.c_str());
       return kExitInterrupted;
     case SingleRunOutcome::failed:
-      std::fprintf(stderr, "vesph: run %s failed (its error.json says why)\n", run.id.c_str());
+      if (result.message.empty()) std::fprintf(stderr, "vesph: run %s failed (its error.json says why)\n", run.id.c_str());
+      else std::fprintf(stderr, "vesph: run %s failed: %s\n", run.id.c_str(), result.message.c_str());
       return 3;
     case SingleRunOutcome::done:
     case SingleRunOutcome::already_done:
@@ -288,12 +289,14 @@ int finish_study(const studies::StudyPlan& plan, const std::string& out_dir, boo
                 report.failed, report.wall_seconds);
     if (study.contains("convergence")) print_convergence(study["convergence"]);
     else print_table(study);
-    for (const auto& p : study["points"])
-      for (const auto& m : p["members"])
-        if (m["status"] == "failed")
-          std::printf("failed %s: %s\n", m["id"].get<std::string>().c_str(), m["error"].get<std::string>().c_str());
     std::printf("wrote %s/study.json and %s/study.h5\n", out_dir.c_str(), out_dir.c_str());
   }
+  // Why a run failed is said even with --quiet: an exit status alone does not say it.
+  for (const auto& p : study["points"])
+    for (const auto& m : p["members"])
+      if (m["status"] == "failed")
+        std::fprintf(stderr, "vesph: run %s failed: %s\n", m["id"].get<std::string>().c_str(),
+                     m["error"].get<std::string>().c_str());
   if (report.interrupted > 0) {
     std::fprintf(stderr,
                  "vesph: stopped by signal %d: %zu run(s) left at a checkpoint or not started; study.json holds what "

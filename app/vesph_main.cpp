@@ -56,7 +56,7 @@ void print_scene(const vesph::SceneSpec& spec, bool allow_large) {
   vesph::check_resources(estimate, allow_large, "--allow-large");  // before anything is built
   const vesph::System system = vesph::make_system(spec);
   const auto& p = system.particles;
-  const double steps = std::ceil(spec.run.duration / t.chosen);
+  const double steps = estimate.steps;  // the run's own schedule (sampling may force Δt down)
   std::printf("scene: box %g x %g x %g, dx %g, cutoff %g (%s)\n", spec.box.length.x(), spec.box.length.y(),
               spec.box.length.z(), spec.dx, spec.cutoff,
               spec.boundaries == vesph::Boundaries::walls ? "walls" : "periodic");
@@ -80,8 +80,9 @@ void print_scene(const vesph::SceneSpec& spec, bool allow_large) {
   std::printf("  background pressure c_s^2 (rho0 - rho_ref) = %.4g (rho_ref %.6g)\n",
               spec.fluid.sound_speed * spec.fluid.sound_speed * (spec.fluid.density - spec.fluid.reference_density),
               spec.fluid.reference_density);
-  std::printf("  time step %.4g (%s; acoustic %.4g, viscous %.4g), about %.0f steps, cost %.3g particle-steps\n",
-              t.chosen, t.limited_by.c_str(), t.acoustic, t.viscous, steps, steps * p.fluid_count);
+  std::printf("  time step %.4g (%s; acoustic %.4g, viscous %.4g), %.0f steps, cost %.3g particle-steps\n",
+              estimate.time_step, estimate.time_step_limited_by.c_str(), t.acoustic, t.viscous, steps,
+              steps * p.fluid_count);
   for (const auto& w : vesph::scene_warnings(spec)) std::printf("  warning: %s\n", w.c_str());
   if (const double limit = std::min(t.acoustic, t.viscous); spec.numerics.time_step && t.chosen > limit)
     std::printf("  warning: numerics.time_step = %.3g is %.3g times the automatic limit %.3g; the run is likely to "

@@ -86,20 +86,11 @@ Simulation::Simulation(const SceneSpec& spec) : Simulation(spec, nullptr) {}
 Simulation::Simulation(const SceneSpec& spec, std::shared_ptr<RankTransport> ranks)
     : system_(make_system(spec)), limits_(automatic_time_step(spec)) {
   if (ranks) decompose_over_ranks(system_, std::move(ranks));
-  const RunSpec& run = spec.run;
-  samples_ = std::max<std::int64_t>(1, std::llround(run.duration / run.sample_interval));
-  const double interval = run.duration / samples_;
-  // A sample interval below the time step forces Δt down to it (short runs sampled 200
-  // times rely on that); far below, it made a run of 10¹² steps that never ended. Refused,
-  // naming the key, once the forced steps pass kMaxForcedSteps.
-  constexpr double kMaxForcedSteps = 1e6;
-  if (interval < limits_.chosen && static_cast<double>(samples_) > kMaxForcedSteps)
-    throw SceneError("run.sample_every_strain",
-                     "a sample every " + std::to_string(interval) + " (time) is shorter than the time step " +
-                         std::to_string(limits_.chosen) + " (" + limits_.limited_by + ") and would force " +
-                         std::to_string(samples_) + " steps; sample at most once per time step");
-  steps_per_sample_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(interval / limits_.chosen - 1e-9)));
-  dt_ = interval / steps_per_sample_;
+  const RunSchedule schedule = run_schedule(spec, limits_);
+  samples_ = schedule.samples;
+  steps_per_sample_ = schedule.steps_per_sample;
+  dt_ = schedule.time_step;
+  limits_.limited_by = schedule.limited_by;
   last_wall_forces_ = integrator_.prepare(system_);
   checked_on_every_rank(system_, [&] { check_stability(system_); });
 }

@@ -37,11 +37,12 @@ ResourceEstimate estimate_resources(const SceneSpec& spec) {
   const double reach = std::pow(spec.cutoff / (4.0 * spec.dx), 3);
   e.memory_bytes = kBaseBytes + kBytesPerFluidParticle * reach * e.fluid_particles +
                    kBytesPerBoundaryParticle * (e.wall_particles + e.sphere_particles);
-  const TimeStepLimits limits = automatic_time_step(spec);
-  e.time_step = limits.chosen;
-  e.time_step_limited_by = limits.limited_by;
-  e.steps = std::ceil(spec.run.duration / limits.chosen);
-  e.samples = spec.run.sample_interval > 0.0 ? std::ceil(spec.run.duration / spec.run.sample_interval) : 0.0;
+  // The run's own schedule: the same samples, steps and Δt (sampling may force it down).
+  const RunSchedule schedule = run_schedule(spec, automatic_time_step(spec));
+  e.time_step = schedule.time_step;
+  e.time_step_limited_by = schedule.limited_by;
+  e.steps = static_cast<double>(schedule.steps());
+  e.samples = static_cast<double>(schedule.samples);
   const double snapshots =
       spec.run.snapshot_interval > 0.0 ? std::floor(spec.run.duration / spec.run.snapshot_interval) : 0.0;
   // Time series (≈ 60 columns), the last state (≈ 150 B per particle) and each snapshot (≈ 60 B per particle).

@@ -1,9 +1,11 @@
 #include "engine/step/time_step.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "engine/fluid/steady_shear.hpp"
+#include "engine/scene/scene_error.hpp"
 
 namespace vesph {
 
@@ -42,6 +44,26 @@ TimeStepLimits automatic_time_step(const SceneSpec& spec) {
 double force_time_step_limit(const QuinticKernel& kernel, double safety, double max_acceleration) {
   if (!(max_acceleration > 0.0)) return std::numeric_limits<double>::infinity();
   return safety * 0.25 * std::sqrt(kernel.smoothing_length() / max_acceleration);
+}
+
+RunSchedule run_schedule(const SceneSpec& spec, const TimeStepLimits& limits) {
+  const RunSpec& run = spec.run;
+  RunSchedule s;
+  s.samples = std::max<std::int64_t>(1, std::llround(run.duration / run.sample_interval));
+  const double interval = run.duration / static_cast<double>(s.samples);
+  // A sample interval below the time step forces Δt down to it (short runs sampled 200
+  // times rely on that); far below, it made a run of 10¹² steps that never ended. Refused,
+  // naming the key, once the forced steps pass kMaxForcedSteps.
+  constexpr double kMaxForcedSteps = 1e6;
+  if (interval < limits.chosen && static_cast<double>(s.samples) > kMaxForcedSteps)
+    throw SceneError("run.sample_every_strain",
+                     "a sample every " + std::to_string(interval) + " (time) is shorter than the time step " +
+                         std::to_string(limits.chosen) + " (" + limits.limited_by + ") and would force " +
+                         std::to_string(s.samples) + " steps; sample at most once per time step");
+  s.steps_per_sample = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(interval / limits.chosen - 1e-9)));
+  s.time_step = interval / static_cast<double>(s.steps_per_sample);
+  s.limited_by = interval < limits.chosen && !limits.fixed() ? "sampling" : limits.limited_by;
+  return s;
 }
 
 }  // namespace vesph

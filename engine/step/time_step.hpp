@@ -10,6 +10,7 @@
 //  - force:     0.25 √(h / |a|max), checked every step against the forces present.
 // Relaxation stiffness (λ ≪ Δt) needs no limit: the relaxation is integrated
 // implicitly (OldroydB::advance).
+#include <cstdint>
 #include <string>
 
 #include "engine/kernel/quintic.hpp"
@@ -30,6 +31,20 @@ struct TimeStepLimits {
 };
 
 TimeStepLimits automatic_time_step(const SceneSpec& spec);
+
+// How a run is cut into samples and steps, the one account validate and the run share.
+// A sample interval shorter than Δt forces the step down to it (limited_by "sampling").
+struct RunSchedule {
+  std::int64_t samples = 1;
+  std::int64_t steps_per_sample = 1;
+  double time_step = 0.0;
+  std::string limited_by;  // the limit's, or "sampling" where the samples force Δt down
+  [[nodiscard]] std::int64_t steps() const { return samples * steps_per_sample; }
+};
+
+// The schedule of the scene's run at the limits; a sampling that would force more than a
+// million steps below the limits is refused, naming run.sample_every_strain.
+RunSchedule run_schedule(const SceneSpec& spec, const TimeStepLimits& limits);
 
 // 0.25 √(h/|a|max) times the safety factor; infinity when nothing accelerates.
 double force_time_step_limit(const QuinticKernel& kernel, double safety, double max_acceleration);

@@ -9,6 +9,9 @@
 #include "engine/io/run_file.hpp"
 #include "engine/observe/block_average.hpp"
 #include "engine/run/simulation.hpp"
+#include "engine/scene/resource_estimate.hpp"
+#include "engine/scene/scene_error.hpp"
+#include "engine/step/time_step.hpp"
 #include "tests/engine/scene_helpers.hpp"
 #include "engine/io/hdf5_reader.hpp"
 
@@ -69,6 +72,35 @@ TEST(RunOutput, WritesSummaryAndHdf5WithTheDocumentedLayout) {
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << "temporary file left behind";
   std::filesystem::remove_all(dir);
+}
+
+// validate's estimate and the run take their samples, steps and Δt from one schedule: where
+// the sampling forces Δt below its limit, both say so, and both refuse a sampling that would
+// force a run of millions of steps.
+TEST(RunSchedule, ValidateAndTheRunAgreeWhereSamplingForcesTheStep) {
+  test::CouetteCase c;
+  c.dx = 0.1;
+  c.duration = 0.01;
+  c.average_from = 0.0;
+  c.sample_every = 0.0001;  // below the acoustic limit of this scene
+  const SceneSpec spec = c.spec();
+  const ResourceEstimate e = estimate_resources(spec);
+  ASSERT_LT(e.time_step, automatic_time_step(spec).chosen);
+  EXPECT_EQ(e.time_step_limited_by, "sampling");
+  Simulation sim(spec);
+  const RunResult r = sim.run();
+  EXPECT_EQ(static_cast<double>(r.steps), e.steps);
+  EXPECT_DOUBLE_EQ(r.time_step, e.time_step);
+  EXPECT_EQ(r.limits.limited_by, "sampling");
+
+  c.duration = 1.0;
+  c.sample_every = 1e-7;  // 10^7 forced steps
+  try {
+    (void)estimate_resources(c.spec());
+    ADD_FAILURE() << "validate accepted a sampling that forces 10^7 steps";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key(), "run.sample_every_strain");
+  }
 }
 
 TEST(SceneComposition, NewtonianSceneStoresNoConformationOrVelocityGradient) {
