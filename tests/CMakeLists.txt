@@ -87,7 +87,7 @@ add_test(NAME cli.huge_study_refused_before_building
 # progress lines with an ETA when stderr is not a terminal.
 add_test(NAME cli.single_run_snapshots_and_progress
          COMMAND sh -c "rm -rf single_run && printf '{\"box\": [0.8, 0.8, 2.0], \"dx\": 0.1, \"cutoff\": 0.4, \"fluid\": {\"density\": 1, \"solvent_viscosity\": 5.75, \"sound_speed\": 42.3}, \"shear_rate\": 2, \"initial_velocity\": \"couette\", \"run\": {\"strain\": 0.5, \"sample_every_strain\": 0.05, \"snapshot_every_strain\": 0.25}}' > single_run.json && $<TARGET_FILE:vesph> run single_run.json --out single_run > /dev/null 2> single_run.err && test -s single_run/snapshots/snapshot_00001.h5 && test -s single_run/snapshots.xdmf && grep -q '% done.*left' single_run.err")
-# The reliability battery (results/RELIABILITY.md's 61 bad inputs): every case must get
+# The reliability battery (results/RELIABILITY.md): every case must get
 # its clear error, warning or named write failure.
 add_test(NAME cli.reliability_battery
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/reliability/bad_inputs.py $<TARGET_FILE:vesph> reliability.md)

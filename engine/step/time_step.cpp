@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "engine/fluid/steady_shear.hpp"
@@ -55,11 +56,14 @@ RunSchedule run_schedule(const SceneSpec& spec, const TimeStepLimits& limits) {
   // times rely on that); far below, it made a run of 10¹² steps that never ended. Refused,
   // naming the key, once the forced steps pass kMaxForcedSteps.
   constexpr double kMaxForcedSteps = 1e6;
-  if (interval < limits.chosen && static_cast<double>(s.samples) > kMaxForcedSteps)
-    throw SceneError("run.sample_every_strain",
-                     "a sample every " + std::to_string(interval) + " (time) is shorter than the time step " +
-                         std::to_string(limits.chosen) + " (" + limits.limited_by + ") and would force " +
-                         std::to_string(s.samples) + " steps; sample at most once per time step");
+  if (interval < limits.chosen && static_cast<double>(s.samples) > kMaxForcedSteps) {
+    char text[300];
+    std::snprintf(text, sizeof text,
+                  "a sample every %.3g (time) is shorter than the time step %.3g (%s) and would force %.3g steps; "
+                  "sample at most once per time step",
+                  interval, limits.chosen, limits.limited_by.c_str(), static_cast<double>(s.samples));
+    throw SceneError("run.sample_every_strain", text);
+  }
   s.steps_per_sample = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(interval / limits.chosen - 1e-9)));
   s.time_step = interval / static_cast<double>(s.steps_per_sample);
   s.limited_by = interval < limits.chosen && !limits.fixed() ? "sampling" : limits.limited_by;
