@@ -310,6 +310,10 @@ nlohmann::json parse_json_strictly(const std::string& text, const std::string& s
     return nlohmann::json::parse(text, check);
   } catch (const nlohmann::json::parse_error& e) {
     throw SceneError("", source + " is not valid JSON: " + e.what());
+  } catch (const nlohmann::json::out_of_range&) {
+    // A number beyond a double's range (1e999): the key whose value it was is the last one read.
+    const std::string key = frames.empty() ? std::string() : path(frames.back().key);
+    throw SceneError(key, "a number in " + source + " is beyond the range of a double (about 1.8e308)");
   }
 }
 

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "engine/fluid/steady_shear.hpp"
 #include "engine/scene/json_reader.hpp"
@@ -11,12 +12,20 @@
 namespace vesph {
 namespace {
 
+// A number as a user would write it: significant digits, not std::to_string's six fixed ones
+// (which print 1e-7 as 0.000000 and make 1.6 and 1.6000001 look equal).
+std::string significant(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", x);
+  return text;
+}
+
 // dx must tile the box: the lattice and the periodic images depend on it.
 void require_divides(double length, double dx, const std::string& key) {
   const double n = length / dx;
   if (std::abs(n - std::round(n)) > 1e-6 * n || std::round(n) < 1)
-    throw SceneError(key, "dx = " + std::to_string(dx) + " does not divide the box length " +
-                              std::to_string(length) + " (ratio " + std::to_string(n) + ")");
+    throw SceneError(key, "dx = " + significant(dx) + " does not divide the box length " + significant(length) +
+                              " (ratio " + significant(n) + ")");
 }
 
 // ρ_ref when the scene gives none. The background pressure P0 = c_s²(ρ0 − ρ_ref) is there to
@@ -78,8 +87,8 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
     require_divides(spec.box.length[d], spec.dx, "dx");
     const bool periodic = d < 2 || spec.box.periodic_z;
     if (periodic && spec.box.length[d] < 2.0 * spec.cutoff)
-      throw SceneError("box", std::string(axis_key[d]) + " = " + std::to_string(spec.box.length[d]) +
-                                  " is thinner than 2·cutoff = " + std::to_string(2 * spec.cutoff) +
+      throw SceneError("box", std::string(axis_key[d]) + " = " + significant(spec.box.length[d]) +
+                                  " is thinner than 2·cutoff = " + significant(2 * spec.cutoff) +
                                   " in a periodic direction");
     if (!periodic && spec.box.length[d] < spec.cutoff)
       throw SceneError("box", "L_z must be at least one cutoff between the walls");
@@ -103,8 +112,8 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
         const double t = fluid.positive("sound_speed_tolerance");
         if (t < kMinSoundSpeedTolerance || t > kMaxSoundSpeedTolerance)
           throw SceneError(fluid.key_path("sound_speed_tolerance"),
-                           "must lie between " + std::to_string(kMinSoundSpeedTolerance) + " and " +
-                               std::to_string(kMaxSoundSpeedTolerance) +
+                           "must lie between " + significant(kMinSoundSpeedTolerance) + " and " +
+                               significant(kMaxSoundSpeedTolerance) +
                                ": the compressibility law was measured for K = rho0 c_s^2/(eta_t gamma) 5-320 "
                                "(give sound_speed itself for a stiffer or softer matrix)");
         sound_speed_tolerance = t;

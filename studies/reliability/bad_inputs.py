@@ -57,6 +57,8 @@ CASES = [
     ("scene JSON", "missing file", None, ["validate", "DIR/none.json"], "error", "none.json"),
     ("scene JSON", "a directory as the scene", None, ["validate", "DIR"], "error", "DIR"),
     ("scene values", "dx = 0", scene(dx=0), ["validate", "FILE"], "error", "dx"),
+    ("scene values", "a number beyond a double (1e999)", scene().replace('"dx": 0.1', '"dx": 1e999'), ["validate", "FILE"], "error", "'dx'"),
+    ("scene values", "dx not dividing the box, in significant digits", scene(dx=0.0999999), ["validate", "FILE"], "error", "dx = 0.0999999"),
     ("scene values", "dx < 0", scene(dx=-0.1), ["validate", "FILE"], "error", "dx"),
     ("scene values", "dx = 1e-300", scene(dx=1e-300), ["validate", "FILE"], "error", "dx"),
     ("scene values", "dx as a string", scene(dx="fine"), ["validate", "FILE"], "error", "dx"),
