@@ -57,7 +57,8 @@ def numbers(tree, path=""):
     if isinstance(tree, dict):
         out = {}
         for k, v in tree.items():
-            if k not in ("wall_seconds", "neighbour_list_builds", "particle_bytes_per_fluid_particle", "mpi_ranks"):
+            if k not in ("wall_seconds", "phase_seconds", "neighbour_list_builds", "particle_bytes_per_fluid_particle",
+                         "mpi_ranks"):
                 out |= numbers(v, path + "/" + k)
         return out
     return {path: tree} if isinstance(tree, (int, float)) and not isinstance(tree, bool) else {}
