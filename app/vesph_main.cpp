@@ -332,6 +332,10 @@ int main(int argc, char** argv) {
     if (*schema) return vesph::cli::print_schema(schema_kind, schema_out);
     if (*stress) return vesph::cli::stress_test(stress_quick, stress_out, stress_case);
     const nlohmann::json document = vesph::read_json_file(scene_file);
+    // A "study" name without its base scene is a study file missing a key, not a scene file.
+    if (document.is_object() && document.contains("study") && !document.contains("scene"))
+      throw vesph::SceneError("scene", "'" + scene_file + "' names a study but has no 'scene': the base scene its sweep, "
+                                       "ensemble or convergence section changes");
     if (*submit && !vesph::studies::is_study(document))
       throw vesph::SceneError("", "'" + scene_file + "' is a scene, not a study: submit runs a study's runs as array tasks");
     if (*aggregate && !vesph::studies::is_study(document))

@@ -77,6 +77,8 @@ void save_checkpoint(const std::string& path, const CheckpointState& s, const Ch
 bool load_checkpoint(const std::string& path, System& s, CheckpointProgress& progress, TimeSeries& series,
                      Microstructure& micro, std::vector<Vec3>* reference_out) {
   if (!std::filesystem::exists(path)) return false;
+  if (!std::filesystem::is_regular_file(path))
+    throw DamagedCheckpoint(path + " is not a regular file (a directory?); remove it to start the run afresh");
   std::ifstream f(path, std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   std::uint64_t magic = 0;

@@ -110,6 +110,7 @@ CASES = [
     ("options", "unknown option", scene(), ["run", "FILE", "--out", "DIR/o", "--fast"], "error", "--fast"),
     ("options", "run without --out", scene(), ["run", "FILE"], "error", "--out"),
     ("files", "--out a directory", None, ["schema", "scene", "--out", "DIR"], "write", "directory"),
+    ("studies", "a study without its scene", json.dumps({"study": "x", "sweep": {"dx": [0.1]}}), ["validate", "FILE"], "error", "'scene'"),
     ("scene values", "sampling forcing 10^7 steps, at validate", scene(run__sample_every_strain=1e-7), ["validate", "FILE"], "error", "sample_every_strain"),
     ("files", "fit output into /proc", "shear_rate,N1\n1,2\n2,8\n3,18\n", ["calibrate", "FILE", "--polymer-fraction", "0.3", "--total-viscosity", "2", "--out", "/proc/x.json"], "write", "/proc/x.json"),
     ("files", "plot a directory without results", None, ["plot", "DIR/none"], "error", "none"),

@@ -87,6 +87,12 @@ TEST(CheckpointDamage, FlippedBitTruncationAndOtherVersionAreRefusedAndAnIntactO
   write(file, older);
   expect_refused(file);
 
+  // A directory where the checkpoint should be: refused naming it, not a stream error.
+  fs::remove(file);
+  fs::create_directories(file);
+  expect_refused(file);
+  fs::remove_all(file);
+
   write(file, good);
   Simulation sim(scene());
   RunControl control;
