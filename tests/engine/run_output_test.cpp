@@ -87,6 +87,9 @@ TEST(RunSchedule, ValidateAndTheRunAgreeWhereSamplingForcesTheStep) {
   const ResourceEstimate e = estimate_resources(spec);
   ASSERT_LT(e.time_step, automatic_time_step(spec).chosen);
   EXPECT_EQ(e.time_step_limited_by, "sampling");
+  // Independently of the schedule: 100 samples of one forced step each, Δt = 0.01/100.
+  EXPECT_EQ(e.steps, 100.0);
+  EXPECT_DOUBLE_EQ(e.time_step, 1e-4);
   Simulation sim(spec);
   const RunResult r = sim.run();
   EXPECT_EQ(static_cast<double>(r.steps), e.steps);
