@@ -10,7 +10,7 @@
 namespace vesph {
 
 // (name or prefix ending in '*', units)
-inline constexpr std::array<std::pair<std::string_view, std::string_view>, 43> kQuantityUnits{{
+inline constexpr std::array<std::pair<std::string_view, std::string_view>, 44> kQuantityUnits{{
     {"time", "T"},
     {"strain", "1"},
     {"wall_force_*", "M L T^-2"},
@@ -21,6 +21,7 @@ inline constexpr std::array<std::pair<std::string_view, std::string_view>, 43> k
     {"viscosity", "M L^-1 T^-1"},
     {"relative_viscosity*", "1"},
     {"dissipation_relative_viscosity", "1"},
+    {"shifting_relative_viscosity", "1"},
     {"elastic_relative_viscosity", "1"},
     {"kinetic_energy", "M L^2 T^-2"},
     {"min_density", "M L^-3"},

@@ -14,6 +14,7 @@
 #include "engine/step/parallel_loops.hpp"
 #include "engine/step/stress_term.hpp"
 #include "engine/step/velocity_gradient_term.hpp"
+#include "engine/step/shifting_phase.hpp"
 #include "engine/step/sphere_phase.hpp"
 
 namespace vesph {
@@ -262,6 +263,51 @@ Totals fluid_totals(const System& system, FlowFields& f) {
   }, kClusterGrain);
 }
 
+// P_shift (EnergyBudget::shifting_power) of the shift a step of the run's Δt would make
+// from this state.
+double shifting_power(const System& system) {
+  const ParticleShifting& shifting = *system.shifting;
+  const double dt = shifting.time_step;
+  if (!(dt > 0.0)) return 0.0;
+  const ParticleShift shift = particle_shift(system, dt);
+  const Particles& p = system.particles;
+  const NeighbourList& list = system.neighbours;
+  const EquationOfState& eos = system.equation_of_state;
+  const double* dx = shift.displacement.data()->data();
+  const double m = eos.particle_mass;
+  const double total = parallel_accumulate_over<double>(list.cluster_count(), [&](std::size_t c, double& out) {
+    const std::uint32_t* members = list.cluster_members(c);
+    const Lanes3 di = lane_vectors_of(members, dx);
+    Lanes change = 0.0;  // δd_i = Σ_j W' e·(δx_i − δx_j) + Σ_b W' e·δx_i
+    for_each_cluster_entry(list, p.position.data(), c, list.cluster_begin(c), list.boundary_begin(c),
+                           [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
+      const PairGeometry g = pair_geometry(system.kernel, rx, ry, rz, r2);
+      change += g.dw * direction_dot(g.ex, g.ey, g.ez, di.x - dx[3 * j], di.y - dx[3 * j + 1], di.z - dx[3 * j + 2]);
+    });
+    for_each_cluster_entry(list, p.position.data(), c, list.boundary_begin(c), list.cluster_end(c),
+                           [&](std::uint32_t, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
+      const PairGeometry g = pair_geometry(system.kernel, rx, ry, rz, r2);
+      change += g.dw * direction_dot(g.ex, g.ey, g.ez, di.x, di.y, di.z);
+    });
+    for (std::size_t lane = 0; lane < list.cluster_size(c); ++lane) {
+      const std::size_t i = members[lane];
+      const double inv_d = p.inverse_density[i], density_change = change[lane];
+      double energy = eos.pressure(p.number_density[i]) * inv_d * inv_d * density_change;
+      if (!shift.velocity_change.empty()) energy += m * p.velocity[i].dot(shift.velocity_change[i]);
+      if (system.polymer) {
+        const PolymerLaw& law = *system.polymer;
+        const Mat3& conf = p.conformation[i];
+        const double stretch = shift.conformation_change.empty()
+                                   ? 0.0
+                                   : law.free_energy_gradient(conf).cwiseProduct(shift.conformation_change[i]).sum();
+        energy += (stretch - law.free_energy(conf) * density_change * inv_d) * inv_d;
+      }
+      out += energy;
+    }
+  }, kClusterGrain);
+  return total / dt;
+}
+
 }  // namespace
 
 SampleObservables observe_fields_and_budget(const System& system) {
@@ -316,6 +362,7 @@ SampleObservables observe_fields_and_budget(const System& system) {
   b.mirrored_pressure_power = t.mirrored_pressure / volume;
   b.mirrored_stress_power = t.mirrored_stress / volume;
   b.stress_beyond_energy_power = t.stress_beyond_energy / volume;
+  if (system.shifting) b.shifting_power = shifting_power(system) / volume;
   return out;
 }
 
@@ -336,6 +383,7 @@ std::vector<std::pair<std::string, double EnergyBudget::*>> energy_budget_column
                        {"power_mirrored_stress", &B::mirrored_stress_power}});
   if (system.polymer && system.polymer->model == PolymerModel::fene_cr)
     c.emplace_back("power_stress_beyond_energy", &B::stress_beyond_energy_power);
+  if (system.shifting) c.emplace_back("power_shifting", &B::shifting_power);
   if (system.spheres) {
     if (system.lubrication) c.emplace_back("dissipation_lubrication", &B::lubrication_dissipation);
     if (system.repulsion) c.emplace_back("power_contact", &B::contact_power);

@@ -48,6 +48,13 @@ struct EnergyBudget {
   // R_CR: FENE-CR's stress power beyond its ψ's, Σ (τ_ψ − τ_p):κ / d_i with τ_ψ = 2c ∂ψ/∂c
   // (docs/model.md §3.8); zero for every other law.
   double stress_beyond_energy_power = 0.0;
+  // P_shift: the rate at which the particle shift (engine/step/shifting_phase.hpp) changes
+  // K + U + E, (1/Δt) Σ_i [m v_i·Δv_i + (P_i/d_i²) δd_i + (∂ψ/∂c_i : Δc_i − ψ_i δd_i/d_i)/d_i]
+  // for the shift of a step from this state (δd_i the density change its δx make). It is
+  // an operation besides the equations of motion, so it is not among the rates above: the
+  // energies change at their rates plus P_shift, and at steady state the walls' input
+  // balances the dissipation minus P_shift. Zero without shifting.
+  double shifting_power = 0.0;
 
   // The dissipation the dissipation viscosity (3.3) divides by γ̇²: viscous, elastic, lubrication.
   [[nodiscard]] double total_dissipation() const {

@@ -14,6 +14,10 @@ std::vector<Column> dissipation_viscosity_columns(const System& s) {
   const double scale = s.spec.fluid.total_viscosity() * s.shear_rate * s.shear_rate;  // η_t γ̇²
   table.push_back({"dissipation_relative_viscosity",
                    [scale](const SampleState& state) { return state.budget.total_dissipation() / scale; }});
+  // The shift's share, −P_shift/(η_t γ̇²): what the walls put in beyond the dissipation.
+  if (s.shifting)
+    table.push_back({"shifting_relative_viscosity",
+                     [scale](const SampleState& state) { return -state.budget.shifting_power / scale; }});
   if (s.polymer)
     table.push_back({"elastic_relative_viscosity",
                      [scale](const SampleState& state) { return state.budget.elastic_dissipation / scale; }});

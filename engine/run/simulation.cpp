@@ -91,6 +91,7 @@ Simulation::Simulation(const SceneSpec& spec, std::shared_ptr<RankTransport> ran
   samples_ = schedule.samples;
   steps_per_sample_ = schedule.steps_per_sample;
   dt_ = schedule.time_step;
+  if (system_.shifting) system_.shifting->time_step = dt_;
   limits_.limited_by = schedule.limited_by;
   last_wall_forces_ = integrator_.prepare(system_);
   checked_on_every_rank(system_, [&] { check_stability(system_); });

@@ -44,6 +44,10 @@ std::string resolved_scene_json(const SceneSpec& spec) {
   if (spec.numerics.no_slip == NoSlipForm::floored) n["no_slip_floor"] = spec.numerics.no_slip_floor;
   n["boundary_pressure"] = boundary_pressure_name(spec.numerics.boundary_pressure);
   if (spec.numerics.particle_shifting > 0.0) n["particle_shifting"] = spec.numerics.particle_shifting;
+  // Only where not the paper's form, so that the outputs and checkpoints of scenes from
+  // before the choice existed keep their echo.
+  if (spec.numerics.background_pressure_form != BackgroundPressureForm::momentum)
+    n["background_pressure_form"] = background_pressure_form_name(spec.numerics.background_pressure_form);
   if (const auto& s = spec.spheres) {
     auto& o = j["spheres"];
     o["radius"] = s->radius;

@@ -101,7 +101,12 @@ const KeyTable& numerics_keys() {
         "(the fluid partner's, Morris 1997, the paper's)",
         names_of(kBoundaryPressureNames)},
        {"particle_shifting", KeyKind::non_negative,
-        "p_b/(ρ0c_s²) of the background pressure that shifts the particles' positions (default 0: none)"}}};
+        "p_b/(ρ0c_s²) of a background pressure that shifts the positions without correcting v or c "
+        "(experimental; default 0: none)"},
+       {"background_pressure_form", KeyKind::choice,
+        "where P0 acts: \"momentum\" (default; in the equation of state, the paper's) or \"transport\" "
+        "(P0 moves the particles along the transport velocity, v and c advected with it)",
+        names_of(kBackgroundPressureFormNames)}}};
   return t;
 }
 

@@ -208,6 +208,14 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
     for (const auto& f : kBoundaryPressureNames)
       if (pressure == f.name) spec.numerics.boundary_pressure = f.form;
     if (numerics->has("particle_shifting")) spec.numerics.particle_shifting = numerics->non_negative("particle_shifting");
+    const std::string p0_form =
+        numerics->choice("background_pressure_form", background_pressure_form_name(spec.numerics.background_pressure_form));
+    for (const auto& f : kBackgroundPressureFormNames)
+      if (p0_form == f.name) spec.numerics.background_pressure_form = f.form;
+    if (spec.numerics.background_pressure_form == BackgroundPressureForm::transport &&
+        spec.numerics.particle_shifting > 0.0)
+      throw SceneError("numerics.particle_shifting",
+                       "not with background_pressure_form \"transport\", whose shift is fluid.background_pressure's");
     numerics->finish();
   }
 

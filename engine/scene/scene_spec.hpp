@@ -59,6 +59,23 @@ inline constexpr BoundaryPressureName kBoundaryPressureNames[] = {{"background",
   return "background";
 }
 
+// Where the background pressure P0 acts (engine/step/shifting_phase.hpp says how).
+enum class BackgroundPressureForm {
+  momentum,   // in the equation of state, P = c_s²(ρ − ρ_ref): the paper's scheme
+  transport,  // P = c_s²(ρ − ρ0) in the momentum equation; P0 drives the transport velocity
+};
+struct BackgroundPressureFormName {
+  const char* name;
+  BackgroundPressureForm form;
+};
+inline constexpr BackgroundPressureFormName kBackgroundPressureFormNames[] = {
+    {"momentum", BackgroundPressureForm::momentum}, {"transport", BackgroundPressureForm::transport}};
+[[nodiscard]] inline const char* background_pressure_form_name(BackgroundPressureForm f) {
+  for (const auto& [name, form] : kBackgroundPressureFormNames)
+    if (form == f) return name;
+  return "momentum";
+}
+
 struct RunSpec {
   double duration = 0.0;         // simulated time
   double average_from = 0.0;     // start of the steady-state window (time)
@@ -75,7 +92,8 @@ struct NumericsSpec {
   NoSlipForm no_slip = NoSlipForm::floored;
   double no_slip_floor = 0.25;       // floored: the smallest fluid distance extrapolated from, / dx
   BoundaryPressureForm boundary_pressure = BoundaryPressureForm::background;  // engine/boundary/boundary_pressure.hpp
-  double particle_shifting = 0.0;  // p_b/(ρ0c_s²) of the shifting (engine/step/shifting_phase.hpp); 0: none
+  double particle_shifting = 0.0;  // p_b/(ρ0c_s²) of the uncorrected shift (engine/step/shifting_phase.hpp); 0: none
+  BackgroundPressureForm background_pressure_form = BackgroundPressureForm::momentum;
 };
 
 struct SceneSpec {

@@ -1,21 +1,41 @@
 #pragma once
-// Particle shifting by a background pressure acting on the positions only (the transport
-// velocity of Adami, Hu & Adams 2013, without its momentum correction): each step the
+// Particle shifting by the background pressure acting on the positions: each step the
 // fluid particles move, besides Δt v, by
 //   δx_i = −Δt² (p_b/m) [Σ_j (1/d_i² + 1/d_j²) W'_ij e_ij + Σ_b (1/d_i² + 1/d_L²) W'_ib e_ib],
-// p_b = numerics.particle_shifting · ρ0 c_s², at the positions and densities the step
-// starts from. It vanishes on the lattice and drives a disordered packing towards uniform
-// number density without passing through the momentum equation, so it changes no velocity
-// and conserves momentum; it does work on the compression energy that the energy budget
-// does not book (engine/fluid/particle_shifting.hpp says what that costs).
+// at the positions and densities the step starts from: Δt times the transport velocity's
+// excess ṽ − v of Adami, Hu & Adams (2013). It is −Δt² p_b/m times the gradient of
+// −Σ_k 1/d_k, so it vanishes on the lattice, drives a disordered packing towards uniform
+// number density, and changes no velocity, so conserves momentum.
+//
+// The transport form (numerics.background_pressure_form "transport") also carries each
+// particle's velocity and conformation to where it lands, to first order in δx:
+//   v_i += κ_i δx_i,   c_i += Σ_j (c_j − c_i) W'_ij (e_ij·δx_i)/d_j,
+// the (ṽ − v)·∇ terms of the transport-velocity equations (their momentum term A = ρv(ṽ−v)
+// in the non-conservative form, and the conformation's advection along ṽ), κ_i the force
+// pass's velocity gradient (engine/step/velocity_gradient_term.hpp) and ∇c the fluid
+// partners' difference gradient (exact for linear c away from boundaries). Without them a
+// particle shifted across the shear keeps the velocity and stretch of where it came from.
+// The velocity correction moves momentum by Σ m κ_i δx_i, which is not zero to round-off
+// (it is O(Δt²) per step, and zero on average in steady shear); the energy the shift
+// changes is booked in the energy budget's power_shifting (engine/observe/energy_budget.hpp).
 #include <vector>
 
 #include "engine/system/system.hpp"
 
 namespace vesph {
 
-// δx of every fluid particle (the system's order) for a step of dt; the densities must be
-// those of the current positions.
-void particle_shift(const System& system, double dt, std::vector<Vec3>& shift);
+// One step's shift, in the system's fluid order.
+struct ParticleShift {
+  std::vector<Vec3> displacement;          // δx_i
+  std::vector<Vec3> velocity_change;       // κ_i δx_i (transport form; empty otherwise)
+  std::vector<Mat3> conformation_change;   // (δx_i·∇)c_i (transport form with a polymer; empty otherwise)
+};
+
+// The shift for a step of dt; the densities must be those of the current positions.
+ParticleShift particle_shift(const System& system, double dt);
+
+// Applies it: positions, and in the transport form velocities and conformations (the log
+// scheme's stored eigen-decomposition follows the corrected c).
+void apply_particle_shift(System& system, const ParticleShift& shift);
 
 }  // namespace vesph

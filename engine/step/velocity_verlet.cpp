@@ -108,9 +108,8 @@ WallForces VelocityVerlet::step(System& system, double dt) const {
   Particles& p = system.particles;
   if (system.shifting) {
     const auto timed = system.clock.time(Phase::integration);
-    std::vector<Vec3> displacement;  // at the positions and densities the step starts from
-    particle_shift(system, dt, displacement);
-    parallel_over(p.fluid_count, [&](std::size_t i) { p.position[i] += displacement[i]; });
+    // At the positions and densities the step starts from.
+    apply_particle_shift(system, particle_shift(system, dt));
   }
   half_kick(system, 0.5 * dt);
   {

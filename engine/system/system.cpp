@@ -1,6 +1,7 @@
 #include "engine/system/system.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include "engine/parallel/agreed_error.hpp"
 #include "engine/parallel/slab_domain.hpp"
@@ -11,6 +12,9 @@
 namespace vesph {
 
 System make_system(const SceneSpec& spec) {
+  // The transport form takes P0 out of the equation of state (P = c_s²(ρ − ρ0)) and puts it
+  // into the shift (engine/step/shifting_phase.hpp).
+  const bool transport = spec.numerics.background_pressure_form == BackgroundPressureForm::transport;
   System s{.spec = spec,
            .kernel = QuinticKernel(spec.cutoff),
            .particles = build_particles(spec),
@@ -19,7 +23,7 @@ System make_system(const SceneSpec& spec) {
                      .top = spec.box.length.z()},
            .no_slip = NoSlipRule{spec.numerics.no_slip, spec.numerics.no_slip_floor * spec.dx},
            .equation_of_state = {.sound_speed2 = spec.fluid.sound_speed * spec.fluid.sound_speed,
-                                 .reference_density = spec.fluid.reference_density,
+                                 .reference_density = transport ? spec.fluid.density : spec.fluid.reference_density,
                                  .particle_mass = spec.particle_mass(),
                                  .rest_density = spec.fluid.density},
            .boundary_pressure = {},
@@ -37,11 +41,15 @@ System make_system(const SceneSpec& spec) {
            .neighbours_built_at = 0.0,
            .domain = nullptr};
   s.boundary_pressure = BoundaryPressure::from(spec.numerics.boundary_pressure, s.equation_of_state, s.kernel, spec.dx);
-  if (spec.numerics.particle_shifting > 0.0) {
+  if (spec.numerics.particle_shifting > 0.0 || transport) {
     const double d = s.boundary_pressure.lattice_density;
-    s.shifting = ParticleShifting{.background_pressure = spec.numerics.particle_shifting * spec.fluid.density *
-                                                         s.equation_of_state.sound_speed2,
-                                  .boundary_inverse_density2 = 1.0 / (d * d)};
+    s.shifting = ParticleShifting{
+        .background_pressure = transport ? spec.fluid.background_pressure()
+                                         : spec.numerics.particle_shifting * spec.fluid.density *
+                                               s.equation_of_state.sound_speed2,
+        .boundary_inverse_density2 = 1.0 / (d * d),
+        .advects = transport,
+        .time_step = 0.0};
   }
   if (const auto& p = spec.fluid.polymer) {
     s.polymer = PolymerLaw{.viscosity = p->viscosity,
@@ -83,8 +91,9 @@ void decompose_over_ranks(System& s, std::shared_ptr<RankTransport> ranks) {
   if (s.domain) throw std::logic_error("decompose_over_ranks: the system is decomposed already");
   // Every rank refuses the same scene alike, before any exchange.
   if (s.shifting)
-    throw AgreedError("numerics.particle_shifting: not available in a run decomposed over ranks (run it on one "
-                      "process)");
+    throw AgreedError(std::string(s.shifting->advects ? "numerics.background_pressure_form \"transport\""
+                                                      : "numerics.particle_shifting") +
+                      ": not available in a run decomposed over ranks (run it on one process)");
   s.domain = std::make_shared<SlabDomain>(std::move(ranks), s.box(), neighbour_reach(s.spec));
   s.domain->keep_own_fluid(s.particles);
 }

@@ -33,10 +33,9 @@ double density_spread(const System& s) {
 TEST(ParticleShifting, TheLatticeBetweenWallsIsNotShifted) {
   Simulation sim(parse_scene_text(scene(0.0, 1.0)));
   sim.refresh();
-  std::vector<Vec3> shift;
-  particle_shift(sim.system(), sim.time_step(), shift);
+  const ParticleShift shift = particle_shift(sim.system(), sim.time_step());
   double largest = 0.0;
-  for (const Vec3& d : shift) largest = std::max(largest, d.norm());
+  for (const Vec3& d : shift.displacement) largest = std::max(largest, d.norm());
   // Round-off of the pair sums: the kernel gradients cancel by the lattice's symmetry, also
   // against the walls, which continue it.
   EXPECT_LT(largest, 1e-12 * 0.2);

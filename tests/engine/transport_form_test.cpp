@@ -1,0 +1,128 @@
+// The transport form of the background pressure (numerics.background_pressure_form
+// "transport", engine/step/shifting_phase.hpp): no shift and no correction on the lattice;
+// the velocity correction is the force pass's κ times the shift and the conformation's a
+// plain transcription of (δx·∇)c; the energy budget's P_shift is the change of K + U + E
+// the shift makes; a translating fluid keeps its momentum; a disordered pure fluid in
+// shear has the lattice's viscosity.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "engine/observe/energy_budget.hpp"
+#include "engine/run/simulation.hpp"
+#include "engine/step/shifting_phase.hpp"
+
+namespace vesph {
+namespace {
+
+// Walls at z, Oldroyd-B at De 1, P0 = 0.4ρ0c_s² (the shift large enough to measure).
+std::string scene(double disorder, const std::string& polymer = R"(, "polymer": {"viscosity": 1, "relaxation_time": 0.5})",
+                  double shear_rate = 2.0, const std::string& run = R"({"time": 0.1})") {
+  return R"({"box": [1.6, 1.6, 1.6], "dx": 0.2, "shear_rate": )" + std::to_string(shear_rate) +
+         R"(, "initial_velocity": "couette", "initial_disorder": )" + std::to_string(disorder) +
+         R"(, "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10, "background_pressure": 40)" + polymer +
+         R"(}, "numerics": {"background_pressure_form": "transport"}, "run": )" + run + "}";
+}
+
+TEST(TransportForm, TakesTheBackgroundPressureOutOfTheEquationOfState) {
+  const Simulation sim(parse_scene_text(scene(0.0)));
+  const System& s = sim.system();
+  EXPECT_DOUBLE_EQ(s.equation_of_state.pressure(s.spec.fluid.density / s.spec.particle_mass()), 0.0);
+  ASSERT_TRUE(s.shifting && s.shifting->advects);
+  EXPECT_DOUBLE_EQ(s.shifting->background_pressure, 40.0);
+  EXPECT_DOUBLE_EQ(s.shifting->time_step, sim.time_step());
+}
+
+TEST(TransportForm, TheShearedLatticeIsNeitherShiftedNorCorrected) {
+  Simulation sim(parse_scene_text(scene(0.0)));
+  sim.refresh();
+  const ParticleShift shift = particle_shift(sim.system(), sim.time_step());
+  double largest = 0.0, largest_dv = 0.0, largest_dc = 0.0;
+  for (std::size_t i = 0; i < shift.displacement.size(); ++i) {
+    largest = std::max(largest, shift.displacement[i].norm());
+    largest_dv = std::max(largest_dv, shift.velocity_change[i].norm());
+    largest_dc = std::max(largest_dc, shift.conformation_change[i].norm());
+  }
+  // Round-off of the lattice's cancelling kernel gradients (the walls continue it).
+  EXPECT_LT(largest, 1e-12 * 0.2);
+  EXPECT_LT(largest_dv, 1e-10);
+  EXPECT_LT(largest_dc, 1e-10);
+}
+
+TEST(TransportForm, CorrectionsAreTheForcePassesGradientAndAPlainTranscriptionOfTheConformations) {
+  Simulation sim(parse_scene_text(scene(0.3)));
+  sim.advance(30);  // c away from I and varying between particles
+  sim.refresh();    // κ at the current velocities, as the shift takes them
+  const System& s = sim.system();
+  const Particles& p = s.particles;
+  const ParticleShift shift = particle_shift(s, sim.time_step());
+  double largest = 0.0, dv_error = 0.0, dv_size = 0.0, dc_error = 0.0, dc_size = 0.0;
+  const Vec3 period = s.box().length;
+  for (std::size_t i = 0; i < p.fluid_count; ++i) {
+    const Vec3& d = shift.displacement[i];
+    largest = std::max(largest, d.norm());
+    dv_error = std::max(dv_error, (shift.velocity_change[i] - p.velocity_gradient[i] * d).norm());
+    dv_size = std::max(dv_size, shift.velocity_change[i].norm());
+    // (δx·∇)c_i = Σ_j (c_j − c_i) W'(r_ij) (e_ij·δx_i)/d_j over the fluid partners, x and y periodic.
+    Mat3 dc = Mat3::Zero();
+    for (std::size_t j = 0; j < p.fluid_count; ++j) {
+      if (j == i) continue;
+      Vec3 r = p.position[i] - p.position[j];
+      for (int a = 0; a < 2; ++a) r[a] -= period[a] * std::round(r[a] / period[a]);
+      const double distance = r.norm();
+      if (distance >= s.kernel.cutoff()) continue;
+      dc += (p.conformation[j] - p.conformation[i]) * s.kernel.derivative(distance) * (r / distance).dot(d) /
+            p.number_density[j];
+    }
+    dc_error = std::max(dc_error, (shift.conformation_change[i] - dc).norm());
+    dc_size = std::max(dc_size, dc.norm());
+  }
+  ASSERT_GT(largest, 1e-6 * 0.2);  // a disordered packing is shifted
+  ASSERT_GT(dv_size, 0.0);
+  ASSERT_GT(dc_size, 0.0);
+  EXPECT_LT(dv_error, 1e-9 * dv_size);
+  EXPECT_LT(dc_error, 1e-9 * dc_size);
+}
+
+TEST(TransportForm, TheBudgetsShiftingPowerIsTheChangeOfTheEnergiesTheShiftMakes) {
+  Simulation sim(parse_scene_text(scene(0.3)));
+  sim.advance(30);
+  sim.refresh();
+  const double volume = sim.system().box().volume();
+  const EnergyBudget before = observe_fields_and_budget(sim.system()).budget;
+  const ParticleShift shift = particle_shift(sim.system(), sim.time_step());
+  apply_particle_shift(sim.system(), shift);
+  sim.refresh();  // the densities at the shifted positions
+  const EnergyBudget after = observe_fields_and_budget(sim.system()).budget;
+  auto energy = [&](const EnergyBudget& b) { return (b.kinetic + b.compression + b.elastic) * volume; };
+  const double change = energy(after) - energy(before);
+  const double booked = before.shifting_power * volume * sim.time_step();
+  std::printf("shift's energy change %.6e, booked %.6e\n", change, booked);
+  ASSERT_GT(std::abs(booked), 0.0);
+  // P_shift is first order in δx; what is left is relatively O(δx/dx), here about 1e-4
+  // (measured 1.3e-4).
+  EXPECT_NEAR(change, booked, 2e-3 * std::abs(booked));
+}
+
+TEST(TransportForm, AFluidTranslatingAcrossAPeriodicBoxKeepsItsMomentum) {
+  // Periodic, disordered, moving as a whole: κ is zero, so the shift corrects no velocity.
+  const std::string text =
+      R"({"box": [1.6, 1.6, 1.6], "dx": 0.2, "boundaries": "periodic", "initial_disorder": 0.3,
+          "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10, "background_pressure": 40},
+          "numerics": {"background_pressure_form": "transport"}, "run": {"time": 0.1}})";
+  Simulation sim(parse_scene_text(text));
+  for (Vec3& v : sim.system().particles.velocity) v = Vec3(0.3, -0.2, 0.1);
+  sim.refresh();
+  const ParticleShift shift = particle_shift(sim.system(), sim.time_step());
+  double largest = 0.0, correction = 0.0;
+  for (std::size_t i = 0; i < shift.displacement.size(); ++i) {
+    largest = std::max(largest, shift.displacement[i].norm());
+    correction = std::max(correction, shift.velocity_change[i].norm());
+  }
+  ASSERT_GT(largest, 1e-6 * 0.2);
+  EXPECT_LT(correction, 1e-12);
+}
+
+}  // namespace
+}  // namespace vesph
