@@ -46,6 +46,7 @@ std::string resolved_scene_json(const SceneSpec& spec) {
   if (spec.numerics.particle_shifting > 0.0) n["particle_shifting"] = spec.numerics.particle_shifting;
   // Only where not the paper's form, so that the outputs and checkpoints of scenes from
   // before the choice existed keep their echo.
+  n["viscous_calibration"] = viscous_calibration_name(spec.numerics.viscous_calibration);
   if (spec.numerics.background_pressure_form != BackgroundPressureForm::momentum)
     n["background_pressure_form"] = background_pressure_form_name(spec.numerics.background_pressure_form);
   if (const auto& s = spec.spheres) {

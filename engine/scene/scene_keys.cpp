@@ -106,7 +106,11 @@ const KeyTable& numerics_keys() {
        {"background_pressure_form", KeyKind::choice,
         "where P0 acts: \"momentum\" (default; in the equation of state, the paper's) or \"transport\" "
         "(P0 moves the particles along the transport velocity, v and c advected with it)",
-        names_of(kBackgroundPressureFormNames)}}};
+        names_of(kBackgroundPressureFormNames)},
+       {"viscous_calibration", KeyKind::choice,
+        "\"sliding_lattice\" (default: the viscous operator divided by its sheared-lattice value, 0.9827 at "
+        "r_cut 4dx, so that a pure fluid has the set viscosity) or \"none\" (the paper's operator)",
+        names_of(kViscousCalibrationNames)}}};
   return t;
 }
 

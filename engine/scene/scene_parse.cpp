@@ -212,6 +212,10 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
         numerics->choice("background_pressure_form", background_pressure_form_name(spec.numerics.background_pressure_form));
     for (const auto& f : kBackgroundPressureFormNames)
       if (p0_form == f.name) spec.numerics.background_pressure_form = f.form;
+    const std::string calibration =
+        numerics->choice("viscous_calibration", viscous_calibration_name(spec.numerics.viscous_calibration));
+    for (const auto& c : kViscousCalibrationNames)
+      if (calibration == c.name) spec.numerics.viscous_calibration = c.calibration;
     if (spec.numerics.background_pressure_form == BackgroundPressureForm::transport &&
         spec.numerics.particle_shifting > 0.0)
       throw SceneError("numerics.particle_shifting",

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/boundary/boundary_pressure.hpp"
+#include "engine/fluid/viscous_calibration.hpp"
 #include "engine/boundary/no_slip_rule.hpp"
 #include "engine/core/box.hpp"
 #include "engine/fluid/conformation_scheme.hpp"
@@ -94,6 +95,7 @@ struct NumericsSpec {
   BoundaryPressureForm boundary_pressure = BoundaryPressureForm::background;  // engine/boundary/boundary_pressure.hpp
   double particle_shifting = 0.0;  // p_b/(ρ0c_s²) of the uncorrected shift (engine/step/shifting_phase.hpp); 0: none
   BackgroundPressureForm background_pressure_form = BackgroundPressureForm::momentum;
+  ViscousCalibration viscous_calibration = ViscousCalibration::sliding_lattice;  // engine/fluid/viscous_calibration.hpp
 };
 
 struct SceneSpec {

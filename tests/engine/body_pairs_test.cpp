@@ -26,7 +26,8 @@ test::SphereCase three_bodies() {
 Vec3 viscous_force(const System& s, const Vec3& r, const Vec3& v);
 
 // docs/model.md §5 and (2.1) transcribed for one pair: both particles at n0 = 1/dx³ and
-// P0 = c_s²(ρ0 − ρ_ref); F_b = −W'(2P0/n0²) e + 2(D+2)η_s W' (e·v_bb')/(r n0²) e.
+// P0 = c_s²(ρ0 − ρ_ref); F_b = −W'(2P0/n0²) e + 2(D+2)η_op W' (e·v_bb')/(r n0²) e, η_op the
+// calibrated operator's η_s/M (M checked against its own transcription in no_slip_couette_test).
 Vec3 transcribed_force(const System& s, const Vec3& r, const Vec3& v) {
   const double n0 = 1.0 / std::pow(s.spec.dx, 3);
   const double c2 = s.spec.fluid.sound_speed * s.spec.fluid.sound_speed;
@@ -41,7 +42,8 @@ Vec3 viscous_force(const System& s, const Vec3& r, const Vec3& v) {
   const double n0 = 1.0 / std::pow(s.spec.dx, 3);
   const double rr = r.norm();
   const Vec3 e = r / rr;
-  return 2.0 * 5.0 * s.spec.fluid.solvent_viscosity * s.kernel.derivative(rr) * e.dot(v) / (rr * n0 * n0) * e;
+  const double eta_op = s.spec.fluid.solvent_viscosity / s.solvent.operator_factor;
+  return 2.0 * 5.0 * eta_op * s.kernel.derivative(rr) * e.dot(v) / (rr * n0 * n0) * e;
 }
 
 TEST(BodyPairs, SumExactlyThePairsOfDifferentBodiesAndConserveMomentum) {

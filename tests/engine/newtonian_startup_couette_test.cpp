@@ -41,14 +41,18 @@ TEST(NewtonianStartupCouette, VelocityProfileFollowsTheSeriesSolution) {
 TEST(NewtonianStartupCouette, SteadyWallStressGivesTheViscosity) {
   test::CouetteCase c;
   c.initial_velocity = "couette";
-  c.duration = 0.6;
-  c.average_from = 0.3;
+  // The window spans whole periods of the layers' sliding (adjacent layers slide by dx per
+  // unit strain), over which the operator's lattice sum takes its offset average.
+  c.duration = 3.0;
+  c.average_from = 1.0;
   Simulation sim(c.spec());
   const RunResult r = sim.run();
   const auto& eta = r.steady.at("viscosity");
-  // Same slip budget: the effective shear rate is γ̇(1 − 2b/L) with b < dx/2.
-  EXPECT_NEAR(eta.mean, c.solvent_viscosity, c.solvent_viscosity * c.dx / c.length + 3 * eta.stderr_);
-  EXPECT_LT(eta.mean, c.solvent_viscosity * 1.002) << "the capped wall extrapolation can only slip";
+  // The floored walls do not slip and the calibrated operator has the set viscosity on the
+  // sliding lattice (engine/fluid/viscous_calibration.hpp): η_s within the window's
+  // statistics (measured 1.0005 ± 0.0025 from t = 0.3; the uncalibrated operator 0.9832).
+  std::printf("eta %.5f +/- %.5f\n", eta.mean, eta.stderr_);
+  EXPECT_NEAR(eta.mean, c.solvent_viscosity, 3 * eta.stderr_ + 2e-3 * c.solvent_viscosity);
   // Both walls carry the same shear force in steady state.
   const auto& bottom = r.steady.at("wall_force_bottom_x");
   const auto& top = r.steady.at("wall_force_top_x");

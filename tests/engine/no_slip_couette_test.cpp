@@ -11,6 +11,8 @@
 
 #include <cmath>
 
+#include "engine/boundary/boundary_pressure.hpp"
+#include "engine/fluid/viscous_calibration.hpp"
 #include "engine/run/simulation.hpp"
 #include "tests/engine/scene_helpers.hpp"
 
@@ -69,16 +71,27 @@ CouetteResult run_couette(const std::string& no_slip) {
   return {r.steady.at("relative_viscosity"), gradient / c.shear_rate};
 }
 
+TEST(NoSlipCouette, TheEnginesCalibrationIsTheSlidingLatticeSum) {
+  // The engine's factor divides by the lattice's d_L² as well (the pair term's 1/(d_i d_j)).
+  for (double cutoff : {3.0, 4.0, 5.0}) {
+    const QuinticKernel kernel(cutoff);
+    const double d = BoundaryPressure::lattice_number_density(kernel, 1.0);
+    EXPECT_NEAR(sliding_lattice_viscosity_factor(cutoff), sliding_lattice_viscosity(cutoff) / (d * d), 1e-9)
+        << "r_cut " << cutoff << " dx";
+  }
+  EXPECT_NEAR(sliding_lattice_viscosity(4.0), 0.9825, 5e-4);  // the operator's error at r_cut = 4dx, whatever dx
+}
+
 TEST(NoSlipCouette, FlooredWallsDoNotSlipAndCappedOnesDo) {
-  const double lattice = sliding_lattice_viscosity(4.0);
-  EXPECT_NEAR(lattice, 0.9825, 5e-4);  // the operator's error at r_cut = 4dx, whatever dx
+  // The calibrated operator's sliding-lattice value is the set viscosity.
+  const double lattice = 1.0;
   const CouetteResult floored = run_couette("floored"), capped = run_couette("capped");
   // No slip: the profile is the wall-to-wall line (layer averages of a lattice in shear).
   EXPECT_NEAR(floored.bulk_gradient, 1.0, 1e-3);
   // The wall stress is the lattice operator's, within the run's statistical error.
   EXPECT_NEAR(floored.eta_r.mean, lattice, 3.0 * floored.eta_r.stderr_ + 1e-3) << "stderr " << floored.eta_r.stderr_;
   // The capped rule slips: a lower gradient and a viscosity short of the operator's by
-  // more than the statistics allow (measured 0.979 γ̇ and 0.960 at this resolution).
+  // more than the statistics allow (measured 0.979 γ̇, and 0.960 with the uncalibrated operator).
   EXPECT_LT(capped.bulk_gradient, 0.99);
   EXPECT_LT(capped.eta_r.mean, lattice - 3.0 * (capped.eta_r.stderr_ + floored.eta_r.stderr_));
 }

@@ -122,7 +122,7 @@ std::vector<json> scenes_with_every_key() {
     "numerics": {"integrator": "velocity-verlet", "conformation": "log", "time_step_safety": 0.9, "time_step": 1e-4,
                  "neighbour_skin": 0.1, "no_slip": "floored", "no_slip_floor": 0.25,
                  "boundary_pressure": "background", "particle_shifting": 0.5,
-                 "background_pressure_form": "momentum"},
+                 "background_pressure_form": "momentum", "viscous_calibration": "sliding_lattice"},
     "spheres": {"radius": 0.25, "placement": "random", "count": 2, "seed": 3, "placement_gap": 0.1,
                 "wall_clearance": 0.1, "motion": "free", "body_pairs": true,
                 "lubrication": {"enabled": true, "normal_cutoff": 0.4, "tangential_cutoff": 0.1, "min_gap": 1e-5,
