@@ -60,6 +60,6 @@ struct PlotOptions {
 // DIR is a study (study.h5) or a run (run.h5); draws its figures with Debian's python3.
 int plot_directory(const std::string& directory, const PlotOptions& options = {});
 // The stability matrix; writes DIR/stability.{json,md}; 1 when a case fails a check or stops.
-int stress_test(bool quick, const std::string& out_dir, const std::string& only);
+int stress_test(bool quick, const std::string& out_dir, const std::string& only, const std::vector<std::string>& numerics);
 
 }  // namespace vesph::cli

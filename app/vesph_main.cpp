@@ -295,6 +295,9 @@ int main(int argc, char** argv) {
   stress->add_flag("--quick", stress_quick, "the CI subset (about a minute)");
   stress->add_option("--out", stress_out, "write DIR/stability.json and DIR/stability.md");
   stress->add_option("--case", stress_case, "run one case by name");
+  std::vector<std::string> stress_numerics;
+  stress->add_option("--numerics", stress_numerics,
+                     "KEY=VALUE merged into every case's numerics, e.g. background_pressure_form=transport (repeatable)");
 
   std::string plot_dir;
   auto* plot = app.add_subcommand("plot", "draw the figures of a study or run directory (matplotlib, /usr/bin/python3)");
@@ -353,7 +356,7 @@ int main(int argc, char** argv) {
     if (run_fit()) return 0;
     if (*plot) return vesph::cli::plot_directory(plot_dir, plot_options);
     if (*schema) return vesph::cli::print_schema(schema_kind, schema_markdown, schema_out);
-    if (*stress) return vesph::cli::stress_test(stress_quick, stress_out, stress_case);
+    if (*stress) return vesph::cli::stress_test(stress_quick, stress_out, stress_case, stress_numerics);
     const nlohmann::json document = vesph::read_json_file(scene_file);
     // A "study" name without its base scene is a study file missing a key, not a scene file.
     if (document.is_object() && document.contains("study") && !document.contains("scene"))

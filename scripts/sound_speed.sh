@@ -2,7 +2,8 @@
 # Regenerates results/sound_speed/: a sphere's eta_r against the sound speed, with the
 # boundary particles' pressure mirrored and at the background pressure, and a pure fluid
 # from a disordered start (studies/sound_speed/). Finished runs under out/sound_speed/ are
-# reused. About 17 minutes on 2 cores, and 45 more for the background-pressure studies.
+# reused. About 17 minutes on 2 cores, 45 more for the background-pressure studies and 25 for
+# the transport form's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -15,3 +16,8 @@ for study in background_pressure_series background_pressure_levels background_pr
   ./build/vesph run studies/sound_speed/$study.json --out out/studies/sound_speed/$study --quiet
 done
 /usr/bin/python3 studies/sound_speed/background_pressure_analysis.py
+# Where P0 acts, and the viscous calibration (§10): about 25 minutes more.
+for study in transport_form background_pressure_form transport_form_resolution; do
+  ./build/vesph run studies/sound_speed/$study.json --out out/studies/sound_speed/$study --quiet
+done
+/usr/bin/python3 studies/sound_speed/background_pressure_form_analysis.py

@@ -3,30 +3,13 @@
 #include <cmath>
 
 #include "engine/step/cluster_loop.hpp"
+#include "engine/step/entry_source.hpp"
 #include "engine/step/mutual_reactions.hpp"
 #include "engine/step/parallel_loops.hpp"
 #include "engine/step/stress_term.hpp"
 
 namespace vesph {
 namespace {
-
-// Where a cluster's entries are read from: the list itself, or the pruned copy, which keeps
-// them in the list's own ranges (fluid from cluster_begin, boundary from boundary_begin).
-// Fluid: one-sided ones up to mutual_begin, then mutual ones up to fluid_end (none without
-// mutual pairs); the list's mirrored ones after them are not read.
-struct EntrySource {
-  const std::uint32_t* entries;
-  const KeptEntries* pruned;  // the pruned copy between prunes; null: the whole list
-  [[nodiscard]] std::size_t mutual_begin(const NeighbourList& list, std::size_t c) const {
-    return pruned ? list.cluster_begin(c) + pruned->one_sided(c) : list.mutual_begin(c);
-  }
-  [[nodiscard]] std::size_t fluid_end(const NeighbourList& list, std::size_t c) const {
-    return pruned ? list.cluster_begin(c) + pruned->fluid[c] : list.mirrored_begin(c);
-  }
-  [[nodiscard]] std::size_t boundary_end(const NeighbourList& list, std::size_t c) const {
-    return pruned ? list.boundary_begin(c) + pruned->boundary[c] : list.cluster_end(c);
-  }
-};
 
 // d_i = Σ_j W(r_ij) for each member of cluster c over its fluid and boundary partners,
 // the self term W(0) among them, read from `from`. On a prune (Prune, from the whole

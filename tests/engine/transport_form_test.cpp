@@ -1,7 +1,7 @@
 // The transport form of the background pressure (numerics.background_pressure_form
 // "transport", engine/step/shifting_phase.hpp): no shift and no correction on the lattice;
-// the velocity correction is the force pass's κ times the shift and the conformation's a
-// plain transcription of (δx·∇)c; the energy budget's P_shift is the change of K + U + E
+// δx and (δx·∇)c are plain transcriptions (all pairs, x and y periodic) and the velocity
+// correction is the force pass's κ times the shift; the energy budget's P_shift is the change of K + U + E
 // the shift makes; a translating fluid keeps its momentum; a disordered pure fluid in
 // shear has the lattice's viscosity.
 #include <gtest/gtest.h>
@@ -50,14 +50,14 @@ TEST(TransportForm, TheShearedLatticeIsNeitherShiftedNorCorrected) {
   EXPECT_LT(largest_dc, 1e-10);
 }
 
-TEST(TransportForm, CorrectionsAreTheForcePassesGradientAndAPlainTranscriptionOfTheConformations) {
+TEST(TransportForm, ShiftAndCorrectionsArePlainTranscriptionsAndTheForcePassesGradient) {
   Simulation sim(parse_scene_text(scene(0.3)));
   sim.advance(30);  // c away from I and varying between particles
   sim.refresh();    // κ at the current velocities, as the shift takes them
   const System& s = sim.system();
   const Particles& p = s.particles;
   const ParticleShift shift = particle_shift(s, sim.time_step());
-  double largest = 0.0, dv_error = 0.0, dv_size = 0.0, dc_error = 0.0, dc_size = 0.0;
+  double largest = 0.0, dv_error = 0.0, dv_size = 0.0, dc_error = 0.0, dc_size = 0.0, dx_error = 0.0;
   const Vec3 period = s.box().length;
   for (std::size_t i = 0; i < p.fluid_count; ++i) {
     const Vec3& d = shift.displacement[i];
@@ -77,7 +77,23 @@ TEST(TransportForm, CorrectionsAreTheForcePassesGradientAndAPlainTranscriptionOf
     }
     dc_error = std::max(dc_error, (shift.conformation_change[i] - dc).norm());
     dc_size = std::max(dc_size, dc.norm());
+    // δx_i = −Δt² (p_b/m)[Σ_j (1/d_i² + 1/d_j²) W' e_ij + Σ_b (1/d_i² + 1/d_L²) W' e_ib].
+    Vec3 sum = Vec3::Zero();
+    const double inv_di2 = 1.0 / (p.number_density[i] * p.number_density[i]);
+    for (std::size_t j = 0; j < p.position.size(); ++j) {
+      if (j == i || (j >= p.fluid_count && j < p.first_bottom_wall())) continue;
+      Vec3 r = p.position[i] - p.position[j];
+      for (int a = 0; a < 2; ++a) r[a] -= period[a] * std::round(r[a] / period[a]);
+      const double distance = r.norm();
+      if (distance >= s.kernel.cutoff()) continue;
+      const double inv_dj2 = j < p.fluid_count ? 1.0 / (p.number_density[j] * p.number_density[j])
+                                               : s.shifting->boundary_inverse_density2;
+      sum += (inv_di2 + inv_dj2) * s.kernel.derivative(distance) * r / distance;
+    }
+    const Vec3 expected = -sim.time_step() * sim.time_step() * s.shifting->background_pressure / s.spec.particle_mass() * sum;
+    dx_error = std::max(dx_error, (d - expected).norm());
   }
+  EXPECT_LT(dx_error, 1e-9 * largest);
   ASSERT_GT(largest, 1e-6 * 0.2);  // a disordered packing is shifted
   ASSERT_GT(dv_size, 0.0);
   ASSERT_GT(dc_size, 0.0);
@@ -122,6 +138,23 @@ TEST(TransportForm, AFluidTranslatingAcrossAPeriodicBoxKeepsItsMomentum) {
   }
   ASSERT_GT(largest, 1e-6 * 0.2);
   EXPECT_LT(correction, 1e-12);
+}
+
+TEST(TransportForm, ADisorderedPureFluidInShearHasTheSetViscosity) {
+  // Newtonian, started on the lattice and 0.3 dx off it, strain 2–20 at K = ρ0c_s²/(ηγ̇) = 50 and
+  // P0 = 0.4ρ0c_s². At L_z/dx 16 the study measured 1.0011–1.0031 (disordered) and 0.9999
+  // (lattice) against +1.7–2.4 % in the momentum form (results/sound_speed/README.md §10): the
+  // disordered fluid within 0.5 % of η_s, plus the window's statistics.
+  const std::string run = R"({"strain": 20, "average_from_strain": 2, "sample_every_strain": 0.05})";
+  auto viscosity = [&](double disorder) {
+    Simulation sim(parse_scene_text(scene(disorder, "", 2.0, run)));
+    return sim.run().steady.at("viscosity");
+  };
+  const MeanError lattice = viscosity(0.0), disordered = viscosity(0.3);
+  std::printf("eta: lattice %.5f +/- %.5f, disordered start %.5f +/- %.5f\n", lattice.mean, lattice.stderr_,
+              disordered.mean, disordered.stderr_);
+  EXPECT_NEAR(lattice.mean, 1.0, 5e-3 + 3.0 * lattice.stderr_);
+  EXPECT_NEAR(disordered.mean, 1.0, 5e-3 + 3.0 * disordered.stderr_);
 }
 
 }  // namespace

@@ -1,0 +1,123 @@
+#!/usr/bin/python3
+"""Where the background pressure acts: studies/sound_speed/background_pressure_form.json into
+results/sound_speed/background_pressure_form.md and background_pressure_form.png. Per case and form
+(numerics.background_pressure_form "momentum" or "transport") at P0 = 10, 30, 70 eta_t gamma: eta_r
+(against the matrix companion; the pure fluids against eta_s + eta_p), the dissipation's eta_r and the
+shift's share, the wall viscosity's means over strain 3-9 and 9-15, and the run's wall time; per case
+and form the spread of eta_r over P0, (max - min)/mean.
+
+Usage: /usr/bin/python3 studies/sound_speed/background_pressure_form_analysis.py (after
+vesph run studies/sound_speed/background_pressure_form.json --out out/studies/sound_speed/background_pressure_form)."""
+import json
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+STUDY = os.path.join(ROOT, "out", "studies", "sound_speed", "background_pressure_form")
+RESULTS = os.path.join(ROOT, "results", "sound_speed")
+ETA_GAMMA = 8.46 * 1.692  # eta_t gamma of every case
+
+
+def case_name(par):
+    sphere = par.get("spheres") is not None
+    polymer = par.get("fluid.polymer") is not None
+    disorder = par.get("initial_disorder")
+    if sphere:
+        held = par.get("spheres.motion") == "fixed"
+        adx = 1.0 / par["dx"]
+        return "%s sphere%s, a/dx %.3g" % ("held" if held else "free", ", Oldroyd-B De 1" if polymer else "", adx)
+    return "pure %s, %s" % ("Oldroyd-B De 1" if polymer else "fluid", "disordered start" if disorder else "lattice")
+
+
+def wall_halves(run_dir):
+    """The wall viscosity's means over strain 3-9 and 9-15 (relative to eta_t), from run.h5."""
+    try:
+        import h5py
+        import numpy as np
+    except ImportError:
+        return None
+    with h5py.File(os.path.join(run_dir, "run.h5"), "r") as f:
+        ts = f["time_series"]
+        strain = np.asarray(ts["strain"])
+        eta = np.asarray(ts["relative_viscosity"])
+    first = eta[(strain >= 3) & (strain < 9)].mean()
+    second = eta[(strain >= 9) & (strain <= 15)].mean()
+    return first, second
+
+
+def main():
+    path = os.path.join(STUDY, "study.json")
+    if not os.path.exists(path):
+        sys.exit("no %s: run the study first (see this script's docstring)" % path)
+    with open(path) as f:
+        study = json.load(f)
+    rows = {}
+    for point in study["points"]:
+        par = point["parameters"]
+        for member in point["members"]:
+            if member.get("status") != "done":
+                continue
+            s = member["summary"]
+            form = par["numerics.background_pressure_form"]
+            p0 = par["fluid.background_pressure"] / ETA_GAMMA
+            halves = wall_halves(os.path.join(STUDY, "runs", member["id"]))
+            rows.setdefault(case_name(par), {}).setdefault(form, []).append({
+                "p0": p0, "eta": s["relative_viscosity"], "diss": s["dissipation_relative_viscosity"]["mean"],
+                "shift": s.get("shifting_relative_viscosity", {}).get("mean", 0.0),
+                "drifting": s.get("stationarity", {}).get("quantities", {}).get("relative_viscosity", {}).get("drifting"),
+                "halves": halves, "seconds": s["wall_seconds"]})
+    lines = ["<!-- written by studies/sound_speed/background_pressure_form_analysis.py -->",
+             "# Where P0 acts: the momentum form against the transport form", "",
+             "Study: studies/sound_speed/background_pressure_form.json (K = rho0 c_s^2/(eta_t gamma) = 120, window strain 3-15, "
+             "viscous calibration on). eta_r against the matrix companion (pure fluids: eta/(eta_s + eta_p)); "
+             "diss: the dissipation's eta_r (3.3); shift: the walls' input the shift takes up, -P_shift/(eta_t gamma^2); "
+             "3-9 / 9-15: the wall viscosity's means over those strains, relative to eta_t; spread: (max - min)/mean of eta_r "
+             "over P0.", ""]
+    lines.append("| case | form | P0/(eta_t gamma) | eta_r | diss | shift | 3-9 | 9-15 | drifting | wall s |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|")
+    spreads = []
+    for case, forms in rows.items():
+        for form in ("momentum", "transport"):
+            rs = sorted(forms.get(form, []), key=lambda r: r["p0"])
+            for r in rs:
+                h = r["halves"]
+                lines.append("| %s | %s | %.0f | %.4f ± %.4f | %.4f | %+.4f | %s | %s | %s | %.0f |" % (
+                    case, form, r["p0"], r["eta"]["mean"], r["eta"]["stderr"], r["diss"], r["shift"],
+                    "%.4f" % h[0] if h else "-", "%.4f" % h[1] if h else "-", "yes" if r["drifting"] else "no",
+                    r["seconds"]))
+            if len(rs) > 1:
+                values = [r["eta"]["mean"] for r in rs]
+                spreads.append((case, form, 100.0 * (max(values) - min(values)) / (sum(values) / len(values))))
+    lines += ["", "Spread of eta_r over P0 = 10 ... 70 eta_t gamma:", "", "| case | momentum | transport |", "|---|---|---|"]
+    for case in rows:
+        s = {f: v for c, f, v in spreads if c == case}
+        lines.append("| %s | %s | %s |" % (case, "%.2f %%" % s["momentum"] if "momentum" in s else "-",
+                                          "%.2f %%" % s["transport"] if "transport" in s else "-"))
+    with open(os.path.join(RESULTS, "background_pressure_form.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib missing (apt install python3-matplotlib): no figure", file=sys.stderr)
+        return
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for k, (case, forms) in enumerate(rows.items()):
+        for form, style in (("momentum", "--"), ("transport", "-")):
+            rs = sorted(forms.get(form, []), key=lambda r: r["p0"])
+            if not rs:
+                continue
+            ax.errorbar([r["p0"] for r in rs], [r["eta"]["mean"] for r in rs], [r["eta"]["stderr"] for r in rs],
+                        linestyle=style, marker="o", color="C%d" % k, label="%s, %s" % (case, form), capsize=2)
+    ax.set_xlabel("P0 / (eta_t gamma)")
+    ax.set_ylabel("eta_r")
+    ax.set_title("K = 120: momentum form (dashed) against transport form (solid)")
+    ax.legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    fig.savefig(os.path.join(RESULTS, "background_pressure_form.png"), dpi=130)
+
+
+if __name__ == "__main__":
+    main()
