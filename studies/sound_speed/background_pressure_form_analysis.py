@@ -1,19 +1,23 @@
 #!/usr/bin/python3
-"""Where the background pressure acts: studies/sound_speed/background_pressure_form.json into
-results/sound_speed/background_pressure_form.md and background_pressure_form.png. Per case and form
+"""Where the background pressure acts: studies/sound_speed/background_pressure_form.json,
+transport_form_resolution.json (against background_pressure_resolution.json, the momentum form) and
+background_pressure_form_polymer.json into results/sound_speed/background_pressure_form.md and
+background_pressure_form.png. Per case and form
 (numerics.background_pressure_form "momentum" or "transport") at P0 = 10, 30, 70 eta_t gamma: eta_r
 (against the matrix companion; the pure fluids against eta_s + eta_p), the dissipation's eta_r and the
 shift's share, the wall viscosity's means over strain 3-9 and 9-15, and the run's wall time; per case
 and form the spread of eta_r over P0, (max - min)/mean.
 
 Usage: /usr/bin/python3 studies/sound_speed/background_pressure_form_analysis.py (after
-vesph run studies/sound_speed/background_pressure_form.json --out out/studies/sound_speed/background_pressure_form)."""
+vesph run studies/sound_speed/STUDY.json --out out/studies/sound_speed/STUDY for each, as
+scripts/sound_speed.sh does)."""
 import json
 import os
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-STUDY = os.path.join(ROOT, "out", "studies", "sound_speed", "background_pressure_form")
+OUT = os.path.join(ROOT, "out", "studies", "sound_speed")
+STUDY = os.path.join(OUT, "background_pressure_form")
 RESULTS = os.path.join(ROOT, "results", "sound_speed")
 ETA_GAMMA = 8.46 * 1.692  # eta_t gamma of every case
 
@@ -43,6 +47,55 @@ def wall_halves(run_dir):
     first = eta[(strain >= 3) & (strain < 9)].mean()
     second = eta[(strain >= 9) & (strain <= 15)].mean()
     return first, second
+
+
+def study_runs(name):
+    path = os.path.join(OUT, name, "study.json")
+    if not os.path.exists(path):
+        sys.exit("no %s: run the study first (see this script's docstring)" % path)
+    with open(path) as f:
+        study = json.load(f)
+    return [(p["parameters"], m["summary"]) for p in study["points"] for m in p["members"] if m.get("status") == "done"]
+
+
+def resolution_table():
+    """eta_r against a/dx at each P0, transport against momentum (Oldroyd-B De 0.1, eta_p/eta_t 0.32)."""
+    table = {}
+    for form, name in (("momentum", "background_pressure_resolution"), ("transport", "transport_form_resolution")):
+        for par, s in study_runs(name):
+            p0 = round(par["fluid.background_pressure"] / ETA_GAMMA)
+            table.setdefault(round(1.0 / par["dx"], 2), {})[(form, p0)] = s["relative_viscosity"]
+    p0s = (10, 30, 70)
+    lines = ["", "## eta_r against resolution (background_pressure_resolution.json, transport_form_resolution.json)", "",
+             "Oldroyd-B De 0.1 (eta_p/eta_t 0.32, log), K 120, window strain 6-18; momentum uncalibrated "
+             "(the sphere's eta_r does not depend on the calibration, see README section 10), transport calibrated.", "",
+             "| a/dx | momentum P0 = 10 | 30 | 70 | spread | transport P0 = 10 | 30 | 70 | spread |", "|---|---|---|---|---|---|---|---|---|"]
+    for adx in sorted(table):
+        cells = []
+        for form in ("momentum", "transport"):
+            values = [table[adx].get((form, p0)) for p0 in p0s]
+            cells += ["%.4f ± %.4f" % (v["mean"], v["stderr"]) if v else "-" for v in values]
+            means = [v["mean"] for v in values if v]
+            cells.append("%.2f %%" % (100.0 * (max(means) - min(means)) / (sum(means) / len(means))) if len(means) == 3 else "-")
+        lines.append("| %.3g | %s |" % (adx, " | ".join(cells)))
+    return lines
+
+
+def polymer_table():
+    """The P0 spread of the free sphere against De at eta_p/eta_t 0.32, in both forms."""
+    rows = {}
+    for par, s in study_runs("background_pressure_form_polymer"):
+        key = (par["fluid.polymer.deborah"], par["numerics.background_pressure_form"])
+        rows.setdefault(key, []).append((par["fluid.background_pressure"] / ETA_GAMMA, s["relative_viscosity"]))
+    lines = ["", "## The polymer's share (background_pressure_form_polymer.json)", "",
+             "Free sphere, a/dx 2.5, K 120, eta_p/eta_t 0.32, window strain 3-15.", "",
+             "| De | form | P0 = 10 | 30 | 70 | spread |", "|---|---|---|---|---|---|"]
+    for (de, form) in sorted(rows):
+        values = [v for _, v in sorted(rows[(de, form)], key=lambda r: r[0])]
+        means = [v["mean"] for v in values]
+        lines.append("| %g | %s | %s | %.2f %% |" % (de, form, " | ".join("%.4f ± %.4f" % (v["mean"], v["stderr"]) for v in values),
+                                                    100.0 * (max(means) - min(means)) / (sum(means) / len(means))))
+    return lines
 
 
 def main():
@@ -93,6 +146,7 @@ def main():
         s = {f: v for c, f, v in spreads if c == case}
         lines.append("| %s | %s | %s |" % (case, "%.2f %%" % s["momentum"] if "momentum" in s else "-",
                                           "%.2f %%" % s["transport"] if "transport" in s else "-"))
+    lines += resolution_table() + polymer_table()
     with open(os.path.join(RESULTS, "background_pressure_form.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
@@ -114,7 +168,7 @@ def main():
     ax.set_xlabel("P0 / (eta_t gamma)")
     ax.set_ylabel("eta_r")
     ax.set_title("K = 120: momentum form (dashed) against transport form (solid)")
-    ax.legend(fontsize=6, ncol=2)
+    ax.legend(fontsize=6, ncol=2, loc="center", bbox_to_anchor=(0.5, 0.36))
     fig.tight_layout()
     fig.savefig(os.path.join(RESULTS, "background_pressure_form.png"), dpi=130)
 
