@@ -44,9 +44,12 @@ struct BoundaryPressure {
     return d;
   }
 
+  // `fill`: the fluid's number of particles per lattice site of the volume it fills (1
+  // between walls; below 1 where the lattice left out more than the spheres' volume), which
+  // scales d_L to the density the fluid has on average.
   static BoundaryPressure from(BoundaryPressureForm form, const EquationOfState& eos, const QuinticKernel& kernel,
-                               double dx) {
-    const double d = lattice_number_density(kernel, dx);
+                               double dx, double fill = 1.0) {
+    const double d = lattice_number_density(kernel, dx) * fill;
     return {form, d, eos.pressure(d) / (d * d)};
   }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Particle shifting (engine/step/shifting_phase.hpp): the background pressure p_b that moves
-// the fluid particles' positions, the boundary particles' 1/d² in it (the resting
-// lattice's, as their pressure in engine/boundary/boundary_pressure.hpp), and whether the
+// the fluid particles' positions, the boundary particles' 1/d² in it (that of the density
+// their pressure is taken at in engine/boundary/boundary_pressure.hpp: the resting lattice's,
+// or in the transport form the fluid's mean, engine/system/system.cpp), and whether the
 // particles carry their velocity and conformation along the shift (the transport form) or
 // keep them (the experimental numerics.particle_shifting).
 //
@@ -15,7 +16,7 @@ namespace vesph {
 
 struct ParticleShifting {
   double background_pressure = 0.0;        // p_b: P0 (transport form) or numerics.particle_shifting · ρ0 c_s²
-  double boundary_inverse_density2 = 0.0;  // 1/d_L²
+  double boundary_inverse_density2 = 0.0;  // 1/d_b²
   // The transport form: v and c are carried to the shifted position to first order,
   // v += κ δx and c += (δx·∇)c, so a shifted particle takes the flow of where it lands.
   bool advects = false;

@@ -13,9 +13,9 @@
 #include "engine/step/viscous_pair_power.hpp"
 #include "engine/step/parallel_loops.hpp"
 #include "engine/step/stress_term.hpp"
-#include "engine/step/velocity_gradient_term.hpp"
 #include "engine/step/shifting_phase.hpp"
 #include "engine/step/sphere_phase.hpp"
+#include "engine/step/velocity_gradient_term.hpp"
 
 namespace vesph {
 namespace {

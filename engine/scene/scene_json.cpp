@@ -44,9 +44,9 @@ std::string resolved_scene_json(const SceneSpec& spec) {
   if (spec.numerics.no_slip == NoSlipForm::floored) n["no_slip_floor"] = spec.numerics.no_slip_floor;
   n["boundary_pressure"] = boundary_pressure_name(spec.numerics.boundary_pressure);
   if (spec.numerics.particle_shifting > 0.0) n["particle_shifting"] = spec.numerics.particle_shifting;
+  n["viscous_calibration"] = viscous_calibration_name(spec.numerics.viscous_calibration);
   // Only where not the paper's form, so that the outputs and checkpoints of scenes from
   // before the choice existed keep their echo.
-  n["viscous_calibration"] = viscous_calibration_name(spec.numerics.viscous_calibration);
   if (spec.numerics.background_pressure_form != BackgroundPressureForm::momentum)
     n["background_pressure_form"] = background_pressure_form_name(spec.numerics.background_pressure_form);
   if (const auto& s = spec.spheres) {

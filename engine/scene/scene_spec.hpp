@@ -7,10 +7,10 @@
 #include <string>
 
 #include "engine/boundary/boundary_pressure.hpp"
-#include "engine/fluid/viscous_calibration.hpp"
 #include "engine/boundary/no_slip_rule.hpp"
 #include "engine/core/box.hpp"
 #include "engine/fluid/conformation_scheme.hpp"
+#include "engine/fluid/viscous_calibration.hpp"
 #include "engine/fluid/polymer_model.hpp"
 #include "engine/scene/sphere_spec.hpp"
 

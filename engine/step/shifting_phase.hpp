@@ -1,8 +1,9 @@
 #pragma once
 // Particle shifting by the background pressure acting on the positions: each step the
 // fluid particles move, besides Δt v, by
-//   δx_i = −Δt² (p_b/m) [Σ_j (1/d_i² + 1/d_j²) W'_ij e_ij + Σ_b (1/d_i² + 1/d_L²) W'_ib e_ib],
-// at the positions and densities the step starts from: Δt times the transport velocity's
+//   δx_i = −Δt² (p_b/m) [Σ_j (1/d_i² + 1/d_j²) W'_ij e_ij + Σ_b (1/d_i² + 1/d_b²) W'_ib e_ib],
+// at the positions and densities the step starts from, d_b the boundary particles' density
+// (ParticleShifting): Δt times the transport velocity's
 // excess ṽ − v of Adami, Hu & Adams (2013). It is −Δt² p_b/m times the gradient of
 // −Σ_k 1/d_k, so it vanishes on the lattice, drives a disordered packing towards uniform
 // number density, and changes no velocity, so conserves momentum.
@@ -18,6 +19,8 @@
 // The velocity correction moves momentum by Σ m κ_i δx_i, which is not zero to round-off
 // (it is O(Δt²) per step, and zero on average in steady shear); the energy the shift
 // changes is booked in the energy budget's power_shifting (engine/observe/energy_budget.hpp).
+// Two passes, δx and then the corrections, each over the density pass's pruned entries with
+// mutual pairs (their reactions within a block, as the density and force passes).
 #include <vector>
 
 #include "engine/system/system.hpp"

@@ -41,7 +41,20 @@ System make_system(const SceneSpec& spec) {
            .pruned = {},
            .neighbours_built_at = 0.0,
            .domain = nullptr};
-  s.boundary_pressure = BoundaryPressure::from(spec.numerics.boundary_pressure, s.equation_of_state, s.kernel, spec.dx);
+  // The transport form's boundary particles carry the pressure of the fluid's mean density,
+  // and its shift weighs them at that density: with d_L, a fluid that fills its volume short
+  // of the lattice (round spheres: 0.988 in the single-sphere box at a/dx 2.5) is sucked to the
+  // boundaries, and the shift holding it off drives a spurious normal flow there (+0.03 … +0.08
+  // at the walls against V_w = 4.06, the stretch there +9 % from P0 = 10 to 70 η_tγ̇, η_r's P0
+  // dependence 1.5 % with a polymer: results/sound_speed/README.md §10). The momentum form keeps
+  // d_L (there the fill moved η_r's P0 dependence only from 2.1 to 1.8 %).
+  double fill = 1.0;
+  if (transport) {
+    const double volume = spec.box.volume() * (1.0 - spec.volume_fraction());
+    fill = static_cast<double>(s.particles.fluid_count) * spec.dx * spec.dx * spec.dx / volume;
+  }
+  s.boundary_pressure =
+      BoundaryPressure::from(spec.numerics.boundary_pressure, s.equation_of_state, s.kernel, spec.dx, fill);
   if (spec.numerics.particle_shifting > 0.0 || transport) {
     const double d = s.boundary_pressure.lattice_density;
     s.shifting = ParticleShifting{

@@ -5,7 +5,8 @@ background_pressure_form_polymer.json into results/sound_speed/background_pressu
 background_pressure_form.png. Per case and form
 (numerics.background_pressure_form "momentum" or "transport") at P0 = 10, 30, 70 eta_t gamma: eta_r
 (against the matrix companion; the pure fluids against eta_s + eta_p), the dissipation's eta_r and the
-shift's share, the wall viscosity's means over strain 3-9 and 9-15, and the run's wall time; per case
+shift's share and the wall viscosity's means over strain 3-9 and 9-15 (no wall times: the runs shared the
+machine with other work); per case
 and form the spread of eta_r over P0, (max - min)/mean.
 
 Usage: /usr/bin/python3 studies/sound_speed/background_pressure_form_analysis.py (after
@@ -118,7 +119,7 @@ def main():
                 "p0": p0, "eta": s["relative_viscosity"], "diss": s["dissipation_relative_viscosity"]["mean"],
                 "shift": s.get("shifting_relative_viscosity", {}).get("mean", 0.0),
                 "drifting": s.get("stationarity", {}).get("quantities", {}).get("relative_viscosity", {}).get("drifting"),
-                "halves": halves, "seconds": s["wall_seconds"]})
+                "halves": halves})
     lines = ["<!-- written by studies/sound_speed/background_pressure_form_analysis.py -->",
              "# Where P0 acts: the momentum form against the transport form", "",
              "Study: studies/sound_speed/background_pressure_form.json (K = rho0 c_s^2/(eta_t gamma) = 120, window strain 3-15, "
@@ -126,18 +127,17 @@ def main():
              "diss: the dissipation's eta_r (3.3); shift: the walls' input the shift takes up, -P_shift/(eta_t gamma^2); "
              "3-9 / 9-15: the wall viscosity's means over those strains, relative to eta_t; spread: (max - min)/mean of eta_r "
              "over P0.", ""]
-    lines.append("| case | form | P0/(eta_t gamma) | eta_r | diss | shift | 3-9 | 9-15 | drifting | wall s |")
-    lines.append("|---|---|---|---|---|---|---|---|---|---|")
+    lines.append("| case | form | P0/(eta_t gamma) | eta_r | diss | shift | 3-9 | 9-15 | drifting |")
+    lines.append("|---|---|---|---|---|---|---|---|---|")
     spreads = []
     for case, forms in rows.items():
         for form in ("momentum", "transport"):
             rs = sorted(forms.get(form, []), key=lambda r: r["p0"])
             for r in rs:
                 h = r["halves"]
-                lines.append("| %s | %s | %.0f | %.4f ± %.4f | %.4f | %+.4f | %s | %s | %s | %.0f |" % (
+                lines.append("| %s | %s | %.0f | %.4f ± %.4f | %.4f | %+.4f | %s | %s | %s |" % (
                     case, form, r["p0"], r["eta"]["mean"], r["eta"]["stderr"], r["diss"], r["shift"],
-                    "%.4f" % h[0] if h else "-", "%.4f" % h[1] if h else "-", "yes" if r["drifting"] else "no",
-                    r["seconds"]))
+                    "%.4f" % h[0] if h else "-", "%.4f" % h[1] if h else "-", "yes" if r["drifting"] else "no"))
             if len(rs) > 1:
                 values = [r["eta"]["mean"] for r in rs]
                 spreads.append((case, form, 100.0 * (max(values) - min(values)) / (sum(values) / len(values))))

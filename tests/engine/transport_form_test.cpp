@@ -3,7 +3,7 @@
 // δx and (δx·∇)c are plain transcriptions (all pairs, x and y periodic) and the velocity
 // correction is the force pass's κ times the shift; the energy budget's P_shift is the change of K + U + E
 // the shift makes; a translating fluid keeps its momentum; a disordered pure fluid in
-// shear has the lattice's viscosity.
+// shear has the set viscosity; a sphere box's walls see no mean normal flow.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -155,6 +155,43 @@ TEST(TransportForm, ADisorderedPureFluidInShearHasTheSetViscosity) {
               disordered.mean, disordered.stderr_);
   EXPECT_NEAR(lattice.mean, 1.0, 5e-3 + 3.0 * lattice.stderr_);
   EXPECT_NEAR(disordered.mean, 1.0, 5e-3 + 3.0 * disordered.stderr_);
+}
+
+TEST(TransportForm, TheWallsOfASphereBoxSeeNoMeanNormalFlow) {
+  // The single-sphere box (a/dx 2.5, Oldroyd-B De 1, P0 = 70 η_tγ̇): its fluid fills 0.988 of the
+  // lattice's density. With the boundary particles at d_L the shift held the first layer off
+  // the walls against the suction, and the layer's mean momentum velocity normal to the wall,
+  // which mass conservation over a periodic plane makes zero, measured +0.02 V_w (+0.007 at
+  // P0 = 10), stretching the polymer there by 9 %; at the fluid's mean density −0.0015 V_w.
+  const std::string text = R"({"box": [4.8, 3.6, 4.8], "dx": 0.4, "shear_rate": 1.692, "initial_velocity": "couette",
+      "fluid": {"density": 1, "solvent_viscosity": 5.75, "sound_speed": 41.45, "background_pressure": 1002,
+                "polymer": {"viscosity": 2.71, "deborah": 1}},
+      "spheres": {"radius": 1, "placement": "center"},
+      "numerics": {"background_pressure_form": "transport", "conformation": "log"},
+      "run": {"strain": 6, "average_from_strain": 3, "sample_every_strain": 0.05}})";
+  Simulation sim(parse_scene_text(text));
+  const double wall_speed = sim.system().spec.wall_speed(), length = sim.system().box().length.z(), dx = 0.4;
+  const auto strain_steps = static_cast<std::int64_t>(std::lround(1.0 / (1.692 * sim.time_step())));
+  sim.advance(3 * strain_steps);  // past the start-up
+  double sum = 0.0;
+  int samples = 0;
+  for (int k = 0; k < 30; ++k) {  // strain 3 to 6
+    sim.advance(strain_steps / 10);
+    const Particles& p = sim.system().particles;
+    double layer = 0.0;
+    int count = 0;
+    for (std::size_t i = 0; i < p.fluid_count; ++i) {
+      const double z = p.position[i].z();
+      if (std::min(z, length - z) >= dx) continue;
+      layer += z < 0.5 * length ? p.velocity[i].z() : -p.velocity[i].z();  // away from the nearest wall
+      ++count;
+    }
+    sum += layer / count;
+    ++samples;
+  }
+  const double normal = sum / samples / wall_speed;
+  std::printf("first layer's mean normal velocity %.5f V_w\n", normal);
+  EXPECT_LT(std::abs(normal), 0.005);
 }
 
 }  // namespace
