@@ -43,6 +43,14 @@ std::string sound_speed_account(const SceneSpec& spec) {
                   p0, p0 / (rho0 * c2), spec.fluid.reference_density);
   }
   out += text;
+  // Where P0 acts, and the viscous operator's calibration (docs/model.md §10.4, §10.6).
+  if (spec.numerics.background_pressure_form == BackgroundPressureForm::transport)
+    out += ", in the transport velocity only (numerics.background_pressure_form \"transport\")";
+  if (spec.numerics.viscous_calibration == ViscousCalibration::sliding_lattice) {
+    std::snprintf(text, sizeof text, "\n  viscous operator divided by its sheared-lattice factor %.4f (numerics.viscous_calibration)",
+                  sliding_lattice_viscosity_factor(spec.cutoff / spec.dx));
+    out += text;
+  }
   return out;
 }
 
