@@ -48,10 +48,15 @@ System make_system(const SceneSpec& spec) {
   // at the walls against V_w = 4.06, the stretch there +9 % from P0 = 10 to 70 η_tγ̇, η_r's P0
   // dependence 1.5 % with a polymer: results/sound_speed/README.md §10). The momentum form keeps
   // d_L (there the fill moved η_r's P0 dependence only from 2.1 to 1.8 %).
+  // Its equation of state is zero there too, P = c_s²(ρ − m d_b): referred to ρ0 instead, the
+  // under-filled fluid sat at a uniform −0.012ρ0c_s², which beyond K = ρ0c_s²/(η_tγ̇) ≈ 1 000
+  // exceeded the shift's p_b and let the particles clump (η_r 0.42 at K 5 120).
   double fill = 1.0;
   if (transport) {
     const double volume = spec.box.volume() * (1.0 - spec.volume_fraction());
     fill = static_cast<double>(s.particles.fluid_count) * spec.dx * spec.dx * spec.dx / volume;
+    s.equation_of_state.reference_density =
+        s.equation_of_state.particle_mass * BoundaryPressure::lattice_number_density(s.kernel, spec.dx) * fill;
   }
   s.boundary_pressure =
       BoundaryPressure::from(spec.numerics.boundary_pressure, s.equation_of_state, s.kernel, spec.dx, fill);

@@ -28,7 +28,9 @@ std::string scene(double disorder, const std::string& polymer = R"(, "polymer": 
 TEST(TransportForm, TakesTheBackgroundPressureOutOfTheEquationOfState) {
   const Simulation sim(parse_scene_text(scene(0.0)));
   const System& s = sim.system();
-  EXPECT_DOUBLE_EQ(s.equation_of_state.pressure(s.spec.fluid.density / s.spec.particle_mass()), 0.0);
+  // Zero at the fluid's mean density, the lattice's between walls (engine/system/system.cpp).
+  EXPECT_NEAR(s.equation_of_state.pressure(s.boundary_pressure.lattice_density), 0.0, 1e-12 * 100.0);
+  EXPECT_NEAR(s.boundary_pressure.lattice_density * s.spec.particle_mass(), s.spec.fluid.density, 2e-4);
   ASSERT_TRUE(s.shifting && s.shifting->advects);
   EXPECT_DOUBLE_EQ(s.shifting->background_pressure, 40.0);
   EXPECT_DOUBLE_EQ(s.shifting->time_step, sim.time_step());
@@ -155,6 +157,28 @@ TEST(TransportForm, ADisorderedPureFluidInShearHasTheSetViscosity) {
               disordered.mean, disordered.stderr_);
   EXPECT_NEAR(lattice.mean, 1.0, 5e-3 + 3.0 * lattice.stderr_);
   EXPECT_NEAR(disordered.mean, 1.0, 5e-3 + 3.0 * disordered.stderr_);
+}
+
+TEST(TransportForm, ASphereBoxsFluidStartsAtZeroMeanPressure) {
+  // The single-sphere box's fluid fills 0.988 of the lattice's density; referred to ρ0 its
+  // pressure would sit at −0.012ρ0c_s² everywhere, a tension the shift cannot hold beyond
+  // K ≈ 1 000. Referred to the fluid's mean density, the mean is near zero.
+  const std::string text = R"({"box": [4.8, 3.6, 4.8], "dx": 0.4, "shear_rate": 1.692, "initial_velocity": "couette",
+      "fluid": {"density": 1, "solvent_viscosity": 8.46, "sound_speed": 135.36, "background_pressure": 429.43},
+      "spheres": {"radius": 1, "placement": "center"},
+      "numerics": {"background_pressure_form": "transport"}, "run": {"strain": 1}})";
+  Simulation sim(parse_scene_text(text));
+  sim.refresh();
+  const System& s = sim.system();
+  const Particles& p = s.particles;
+  double mean = 0.0;
+  for (std::size_t i = 0; i < p.fluid_count; ++i) mean += s.equation_of_state.pressure(p.number_density[i]);
+  mean /= static_cast<double>(p.fluid_count);
+  const double stiffness = s.spec.fluid.density * s.spec.fluid.sound_speed * s.spec.fluid.sound_speed;
+  std::printf("mean pressure %.5f rho0 c_s^2\n", mean / stiffness);
+  // Measured +0.0025 (the sphere's boundary particles add to the first layers' kernel sums);
+  // −0.012 referred to ρ0.
+  EXPECT_LT(std::abs(mean), 5e-3 * stiffness);
 }
 
 TEST(TransportForm, TheWallsOfASphereBoxSeeNoMeanNormalFlow) {
