@@ -16,8 +16,9 @@ for study in background_pressure_series background_pressure_levels background_pr
   ./build/vesph run studies/sound_speed/$study.json --out out/studies/sound_speed/$study --quiet
 done
 /usr/bin/python3 studies/sound_speed/background_pressure_analysis.py
-# Where P0 acts, and the viscous calibration (§10): about 25 minutes more.
-for study in transport_form background_pressure_form transport_form_resolution; do
+# Where P0 acts, and the viscous calibration (§10): about 35 minutes more.
+for study in transport_form background_pressure_form background_pressure_form_polymer transport_form_resolution \
+             transport_form_sound_speed; do
   ./build/vesph run studies/sound_speed/$study.json --out out/studies/sound_speed/$study --quiet
 done
 /usr/bin/python3 studies/sound_speed/background_pressure_form_analysis.py
