@@ -2,7 +2,7 @@
 # Regenerates results/sound_speed/: a sphere's eta_r against the sound speed, with the
 # boundary particles' pressure mirrored and at the background pressure, and a pure fluid
 # from a disordered start (studies/sound_speed/). Finished runs under out/sound_speed/ are
-# reused. About 17 minutes on 2 cores, 45 more for the background-pressure studies and 25 for
+# reused. About 17 minutes on 2 cores, 45 more for the background-pressure studies and 30 for
 # the transport form's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,7 +18,7 @@ done
 /usr/bin/python3 studies/sound_speed/background_pressure_analysis.py
 # Where P0 acts, and the viscous calibration (§10): about 35 minutes more.
 for study in transport_form background_pressure_form background_pressure_form_polymer transport_form_resolution \
-             transport_form_sound_speed; do
+             transport_form_sound_speed transport_form_stiffness; do
   ./build/vesph run studies/sound_speed/$study.json --out out/studies/sound_speed/$study --quiet
 done
 /usr/bin/python3 studies/sound_speed/background_pressure_form_analysis.py

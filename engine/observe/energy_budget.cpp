@@ -269,13 +269,15 @@ double shifting_power(const System& system) {
   const ParticleShifting& shifting = *system.shifting;
   const double dt = shifting.time_step;
   if (!(dt > 0.0)) return 0.0;
-  const ParticleShift shift = particle_shift(system, dt);
+  ParticleShift shift = particle_shift(system, dt);
+  // The density change reads the partners' δx, a ghost's from its owner.
+  if (system.domain) system.domain->exchange_ghost_values(shift.displacement);
   const Particles& p = system.particles;
   const NeighbourList& list = system.neighbours;
   const EquationOfState& eos = system.equation_of_state;
   const double* dx = shift.displacement.data()->data();
   const double m = eos.particle_mass;
-  const double total = parallel_accumulate_over<double>(list.cluster_count(), [&](std::size_t c, double& out) {
+  double total = parallel_accumulate_over<double>(list.cluster_count(), [&](std::size_t c, double& out) {
     const std::uint32_t* members = list.cluster_members(c);
     const Lanes3 di = lane_vectors_of(members, dx);
     Lanes change = 0.0;  // δd_i = Σ_j W' e·(δx_i − δx_j) + Σ_b W' e·δx_i
@@ -305,6 +307,7 @@ double shifting_power(const System& system) {
       out += energy;
     }
   }, kClusterGrain);
+  if (system.domain) total = reduce_in_rank_order(*system.domain, total);  // each rank's own fluid
   return total / dt;
 }
 

@@ -321,6 +321,12 @@ void SlabDomain::exchange_sample_fields(Particles& p) {
       });
 }
 
+void SlabDomain::exchange_ghost_values(std::vector<Vec3>& values) {
+  refresh_ghosts(
+      sizeof(Vec3), [&](std::size_t i, Buffer& out) { put(out, values.at(i)); },
+      [&](std::size_t g, const std::byte* at) { return take(at, values.at(g)); });
+}
+
 void SlabDomain::sum(std::span<double> values) {
   Buffer mine(values.size_bytes());
   std::memcpy(mine.data(), values.data(), values.size_bytes());

@@ -69,8 +69,12 @@ class SlabDomain {
   // The ghosts' 1/d and P/d² (Newtonian) or Π/d² (Oldroyd-B), after the density pass.
   void exchange_pair_fields(Particles& p);
   // What the observers' pair sums read of a ghost at a sample, after the step's last
-  // half kick: velocity, number density and, for Oldroyd-B, c.
+  // half kick: velocity, number density and, for Oldroyd-B, c. The transport form's shift
+  // reads the same at the start of each step (engine/step/shifting_phase.hpp).
   void exchange_sample_fields(Particles& p);
+  // The ghosts' slots of a per-fluid-slot array (size Particles::fluid_slots()) from their
+  // owners: the shift's δx, which the energy budget's density change reads of a partner.
+  void exchange_ghost_values(std::vector<Vec3>& values);
 
   // Sums `values` element by element over the ranks, in rank order; every rank gets the result.
   void sum(std::span<double> values);

@@ -201,7 +201,9 @@ ParticleShift particle_shift(const System& system, double dt) {
   const ParticleShifting& shifting = *system.shifting;
   const EntrySource from = entries_at_these_positions(system);
   ParticleShift out;
-  out.displacement.assign(p.fluid_count, Vec3::Zero());
+  // Ghost slots too, left at zero: their owners shift them (SlabDomain::exchange_ghost_values
+  // brings their δx where a pass reads a partner's).
+  out.displacement.assign(p.fluid_slots(), Vec3::Zero());
   const double scale = -dt * dt * shifting.background_pressure / system.equation_of_state.particle_mass;
   const ShiftInput in{system.kernel, p.position.data(), p.inverse_density.data(), shifting.boundary_inverse_density2};
   over_clusters<3>(list, [&](std::size_t c, MutualReactions<3>* reactions) {

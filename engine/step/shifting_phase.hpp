@@ -29,12 +29,14 @@ namespace vesph {
 
 // One step's shift, in the system's fluid order.
 struct ParticleShift {
-  std::vector<Vec3> displacement;          // δx_i
+  std::vector<Vec3> displacement;          // δx_i, for the fluid slots (a rank's ghosts at zero)
   std::vector<Vec3> velocity_change;       // κ_i δx_i (transport form; empty otherwise)
   std::vector<Mat3> conformation_change;   // (δx_i·∇)c_i (transport form with a polymer; empty otherwise)
 };
 
-// The shift for a step of dt; the densities must be those of the current positions.
+// The shift for a step of dt; the densities must be those of the current positions, and
+// over ranks the ghosts' velocities and conformations those of the step's start
+// (SlabDomain::exchange_sample_fields).
 ParticleShift particle_shift(const System& system, double dt);
 
 // Applies it: positions, and in the transport form velocities and conformations (the log

@@ -108,7 +108,9 @@ WallForces VelocityVerlet::step(System& system, double dt) const {
   Particles& p = system.particles;
   if (system.shifting) {
     const auto timed = system.clock.time(Phase::integration);
-    // At the positions and densities the step starts from.
+    // At the positions and densities the step starts from; the corrections read the
+    // partners' v and c, a half kick newer than a ghost's last exchange.
+    if (system.domain && system.shifting->advects) system.domain->exchange_sample_fields(p);
     apply_particle_shift(system, particle_shift(system, dt));
   }
   half_kick(system, 0.5 * dt);

@@ -3,7 +3,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/parallel/agreed_error.hpp"
 #include "engine/parallel/slab_domain.hpp"
 
 #include "engine/system/build_particles.hpp"
@@ -108,11 +107,6 @@ void build_neighbour_list(System& s, const std::vector<Vec3>& positions) {
 
 void decompose_over_ranks(System& s, std::shared_ptr<RankTransport> ranks) {
   if (s.domain) throw std::logic_error("decompose_over_ranks: the system is decomposed already");
-  // Every rank refuses the same scene alike, before any exchange.
-  if (s.shifting)
-    throw AgreedError(std::string(s.shifting->advects ? "numerics.background_pressure_form \"transport\""
-                                                      : "numerics.particle_shifting") +
-                      ": not available in a run decomposed over ranks (run it on one process)");
   s.domain = std::make_shared<SlabDomain>(std::move(ranks), s.box(), neighbour_reach(s.spec));
   s.domain->keep_own_fluid(s.particles);
 }

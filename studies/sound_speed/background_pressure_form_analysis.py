@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Where the background pressure acts: studies/sound_speed/background_pressure_form.json,
 transport_form_resolution.json (against background_pressure_resolution.json, the momentum form),
-background_pressure_form_polymer.json and transport_form_sound_speed.json into results/sound_speed/background_pressure_form.md and
+background_pressure_form_polymer.json, transport_form_sound_speed.json and transport_form_stiffness.json into results/sound_speed/background_pressure_form.md and
 background_pressure_form.png. Per case and form
 (numerics.background_pressure_form "momentum" or "transport") at P0 = 10, 30, 70 eta_t gamma: eta_r
 (against the matrix companion; the pure fluids against eta_s + eta_p), the dissipation's eta_r and the
@@ -99,24 +99,28 @@ def polymer_table():
     return lines
 
 
-def sound_speed_table():
-    """eta_r against K at P0 = 30 eta_t gamma held, in the transport form, with the halves' difference."""
+def sound_speed_table(study, p0_note):
+    """eta_r against K in the transport form, with the spreads and the particles' density range in units of the
+    flow stress, (max d - min d)/d_L K = (max P - min P)/(eta_t gamma), the mean over the window."""
     rows = {}
-    for par, s in study_runs("transport_form_sound_speed"):
+    for par, s in study_runs(study):
         case = "held sphere" if par.get("spheres.motion") == "fixed" else "free sphere"
         if par.get("fluid.polymer"):
             case += ", Oldroyd-B De 1"
         k = par["fluid.sound_speed"] ** 2 / ETA_GAMMA
-        rows.setdefault(case, []).append((k, s["relative_viscosity"]))
-    lines = ["", "## eta_r against K in the transport form (transport_form_sound_speed.json)", "",
-             "a/dx 2.5, P0 = 30 eta_t gamma held, window strain 3-15.", "",
+        noise = (s["max_density"]["mean"] - s["min_density"]["mean"]) * k
+        rows.setdefault(case, []).append((k, s["relative_viscosity"], noise))
+    lines = ["", "## eta_r against K in the transport form (%s.json)" % study, "",
+             "a/dx 2.5, %s, window strain 3-15; below each case the density range in units of the flow stress, "
+             "(max P - min P)/(eta_t gamma)." % p0_note, "",
              "| case | K = 80 | 320 | 1280 | 5120 | spread 80-320 | spread 80-5120 |", "|---|---|---|---|---|---|---|"]
+    spread = lambda m: 100.0 * (max(m) - min(m)) / (sum(m) / len(m))
     for case, r in rows.items():
         r.sort(key=lambda x: x[0])
-        means = [v["mean"] for _, v in r]
-        spread = lambda m: 100.0 * (max(m) - min(m)) / (sum(m) / len(m))
-        lines.append("| %s | %s | %.2f %% | %.2f %% |" % (case, " | ".join("%.4f ± %.4f" % (v["mean"], v["stderr"]) for _, v in r),
+        means = [v["mean"] for _, v, _ in r]
+        lines.append("| %s | %s | %.2f %% | %.2f %% |" % (case, " | ".join("%.4f ± %.4f" % (v["mean"], v["stderr"]) for _, v, _ in r),
                                                          spread(means[:2]), spread(means)))
+        lines.append("| (max P - min P)/(eta_t gamma) | %s | | |" % " | ".join("%.1f" % n for _, _, n in r))
     return lines
 
 
@@ -167,7 +171,8 @@ def main():
         s = {f: v for c, f, v in spreads if c == case}
         lines.append("| %s | %s | %s |" % (case, "%.2f %%" % s["momentum"] if "momentum" in s else "-",
                                           "%.2f %%" % s["transport"] if "transport" in s else "-"))
-    lines += resolution_table() + polymer_table() + sound_speed_table()
+    lines += (resolution_table() + polymer_table() + sound_speed_table("transport_form_sound_speed", "P0 = 30 eta_t gamma held")
+              + sound_speed_table("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2 (K/4 eta_t gamma)"))
     with open(os.path.join(RESULTS, "background_pressure_form.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))

@@ -247,6 +247,38 @@ TEST(SlabDomain, RunObserversMatchTheWholeBox) {
   }
 }
 
+// The transport form (docs/model.md §10.4) decomposed: the shift reads a ghost's 1/d, and
+// its corrections the ghosts' v and c a half kick after their last exchange, and the energy
+// budget's density change their δx. A stale ghost velocity moves its partner's correction
+// by the kick, a missed δx the shift's power by a partner's share; either is far above
+// round-off.
+TEST(SlabDomain, TransportFormMatchesTheWholeBox) {
+  SceneSpec spec = walled_oldroyd_b();
+  spec.numerics.background_pressure_form = BackgroundPressureForm::transport;
+  const Record whole = run(spec, kSteps, false);
+  const Record slabs = run(spec, kSteps, true);
+  if (world_size() == 1) {
+    EXPECT_TRUE(same_bits(slabs, whole)) << "one rank must give the whole box's bits";
+  }
+  EXPECT_LE(relative_difference(slabs.position, whole.position, "transport form, position"), 1e-12);
+  EXPECT_LE(relative_difference(slabs.velocity, whole.velocity, "transport form, velocity"), 1e-12);
+  EXPECT_LE(relative_difference(slabs.conformation, whole.conformation, "transport form, conformation"), 1e-12);
+  EXPECT_LE(relative_difference(slabs.spheres, whole.spheres, "transport form, spheres"), 1e-12);
+  EXPECT_LE(relative_difference(slabs.walls, whole.walls, "transport form, walls"), 1e-12);
+  EXPECT_GT(relative_difference(whole.position, run(walled_oldroyd_b(), kSteps, false).position), 1e-9)
+      << "the transport form must move the particles otherwise than the momentum form";
+
+  SceneSpec observed = walled_run();
+  observed.numerics.background_pressure_form = BackgroundPressureForm::transport;
+  const RunResult whole_run = Simulation(observed).run();
+  const RunResult slabs_run = Simulation(observed, mpi_world_transport()).run();
+  const std::vector<double>& power = whole_run.series.column("power_shifting");
+  double largest_power = 0.0;
+  for (const double w : power) largest_power = std::max(largest_power, std::abs(w));
+  EXPECT_GT(largest_power, 0.0) << "the shift must do work for the budget's exchange to matter";
+  expect_same_series(slabs_run, whole_run, world_size() == 1 ? 0.0 : 1e-12, "transport form, series");
+}
+
 // An instability one rank meets (a non-finite velocity in its slab) stops every rank at
 // the same step with that rank's error, naming the particle; none waits for the others.
 // The velocity is set between two steps, where no step leaves one (the check ends every
