@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Where the background pressure acts: studies/sound_speed/background_pressure_form.json,
 transport_form_resolution.json (against background_pressure_resolution.json, the momentum form),
-background_pressure_form_polymer.json, transport_form_sound_speed.json and transport_form_stiffness.json into results/sound_speed/background_pressure_form.md and
+background_pressure_form_polymer.json, transport_form_sound_speed.json, transport_form_stiffness.json,
+background_pressure_time_step.json and transport_form_stiff_background.json into results/sound_speed/background_pressure_form.md and
 background_pressure_form.png. Per case and form
 (numerics.background_pressure_form "momentum" or "transport") at P0 = 10, 30, 70 eta_t gamma: eta_r
 (against the matrix companion; the pure fluids against eta_s + eta_p), the dissipation's eta_r and the
@@ -124,6 +125,25 @@ def sound_speed_table(study, p0_note):
     return lines
 
 
+def runs_table(study, what):
+    """Every run of a study, one row each: case, form, K, P0/(eta_t gamma), the time step, eta_r and the
+    density range in units of the flow stress."""
+    lines = ["", "## %s (%s.json)" % (what, study), "",
+             "| case | form | K | P0/(eta_t gamma) | time step | eta_r | (max P - min P)/(eta_t gamma) |",
+             "|---|---|---|---|---|---|---|"]
+    rows = []
+    for par, s in study_runs(study):
+        case = "held sphere" if par.get("spheres.motion") == "fixed" else "free sphere"
+        form = par.get("numerics.background_pressure_form", "transport")
+        k = s["sound_speed"]["stiffness"]
+        noise = (s["max_density"]["mean"] - s["min_density"]["mean"]) * k
+        rows.append((case, form, k, s["sound_speed"]["background_pressure_over_viscous_stress"], s["time_step"],
+                     s["relative_viscosity"], noise))
+    for case, form, k, p0, dt, eta, noise in sorted(rows, key=lambda r: (r[0], r[1], r[2], r[3], -r[4])):
+        lines.append("| %s | %s | %.0f | %.0f | %.5f | %.4f ± %.4f | %.1f |" % (case, form, k, p0, dt, eta["mean"], eta["stderr"], noise))
+    return lines
+
+
 def main():
     path = os.path.join(STUDY, "study.json")
     if not os.path.exists(path):
@@ -172,7 +192,9 @@ def main():
         lines.append("| %s | %s | %s |" % (case, "%.2f %%" % s["momentum"] if "momentum" in s else "-",
                                           "%.2f %%" % s["transport"] if "transport" in s else "-"))
     lines += (resolution_table() + polymer_table() + sound_speed_table("transport_form_sound_speed", "P0 = 30 eta_t gamma held")
-              + sound_speed_table("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2 (K/4 eta_t gamma)"))
+              + sound_speed_table("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2 (K/4 eta_t gamma)")
+              + runs_table("background_pressure_time_step", "Both forms against the time step, K 120, P0 = 30 eta_t gamma")
+              + runs_table("transport_form_stiff_background", "The transport form at K 1280 and 5120, P0 = 60-240 eta_t gamma"))
     with open(os.path.join(RESULTS, "background_pressure_form.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
