@@ -9,7 +9,9 @@
 #include "engine/step/body_pair_phase.hpp"
 #include "engine/step/boundary_partner.hpp"
 #include "engine/step/cluster_loop.hpp"
+#include "engine/step/entry_source.hpp"
 #include "engine/step/momentum_pair_term.hpp"
+#include "engine/step/mutual_reactions.hpp"
 #include "engine/step/viscous_pair_power.hpp"
 #include "engine/step/parallel_loops.hpp"
 #include "engine/step/stress_term.hpp"
@@ -78,10 +80,24 @@ struct BudgetInput {
   BoundaryPressure boundary_pressure;
 };
 
-template <bool Polymer, bool Spheres>
-[[gnu::flatten, gnu::noinline]] ClusterBudgetSums cluster_budget_sums(const NeighbourList& list, const Vec3* x,
-                                                                     std::size_t c, const BudgetInput& in,
-                                                                     const BoundaryPartner& boundary) {
+// What the partner of a mutual pair keeps (NeighbourList::mutual_pairs) of the fluid pairs'
+// sums, in ClusterBudgetSums' order: F (3), ḋ (1), θ (1), κ (9) and with a polymer its stress
+// power (1).
+template <bool Polymer>
+using BudgetReactions = MutualReactions<Polymer ? 15 : 14>;
+namespace reaction {
+constexpr std::size_t force = 0, density_rate = 3, theta = 4, kappa = 5, polymer = 14;
+}
+
+// With mutual pairs a mutual entry's partner side (from the members only) goes to its lanes in
+// `reactions`: −F_ij, the same ḋ term, and θ, κ and the polymer's term with the partner's own
+// weights (W'/d_i instead of W'/d_j; v_ji e_jiᵀ = v_ij e_ijᵀ; τ_j for τ_i).
+template <bool Polymer, bool Spheres, bool Mutual>
+[[gnu::flatten, gnu::noinline]] ClusterBudgetSums cluster_budget_sums(const NeighbourList& list, const EntrySource from,
+                                                                     const Vec3* x, std::size_t c,
+                                                                     const BudgetInput& in,
+                                                                     const BoundaryPartner& boundary,
+                                                                     BudgetReactions<Polymer>* reactions) {
   const std::uint32_t* m = list.cluster_members(c);
   const double* v = in.v;
   const Lanes3 vi = lane_vectors_of(m, v);
@@ -99,16 +115,28 @@ template <bool Polymer, bool Spheres>
     return in.boundary_pressure.excess_over_d2(in.eos, in.number_density[i], in.inv_d[i]);
   });
 
-  for_each_cluster_entry(list, x, c, list.cluster_begin(c), list.boundary_begin(c),
-                         [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
-    const auto [inv_r, ex, ey, ez, dw] = pair_geometry(in.kernel, rx, ry, rz, r2);
+  // The members' side of a fluid pair; returns what the partner's side needs.
+  struct FluidPair {
+    PairGeometry g;
+    Lanes vx, vy, vz, ev;
+    Lanes3 f;
+  };
+  auto own = [&](std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz, const Lanes& r2) {
+    const PairGeometry g = pair_geometry(in.kernel, rx, ry, rz, r2);
+    const auto& [inv_r, ex, ey, ez, dw] = g;
     const double inv_dj = in.inv_d[j];
     const Lanes vx = vi.x - v[3 * j], vy = vi.y - v[3 * j + 1], vz = vi.z - v[3 * j + 2];
     const Lanes ev = direction_dot(ex, ey, ez, vx, vy, vz);
-    std::array<Lanes, 6> both;  // Π_i/d_i² + Π_j/d_j²
-    for (int k = 0; k < 6; ++k) both[k] = pi_i[k] + in.pi_over_d2[j][k];
-    const Lanes3 f = stress_pair_force(fluid_viscous_along(ev, inv_r, dw, viscous_over_di, inv_dj), dw,
-                                       symmetric_times(both, ex, ey, ez), ex, ey, ez);
+    Lanes3 stress_e;  // (Π_i/d_i² + Π_j/d_j²)·e; isotropic for a Newtonian matrix
+    if constexpr (Polymer) {
+      std::array<Lanes, 6> both;
+      for (int k = 0; k < 6; ++k) both[k] = pi_i[k] + in.pi_over_d2[j][k];
+      stress_e = symmetric_times(both, ex, ey, ez);
+    } else {
+      const Lanes both = pi_i[0] + in.pi_over_d2[j][0];
+      stress_e = {both * ex, both * ey, both * ez};
+    }
+    const Lanes3 f = stress_pair_force(fluid_viscous_along(ev, inv_r, dw, viscous_over_di, inv_dj), dw, stress_e, ex, ey, ez);
     s.fx += f.x;
     s.fy += f.y;
     s.fz += f.z;
@@ -120,13 +148,41 @@ template <bool Polymer, bool Spheres>
       const Lanes3 te = symmetric_times(tau_i, ex, ey, ez);
       s.polymer_fluid += dw * (vx * te.x + vy * te.y + vz * te.z);
     }
-  });
+    return FluidPair{g, vx, vy, vz, ev, f};
+  };
+  const std::size_t mutual_begin = from.mutual_begin(list, c);
+  for_each_cluster_entry_of(list, from.entries, x, c, list.cluster_begin(c), mutual_begin,
+                            [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+                                const Lanes& r2) { (void)own(j, rx, ry, rz, r2); });
+  if constexpr (Mutual) {
+    const Lanes members = member_lanes(list.cluster_size(c));
+    const Lanes inv_di_members = inv_di * members;
+    for_each_cluster_entry_of(list, from.entries, x, c, mutual_begin, from.fluid_end(list, c),
+                              [&](std::size_t, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
+                                  const Lanes& r2) {
+      const FluidPair t = own(j, rx, ry, rz, r2);
+      const auto& [inv_r, ex, ey, ez, dw] = t.g;
+      Lanes* r = &reactions->of(list.lane_slot(j), 0);
+      r[reaction::force] -= t.f.x * members;
+      r[reaction::force + 1] -= t.f.y * members;
+      r[reaction::force + 2] -= t.f.z * members;
+      const Lanes dw_members = dw * members;
+      r[reaction::density_rate] += dw_members * t.ev;
+      const Lanes w = dw * inv_di_members;
+      r[reaction::theta] += fluid_pair_viscous_power(w, t.ev, inv_r);
+      add_velocity_gradient_term(r + reaction::kappa, w, t.vx, t.vy, t.vz, ex, ey, ez);
+      if constexpr (Polymer) {
+        const Lanes3 te = symmetric_times(in.tau[j], ex, ey, ez);
+        r[reaction::polymer] += dw_members * (t.vx * te.x + t.vy * te.y + t.vz * te.z);
+      }
+    });
+  }
   const Lanes3 xi = lane_vectors_of(m, x->data());
-  for_each_cluster_entry_of(list, list.entries(), x, c, list.boundary_begin(c), list.cluster_end(c),
+  for_each_cluster_entry_of(list, from.entries, x, c, list.boundary_begin(c), from.boundary_end(list, c),
                             [&](std::size_t k, std::uint32_t j, const Lanes& rx, const Lanes& ry, const Lanes& rz,
                                 const Lanes& r2) {
     const auto [inv_r, ex, ey, ez, dw] = pair_geometry(in.kernel, rx, ry, rz, r2);
-    const Vec3& shift = list.shift_of_image()[NeighbourList::image_of(list.entries()[k])];
+    const Vec3& shift = list.shift_of_image()[NeighbourList::image_of(from.entries[k])];
     const NoSlipVelocity no_slip = boundary.velocity<Spheres>(j, shift, vi, xi);
     const Lanes vx = vi.x - no_slip.velocity.x, vy = vi.y - no_slip.velocity.y, vz = vi.z - no_slip.velocity.z;
     const Vec3& sb = no_slip.rigid;
@@ -197,20 +253,34 @@ Totals fluid_totals(const System& system, FlowFields& f) {
   f.flow_type.resize(p.fluid_count);
   f.extension_rate.resize(p.fluid_count);
   if (Polymer) f.elastic_dissipation.resize(p.fluid_count);
-  return parallel_accumulate_over<Totals>(list.cluster_count(), [&](std::size_t c, Totals& out) {
-    const ClusterBudgetSums s = cluster_budget_sums<Polymer, Spheres>(list, p.position.data(), c, in, boundary);
+  // The density pass's pruned copy where it holds for these positions (at a sample it ran at
+  // the step's end): the entries it dropped add exact zeros.
+  const bool pruned = system.pruned.holds_for(list.builds(), system.time);
+  const EntrySource from{pruned ? system.pruned.kept.entries.data() : list.entries(),
+                         pruned ? &system.pruned.kept : nullptr};
+  // Mutual pairs: what earlier clusters of the block added (null without).
+  auto totals_of_cluster = [&](std::size_t c, Totals& out, BudgetReactions<Polymer>* reactions) {
+    const ClusterBudgetSums s =
+        reactions ? cluster_budget_sums<Polymer, Spheres, true>(list, from, p.position.data(), c, in, boundary, reactions)
+                  : cluster_budget_sums<Polymer, Spheres, false>(list, from, p.position.data(), c, in, boundary, reactions);
     const std::uint32_t* members = list.cluster_members(c);
     const std::size_t size = list.cluster_size(c);
     out.boundary_power += sum_of_lanes(s.boundary_power, size);
     out.free_sphere_power += sum_of_lanes(s.free_sphere, size);
     for (std::size_t lane = 0; lane < size; ++lane) {
       const std::size_t i = members[lane];
+      // The partners' sides of the mutual pairs, added to the members' own.
+      std::array<double, Polymer ? 15 : 14> r{};
+      if (reactions)
+        for (std::size_t q = 0; q < r.size(); ++q) r[q] = reactions->sum(list.lane_slot(i), q);
       const Vec3& vi = p.velocity[i];
       const double d = p.number_density[i], inv_d = p.inverse_density[i];
       const double pressure_over_d2 = eos.pressure(d) * inv_d * inv_d;
-      const double density_rate = s.density_rate_fluid[lane] + s.density_rate_boundary[lane];
+      const double density_rate_fluid = s.density_rate_fluid[lane] + r[reaction::density_rate];
+      const double density_rate = density_rate_fluid + s.density_rate_boundary[lane];
       out.kinetic += 0.5 * m * vi.squaredNorm();
-      out.kinetic_rate += vi.dot(Vec3(s.fx[lane], s.fy[lane], s.fz[lane]));
+      out.kinetic_rate += vi.dot(Vec3(s.fx[lane] + r[reaction::force], s.fy[lane] + r[reaction::force + 1],
+                                      s.fz[lane] + r[reaction::force + 2]));
       // e(d) = c_s²[m ln(d/n0) + ρ_ref(1/d − 1/n0)], so that e'(d) = P(d)/d² and e(n0) = 0.
       out.compression += eos.sound_speed2 * (m * std::log(d / n0) + eos.reference_density * (inv_d - 1.0 / n0));
       out.compression_rate += pressure_over_d2 * density_rate;
@@ -219,9 +289,8 @@ Totals fluid_totals(const System& system, FlowFields& f) {
       // rate −dU_b/dt of U_b = (P(d_L)/d_L²) Σ_b W_ib (engine/boundary/boundary_pressure.hpp).
       out.mirrored_pressure -= system.boundary_pressure.over_d2(pressure_over_d2) * s.density_rate_boundary[lane];
       Mat3 kappa;
-      kappa << s.kappa[0][lane], s.kappa[1][lane], s.kappa[2][lane], s.kappa[3][lane], s.kappa[4][lane],
-          s.kappa[5][lane], s.kappa[6][lane], s.kappa[7][lane], s.kappa[8][lane];
-      const double theta = theta_coefficient * s.theta[lane];
+      for (int q = 0; q < 9; ++q) kappa(q / 3, q % 3) = s.kappa[q][lane] + r[reaction::kappa + q];
+      const double theta = theta_coefficient * (s.theta[lane] + r[reaction::theta]);
       f.viscous_dissipation[i] = theta;
       f.flow_type[i] = flow_type_parameter(kappa);
       const Mat3 strain_rate = 0.5 * (kappa + kappa.transpose());
@@ -237,7 +306,7 @@ Totals fluid_totals(const System& system, FlowFields& f) {
         // equation the kicks integrate, and τ_p. Oldroyd-B's in the closed form its budget has
         // always been evaluated in: this file is compiled with FMA contraction, so the same
         // terms arranged otherwise round otherwise, and an Oldroyd-B run keeps its bits.
-        const double mixed = (s.polymer_fluid[lane] + s.polymer_boundary[lane]) * inv_d * inv_d;
+        const double mixed = (s.polymer_fluid[lane] + r[reaction::polymer] + s.polymer_boundary[lane]) * inv_d * inv_d;
         if (law.model == PolymerModel::oldroyd_b) {
           const double g = law.modulus();
           const Mat3 inverse = conf.inverse();
@@ -260,6 +329,16 @@ Totals fluid_totals(const System& system, FlowFields& f) {
         }
       }
     }
+  };
+  // A block's mutual pairs add to its own later clusters only: one task a block, in order.
+  if (list.mutual_pairs())
+    return parallel_accumulate_over<Totals>(list.block_count(), [&](std::size_t b, Totals& out) {
+      const std::size_t first = list.block_begin(b), last = list.block_end(b);
+      BudgetReactions<Polymer> reactions(first, last);
+      for (std::size_t c = first; c < last; ++c) totals_of_cluster(c, out, &reactions);
+    }, 1);
+  return parallel_accumulate_over<Totals>(list.cluster_count(), [&](std::size_t c, Totals& out) {
+    totals_of_cluster(c, out, nullptr);
   }, kClusterGrain);
 }
 

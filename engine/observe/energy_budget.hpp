@@ -75,7 +75,9 @@ struct SampleObservables {
   EnergyBudget budget;
 };
 
-// Both from one pass over the neighbour list, sharing each pair's geometry, velocities and κ.
+// Both from one pass over the neighbour list, sharing each pair's geometry, velocities and κ:
+// over the density pass's pruned copy where it holds for these positions (at a sample it
+// does), each pair of a block once with its partner's side kept as the force pass does.
 SampleObservables observe_fields_and_budget(const System& system);
 
 // The budget's time-series columns for this scene, in order (name, member): the elastic

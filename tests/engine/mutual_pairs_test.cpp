@@ -2,8 +2,8 @@
 // clusters is evaluated once, its share written to both sides. Checked against a
 // brute-force minimum-image pair sum written here from docs/model.md's density and momentum
 // equations (Newtonian), against the one-sided list on a walled, sheared scene with a
-// sphere (Newtonian and Oldroyd-B: forces, κ, drag, reactions), and for its bits under
-// one and two threads.
+// sphere (Newtonian and Oldroyd-B: forces, κ, drag, reactions; the sample's flow fields and
+// energy budget), and for its bits under one and two threads.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
@@ -14,6 +14,7 @@
 
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_spec.hpp"
+#include "engine/observe/energy_budget.hpp"
 #include "engine/step/density_phase.hpp"
 #include "engine/step/force_phase.hpp"
 #include "engine/neighbour/partner_traversal.hpp"
@@ -302,6 +303,46 @@ TEST_P(WalledScene, MutualPairsAgreeWithTheOneSidedListWithWallsAndASphere) {
   EXPECT_LT((mutual.sphere_torque[0] - one_sided.sphere_torque[0]).norm(), 1e-13 * reaction_scale);
 }
 
+// The sample's pass (the flow fields and the energy budget, engine/observe/energy_budget.hpp)
+// with mutual pairs over the density pass's pruned copy, against the same pass over a one-sided
+// list of the same positions: every particle's θ^visc, θ^elast, Q and λ_D and every column of the
+// budget, to round-off of their terms' sums (a missed partner side moves a particle's θ by its
+// share, ~1/250 of it, and the budget's rates by as much).
+TEST_P(WalledScene, TheSamplePassWithMutualPairsAgreesWithTheOneSidedList) {
+  const bool polymer = GetParam();
+  Simulation sim = sheared_sphere_scene(polymer);
+  System& s = sim.system();
+  rebuild_list(s, true);
+  ASSERT_GT(mutual_entries_of_partial_clusters(s.neighbours), 0u);
+  compute_number_density(s);
+  ASSERT_TRUE(s.pruned.holds_for(s.neighbours.builds(), s.time)) << "the sample pass must read the pruned copy";
+  const SampleObservables mutual = observe_fields_and_budget(s);
+  rebuild_list(s, false);
+  compute_number_density(s);
+  const SampleObservables one_sided = observe_fields_and_budget(s);
+
+  auto expect_near_fields = [&](const std::vector<double>& got, const std::vector<double>& want, const char* what) {
+    ASSERT_EQ(got.size(), want.size()) << what;
+    double scale = 0.0, worst = 0.0;
+    for (const double w : want) scale = std::max(scale, std::abs(w));
+    for (std::size_t i = 0; i < want.size(); ++i) worst = std::max(worst, std::abs(got[i] - want[i]));
+    EXPECT_GT(scale, 0.0) << what;
+    EXPECT_LT(worst, 1e-12 * scale) << what;
+  };
+  expect_near_fields(mutual.fields.viscous_dissipation, one_sided.fields.viscous_dissipation, "theta_visc");
+  expect_near_fields(mutual.fields.extension_rate, one_sided.fields.extension_rate, "extension rate");
+  expect_near_fields(mutual.fields.flow_type, one_sided.fields.flow_type, "flow type");
+  if (polymer) expect_near_fields(mutual.fields.elastic_dissipation, one_sided.fields.elastic_dissipation, "theta_elast");
+  // Each column against the budget's largest term (the rates are differences of sums of it).
+  const EnergyBudget& a = mutual.budget;
+  const EnergyBudget& b = one_sided.budget;
+  const double scale = std::max({std::abs(b.boundary_power), std::abs(b.viscous_dissipation), std::abs(b.kinetic)});
+  for (const auto& [name, member] : energy_budget_columns(s))
+    EXPECT_LT(std::abs(a.*member - b.*member), 1e-12 * scale) << name;
+  EXPECT_LT(std::abs(mutual.fields.mean_viscous_dissipation - one_sided.fields.mean_viscous_dissipation),
+            1e-12 * one_sided.fields.mean_viscous_dissipation);
+}
+
 INSTANTIATE_TEST_SUITE_P(Matrix, WalledScene, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "PolymerLaw" : "Newtonian"; });
 
@@ -313,14 +354,21 @@ TEST(MutualPairs, OneAndTwoThreadsGiveTheSameBits) {
     System& s = sim.system();
     ASSERT_TRUE(s.neighbours.mutual_pairs());
     PassResults one, two;
+    SampleObservables sample_one, sample_two;  // the sample's pass too
     {
       tbb::global_control cap(tbb::global_control::max_allowed_parallelism, 1);
       one = run_passes(s);
+      sample_one = observe_fields_and_budget(s);
     }
     {
       tbb::global_control cap(tbb::global_control::max_allowed_parallelism, 2);
       two = run_passes(s);
+      sample_two = observe_fields_and_budget(s);
     }
+    EXPECT_EQ(sample_one.fields.viscous_dissipation, sample_two.fields.viscous_dissipation) << name;
+    EXPECT_EQ(sample_one.fields.flow_type, sample_two.fields.flow_type) << name;
+    for (const auto& [column, member] : energy_budget_columns(s))
+      EXPECT_EQ(sample_one.budget.*member, sample_two.budget.*member) << name << ", " << column;
     EXPECT_EQ(one.density, two.density) << name;
     EXPECT_EQ(one.acceleration, two.acceleration) << name;
     EXPECT_EQ(one.kappa, two.kappa) << name;
