@@ -348,17 +348,20 @@ bool NeighbourList::moved_beyond(const std::vector<Vec3>& x, const std::vector<V
   if (budget <= 0.0) return true;
   const double limit2 = budget * budget;
   const double gamma_t = shear_rate_ * elapsed;
-  return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, x.size()), false,
-      [&](const auto& r, bool found) {
-        for (std::size_t i = r.begin(); i < r.end() && !found; ++i) {
-          Vec3 moved = x[i] - reference[i];
-          moved.x() -= gamma_t * (reference[i].z() - z_mid_);
-          found = moved.squaredNorm() > limit2;
+  // The largest squared displacement, without a branch in the loop: it reads every particle
+  // anyway unless one has moved too far, which is the rare step.
+  const double largest2 = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, x.size(), 4096), 0.0,
+      [&](const auto& r, double largest) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) {
+          const double mx = x[i].x() - reference[i].x() - gamma_t * (reference[i].z() - z_mid_);
+          const double my = x[i].y() - reference[i].y(), mz = x[i].z() - reference[i].z();
+          largest = std::max(largest, mx * mx + my * my + mz * mz);
         }
-        return found;
+        return largest;
       },
-      [](bool a, bool b) { return a || b; });
+      [](double a, double b) { return std::max(a, b); });
+  return largest2 > limit2;
 }
 
 std::size_t NeighbourList::bytes() const {
