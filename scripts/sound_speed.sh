@@ -19,7 +19,7 @@ done
 # Where P0 acts, and the viscous calibration (§10): about 35 minutes more.
 for study in transport_form background_pressure_form background_pressure_form_polymer transport_form_resolution \
              transport_form_sound_speed transport_form_stiffness background_pressure_time_step \
-             transport_form_stiff_background; do
+             transport_form_stiff_background transport_form_time_step_fine; do
   ./build/vesph run studies/sound_speed/$study.json --out out/studies/sound_speed/$study --quiet
 done
 /usr/bin/python3 studies/sound_speed/background_pressure_form_analysis.py

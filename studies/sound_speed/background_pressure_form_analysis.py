@@ -2,7 +2,7 @@
 """Where the background pressure acts: studies/sound_speed/background_pressure_form.json,
 transport_form_resolution.json (against background_pressure_resolution.json, the momentum form),
 background_pressure_form_polymer.json, transport_form_sound_speed.json, transport_form_stiffness.json,
-background_pressure_time_step.json and transport_form_stiff_background.json into results/sound_speed/background_pressure_form.md and
+background_pressure_time_step.json, transport_form_stiff_background.json and transport_form_time_step_fine.json into results/sound_speed/background_pressure_form.md and
 background_pressure_form.png. Per case and form
 (numerics.background_pressure_form "momentum" or "transport") at P0 = 10, 30, 70 eta_t gamma: eta_r
 (against the matrix companion; the pure fluids against eta_s + eta_p), the dissipation's eta_r and the
@@ -194,7 +194,8 @@ def main():
     lines += (resolution_table() + polymer_table() + sound_speed_table("transport_form_sound_speed", "P0 = 30 eta_t gamma held")
               + sound_speed_table("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2 (K/4 eta_t gamma)")
               + runs_table("background_pressure_time_step", "Both forms against the time step, K 120, P0 = 30 eta_t gamma")
-              + runs_table("transport_form_stiff_background", "The transport form at K 1280 and 5120, P0 = 60-240 eta_t gamma"))
+              + runs_table("transport_form_stiff_background", "The transport form at K 1280 and 5120, P0 = 60-240 eta_t gamma")
+              + runs_table("transport_form_time_step_fine", "The transport form against the time step at a/dx 4.17, Oldroyd-B De 0.1"))
     with open(os.path.join(RESULTS, "background_pressure_form.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
