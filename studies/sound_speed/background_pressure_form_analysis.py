@@ -83,6 +83,51 @@ def resolution_table():
     return lines
 
 
+def packing_table():
+    """The transport form's packing at the end of each resolution run: the fluid particles' mean distance to
+    their nearest neighbour, in spacings, over those at least 2 dx from the sphere and the walls (periodic in x
+    and y; from run.h5's final particles)."""
+    try:
+        import h5py
+        import numpy as np
+    except ImportError:
+        return ["", "(packing table left out: h5py and numpy are needed, apt install python3-h5py)"]
+    base = os.path.join(OUT, "transport_form_resolution")
+    with open(os.path.join(base, "study.json")) as f:
+        study = json.load(f)
+    lines = ["", "## The packing at the end of the transport form's resolution runs (transport_form_resolution.json)", "",
+             "| a/dx | P0/(eta_t gamma) | eta_r | nearest neighbour / dx (mean, standard deviation) |", "|---|---|---|---|"]
+    rows = []
+    for point in study["points"]:
+        par = point["parameters"]
+        for member in point["members"]:
+            if member.get("status") != "done":
+                continue
+            with h5py.File(os.path.join(base, "runs", member["id"], "run.h5"), "r") as h:
+                x = np.asarray(h["particles/position"])[np.asarray(h["particles/kind"]) == 0]
+                centre = np.asarray(h["spheres/position"])[-1]
+            with open(os.path.join(base, "runs", member["id"], "scene.json")) as f:
+                box = np.array(json.load(f)["box"])
+            dx = par["dx"]
+            def wrapped(d):
+                d = d.copy()
+                d[..., 0] -= box[0] * np.round(d[..., 0] / box[0])
+                d[..., 1] -= box[1] * np.round(d[..., 1] / box[1])
+                return d
+            r = np.linalg.norm(wrapped(x - centre), axis=1)
+            inner = (r > 1.0 + 2 * dx) & (x[:, 2] > 2 * dx) & (x[:, 2] < box[2] - 2 * dx)
+            nearest = []
+            for i in np.flatnonzero(inner):
+                d = np.linalg.norm(wrapped(x - x[i]), axis=1)
+                d[i] = np.inf
+                nearest.append(d.min() / dx)
+            rows.append((1.0 / dx, par["fluid.background_pressure"] / ETA_GAMMA, member["summary"]["relative_viscosity"]["mean"],
+                         float(np.mean(nearest)), float(np.std(nearest))))
+    for adx, p0, eta, mean, std in sorted(rows):
+        lines.append("| %.3g | %.0f | %.4f | %.3f, %.3f |" % (adx, p0, eta, mean, std))
+    return lines
+
+
 def polymer_table():
     """The P0 spread of the free sphere against De at eta_p/eta_t 0.32, in both forms."""
     rows = {}
@@ -195,7 +240,8 @@ def main():
               + sound_speed_table("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2 (K/4 eta_t gamma)")
               + runs_table("background_pressure_time_step", "Both forms against the time step, K 120, P0 = 30 eta_t gamma")
               + runs_table("transport_form_stiff_background", "The transport form at K 1280 and 5120, P0 = 60-240 eta_t gamma")
-              + runs_table("transport_form_time_step_fine", "The transport form against the time step at a/dx 4.17, Oldroyd-B De 0.1"))
+              + runs_table("transport_form_time_step_fine", "The transport form against the time step at a/dx 4.17, Oldroyd-B De 0.1")
+              + packing_table())
     with open(os.path.join(RESULTS, "background_pressure_form.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
