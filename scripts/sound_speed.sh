@@ -2,7 +2,7 @@
 # Regenerates results/sound_speed/: a sphere's eta_r against the sound speed, with the
 # boundary particles' pressure mirrored and at the background pressure, and a pure fluid
 # from a disordered start (studies/sound_speed/). Finished runs under out/sound_speed/ are
-# reused. About 17 minutes on 2 cores, 45 more for the background-pressure studies and 30 for
+# reused. About 17 minutes on 2 cores, 45 more for the background-pressure studies and 60 for
 # the transport form's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
