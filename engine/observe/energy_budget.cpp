@@ -253,11 +253,8 @@ Totals fluid_totals(const System& system, FlowFields& f) {
   f.flow_type.resize(p.fluid_count);
   f.extension_rate.resize(p.fluid_count);
   if (Polymer) f.elastic_dissipation.resize(p.fluid_count);
-  // The density pass's pruned copy where it holds for these positions (at a sample it ran at
-  // the step's end): the entries it dropped add exact zeros.
-  const bool pruned = system.pruned.holds_for(list.builds(), system.time);
-  const EntrySource from{pruned ? system.pruned.kept.entries.data() : list.entries(),
-                         pruned ? &system.pruned.kept : nullptr};
+  // At a sample the density pass ran at these positions, at the step's end.
+  const EntrySource from = entries_at(list, system.pruned, system.time);
   // Mutual pairs: what earlier clusters of the block added (null without).
   auto totals_of_cluster = [&](std::size_t c, Totals& out, BudgetReactions<Polymer>* reactions) {
     const ClusterBudgetSums s =

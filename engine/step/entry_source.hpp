@@ -9,6 +9,7 @@
 
 #include "engine/neighbour/kept_entries.hpp"
 #include "engine/neighbour/neighbour_list.hpp"
+#include "engine/neighbour/pruned_entries.hpp"
 
 namespace vesph {
 
@@ -25,5 +26,13 @@ struct EntrySource {
     return pruned ? list.boundary_begin(c) + pruned->boundary[c] : list.cluster_end(c);
   }
 };
+
+// The entries at the positions of time `at`: the density pass's pruned copy where it holds for
+// them (the pass ran there), the whole list otherwise. Dropped entries add exact zeros, so
+// either gives the same bits.
+[[nodiscard]] inline EntrySource entries_at(const NeighbourList& list, const PrunedEntries& pruned, double at) {
+  if (pruned.holds_for(list.builds(), at)) return {pruned.kept.entries.data(), &pruned.kept};
+  return {list.entries(), nullptr};
+}
 
 }  // namespace vesph

@@ -16,16 +16,6 @@ namespace {
 // c's six independent components (xx, yy, zz, xy, xz, yz) as (row, column).
 constexpr std::array<std::array<int, 2>, 6> kSymmetric = {{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}};
 
-// The entries at the step's positions: the density pass's pruned copy where it holds for
-// them (it ran there at the end of the last step), the whole list otherwise. Dropped
-// entries add exact zeros, so either gives the same bits.
-EntrySource entries_at_these_positions(const System& system) {
-  const NeighbourList& list = system.neighbours;
-  if (system.pruned.holds_for(list.builds(), system.time))
-    return {system.pruned.kept.entries.data(), &system.pruned.kept};
-  return {list.entries(), nullptr};
-}
-
 // Runs `cluster(c, reactions)` over every cluster: with mutual pairs a block at a time on one
 // thread with its reactions (whose partners are summed as their clusters come), otherwise
 // cluster by cluster with none.
@@ -199,7 +189,8 @@ ParticleShift particle_shift(const System& system, double dt) {
   const Particles& p = system.particles;
   const NeighbourList& list = system.neighbours;
   const ParticleShifting& shifting = *system.shifting;
-  const EntrySource from = entries_at_these_positions(system);
+  // At the step's positions, where the density pass ran at the end of the last step.
+  const EntrySource from = entries_at(list, system.pruned, system.time);
   ParticleShift out;
   // Ghost slots too, left at zero: their owners shift them (SlabDomain::exchange_ghost_values
   // brings their δx where a pass reads a partner's).
