@@ -196,6 +196,7 @@ nlohmann::json sound_speed_json(const SceneSpec& spec) {
   if (const auto& how = spec.fluid.sound_speed_choice) j["chosen"] = {{"limited_by", how->limited_by}};
   const double p0 = spec.fluid.background_pressure();
   j["background_pressure"] = p0;  // P0 = c_s²(ρ0 − ρ_ref)
+  if (const auto& rate = spec.numerics.shift_rate) j["shift_rate"] = *rate;  // λ_s/γ̇, with P0 = 0
   if (spec.shear_rate > 0.0) {
     j["stiffness"] = compressibility_stiffness(spec, spec.fluid.sound_speed);  // K = ρ0c_s²/(η_tγ̇)
     j["background_pressure_over_viscous_stress"] = p0 / (spec.fluid.total_viscosity() * spec.shear_rate);

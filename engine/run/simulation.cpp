@@ -229,7 +229,8 @@ void Simulation::finish(RunResult& result, double sample_interval) {
       const auto& col = result.series.column(name);
       result.trends[name] = window_trend(std::vector<double>(col.begin() + first, col.end()));
     }
-  if (result.series.has("min_density")) {
+  // Against P0; with a shift rate there is none, and the shift, not P0, holds the packing.
+  if (result.series.has("min_density") && !system_.spec.numerics.shift_rate) {
     const auto& col = result.series.column("min_density");
     result.pressure_floor = vesph::pressure_floor(std::vector<double>(col.begin() + first, col.end()),
                                                   system_.spec.fluid.sound_speed, system_.spec.fluid.reference_density);

@@ -14,7 +14,8 @@ std::string resolved_scene_json(const SceneSpec& spec) {
   f["density"] = spec.fluid.density;
   f["solvent_viscosity"] = spec.fluid.solvent_viscosity;
   f["sound_speed"] = spec.fluid.sound_speed;
-  f["reference_density"] = spec.fluid.reference_density;
+  // With a shift rate the transport form has no P0 (the parse refuses one), so none is echoed.
+  if (!spec.numerics.shift_rate) f["reference_density"] = spec.fluid.reference_density;
   if (spec.fluid.polymer) {
     const PolymerSpec& p = *spec.fluid.polymer;
     f["polymer"] = {{"viscosity", p.viscosity}, {"relaxation_time", p.relaxation_time}};
@@ -49,6 +50,7 @@ std::string resolved_scene_json(const SceneSpec& spec) {
   // before the choice existed keep their echo.
   if (spec.numerics.background_pressure_form != BackgroundPressureForm::momentum)
     n["background_pressure_form"] = background_pressure_form_name(spec.numerics.background_pressure_form);
+  if (spec.numerics.shift_rate) n["shift_rate"] = *spec.numerics.shift_rate;
   if (const auto& s = spec.spheres) {
     auto& o = j["spheres"];
     o["radius"] = s->radius;

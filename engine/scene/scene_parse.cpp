@@ -216,6 +216,18 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
         numerics->choice("viscous_calibration", viscous_calibration_name(spec.numerics.viscous_calibration));
     for (const auto& c : kViscousCalibrationNames)
       if (calibration == c.name) spec.numerics.viscous_calibration = c.calibration;
+    if (numerics->has("shift_rate")) {
+      if (spec.numerics.background_pressure_form != BackgroundPressureForm::transport)
+        throw SceneError("numerics.shift_rate", "applies to background_pressure_form \"transport\" only");
+      if (spec.shear_rate <= 0.0)
+        throw SceneError("numerics.shift_rate", "is a multiple of the shear rate, and this scene has none");
+      if (background_pressure || reference_density_given)
+        throw SceneError(background_pressure ? "fluid.background_pressure" : "fluid.reference_density",
+                         "not used with numerics.shift_rate: the transport form's P0 only shifts the particles, "
+                         "and the shift rate does that instead");
+      spec.numerics.shift_rate = numerics->positive("shift_rate");
+      spec.fluid.reference_density = spec.fluid.density;  // P0 = 0: nothing reads one
+    }
     if (spec.numerics.background_pressure_form == BackgroundPressureForm::transport &&
         spec.numerics.particle_shifting > 0.0)
       throw SceneError("numerics.particle_shifting",

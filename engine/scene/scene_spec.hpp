@@ -95,6 +95,9 @@ struct NumericsSpec {
   BoundaryPressureForm boundary_pressure = BoundaryPressureForm::background;  // engine/boundary/boundary_pressure.hpp
   double particle_shifting = 0.0;  // p_b/(ρ0c_s²) of the uncorrected shift (engine/step/shifting_phase.hpp); 0: none
   BackgroundPressureForm background_pressure_form = BackgroundPressureForm::momentum;
+  // λ_s/γ̇: the transport form's shift relaxes the packing at the rate λ_s instead of by P0
+  // (engine/fluid/particle_shifting.hpp says why); absent: by P0.
+  std::optional<double> shift_rate;
   ViscousCalibration viscous_calibration = ViscousCalibration::sliding_lattice;  // engine/fluid/viscous_calibration.hpp
 };
 

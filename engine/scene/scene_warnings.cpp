@@ -43,7 +43,7 @@ std::vector<std::string> scene_warnings(const SceneSpec& spec) {
   // P0/(η_tγ̇) at every resolution (results/sound_speed/README.md §8–9): −0.8 … −1.6 % from 30 to
   // 10 η_tγ̇ over a/dx 2.5–6.67. Half the recommended P0 is warned about, whichever key set it, in
   // scenes with spheres (a pure fluid on its lattice has no surface to leave).
-  if (spec.spheres && spec.shear_rate > 0.0 && spec.boundaries == Boundaries::walls) {
+  if (spec.spheres && spec.shear_rate > 0.0 && spec.boundaries == Boundaries::walls && !spec.numerics.shift_rate) {
     const double p0 = spec.fluid.background_pressure();
     const double recommended = recommended_background_pressure(spec), stress = flow_stress(spec);
     if (p0 < 0.5 * recommended) {

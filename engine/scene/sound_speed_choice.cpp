@@ -32,7 +32,12 @@ std::string sound_speed_account(const SceneSpec& spec) {
   }
   const double rho0 = spec.fluid.density, c2 = spec.fluid.sound_speed * spec.fluid.sound_speed;
   const double p0 = spec.fluid.background_pressure();
-  if (spec.shear_rate > 0.0) {
+  if (const auto& rate = spec.numerics.shift_rate) {
+    std::snprintf(text, sizeof text,
+                  ", rho0 c_s^2/(eta_t gamma) = %.4g\n  no background pressure: the transport form's shift relaxes the "
+                  "packing at %.4g gamma (numerics.shift_rate)",
+                  compressibility_stiffness(spec, spec.fluid.sound_speed), *rate);
+  } else if (spec.shear_rate > 0.0) {
     std::snprintf(text, sizeof text,
                   ", rho0 c_s^2/(eta_t gamma) = %.4g\n  background pressure P0 = c_s^2 (rho0 - rho_ref) = %.4g (%.3g "
                   "eta_t gamma, rho_ref %.6g)",
@@ -44,7 +49,7 @@ std::string sound_speed_account(const SceneSpec& spec) {
   }
   out += text;
   // Where P0 acts, and the viscous operator's calibration (docs/model.md §10.4, §10.6).
-  if (spec.numerics.background_pressure_form == BackgroundPressureForm::transport)
+  if (spec.numerics.background_pressure_form == BackgroundPressureForm::transport && !spec.numerics.shift_rate)
     out += ", in the transport velocity only (numerics.background_pressure_form \"transport\")";
   if (spec.numerics.viscous_calibration == ViscousCalibration::sliding_lattice) {
     std::snprintf(text, sizeof text, "\n  viscous operator divided by its sheared-lattice factor %.4f (numerics.viscous_calibration)",

@@ -195,7 +195,7 @@ ParticleShift particle_shift(const System& system, double dt) {
   // Ghost slots too, left at zero: their owners shift them (SlabDomain::exchange_ghost_values
   // brings their δx where a pass reads a partner's).
   out.displacement.assign(p.fluid_slots(), Vec3::Zero());
-  const double scale = -dt * dt * shifting.background_pressure / system.equation_of_state.particle_mass;
+  const double scale = shifting.displacement_factor(dt, system.equation_of_state.particle_mass);
   const ShiftInput in{system.kernel, p.position.data(), p.inverse_density.data(), shifting.boundary_inverse_density2};
   over_clusters<3>(list, [&](std::size_t c, MutualReactions<3>* reactions) {
     const Lanes3 s = reactions ? shift_sums<true>(list, c, from, in, reactions) : shift_sums<false>(list, c, from, in, reactions);

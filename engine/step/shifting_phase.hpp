@@ -3,7 +3,8 @@
 // fluid particles move, besides Δt v, by
 //   δx_i = −Δt² (p_b/m) [Σ_j (1/d_i² + 1/d_j²) W'_ij e_ij + Σ_b (1/d_i² + 1/d_b²) W'_ib e_ib],
 // at the positions and densities the step starts from, d_b the boundary particles' density
-// (ParticleShifting): Δt times the transport velocity's
+// (ParticleShifting; with numerics.shift_rate the factor −Δt²p_b/m is −Δt λ_s/dx, the
+// packing relaxed at a rate of its own): Δt times the transport velocity's
 // excess ṽ − v of Adami, Hu & Adams (2013). It is −Δt² p_b/m times the gradient of
 // −Σ_k 1/d_k, so it vanishes on the lattice, drives a disordered packing towards uniform
 // number density, and changes no velocity, so conserves momentum.

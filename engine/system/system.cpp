@@ -65,6 +65,8 @@ System make_system(const SceneSpec& spec) {
         .background_pressure = transport ? spec.fluid.background_pressure()
                                          : spec.numerics.particle_shifting * spec.fluid.density *
                                                s.equation_of_state.sound_speed2,
+        .relaxation_rate = spec.numerics.shift_rate ? *spec.numerics.shift_rate * spec.shear_rate : 0.0,
+        .spacing = spec.dx,
         .boundary_inverse_density2 = 1.0 / (d * d),
         .advects = transport,
         .time_step = 0.0};

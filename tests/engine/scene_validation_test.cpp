@@ -135,6 +135,22 @@ TEST(SceneValidation, ResolvedSceneParsesBackToTheSameScene) {
   EXPECT_DOUBLE_EQ(b.fluid.polymer->relaxation_time, a.fluid.polymer->relaxation_time);
 }
 
+// With a shift rate the transport form has no P0: the echo leaves ρ_ref out, and parses back.
+TEST(SceneValidation, AShiftRateSceneParsesBackWithoutABackgroundPressure) {
+  auto j = valid_scene();
+  j["fluid"].erase("reference_density");
+  j["numerics"]["background_pressure_form"] = "transport";
+  j["numerics"]["shift_rate"] = 10;
+  const SceneSpec a = parse_scene_text(j.dump());
+  EXPECT_DOUBLE_EQ(a.fluid.background_pressure(), 0.0);
+  const std::string echo = resolved_scene_json(a);
+  EXPECT_EQ(nlohmann::json::parse(echo)["fluid"].count("reference_density"), 0u);
+  const SceneSpec b = parse_scene_text(echo);
+  ASSERT_TRUE(b.numerics.shift_rate.has_value());
+  EXPECT_DOUBLE_EQ(*b.numerics.shift_rate, 10.0);
+  EXPECT_EQ(resolved_scene_json(b), echo);
+}
+
 TEST(SceneValidation, RejectsBadInputNamingTheKey) {
   struct Case {
     const char* what;
@@ -190,6 +206,30 @@ TEST(SceneValidation, RejectsBadInputNamingTheKey) {
       {"safety factor above one", [](auto& j) { j["numerics"]["time_step_safety"] = 2; }, "numerics.time_step_safety"},
       {"skin above one cutoff", [](auto& j) { j["numerics"]["neighbour_skin"] = 1.5; }, "numerics.neighbour_skin"},
       {"unknown initial velocity", [](auto& j) { j["initial_velocity"] = "poiseuille"; }, "initial_velocity"},
+      {"a shift rate in the momentum form", [](auto& j) { j["numerics"]["shift_rate"] = 10; }, "numerics.shift_rate"},
+      {"a shift rate beside a reference density",
+       [](auto& j) {
+         j["numerics"]["background_pressure_form"] = "transport";
+         j["numerics"]["shift_rate"] = 10;
+       },
+       "fluid.reference_density"},
+      {"a shift rate without a shear rate",
+       [](auto& j) {
+         j["fluid"].erase("reference_density");
+         j.erase("shear_rate");
+         j["initial_velocity"] = "rest";
+         j["run"] = {{"time", 1.0}};
+         j["numerics"]["background_pressure_form"] = "transport";
+         j["numerics"]["shift_rate"] = 10;
+       },
+       "numerics.shift_rate"},
+      {"a zero shift rate",
+       [](auto& j) {
+         j["fluid"].erase("reference_density");
+         j["numerics"]["background_pressure_form"] = "transport";
+         j["numerics"]["shift_rate"] = 0;
+       },
+       "numerics.shift_rate"},
   };
   for (const auto& c : cases) {
     auto j = valid_scene();

@@ -25,6 +25,15 @@ std::string scene(double disorder, const std::string& polymer = R"(, "polymer": 
          R"(}, "numerics": {"background_pressure_form": "transport"}, "run": )" + run + "}";
 }
 
+// The same scene with the shift relaxing at shift_rate·γ̇ (numerics.shift_rate) and no P0.
+std::string rate_scene(double disorder, double shift_rate, const std::string& polymer = "", double shear_rate = 2.0,
+                       const std::string& run = R"({"time": 0.1})") {
+  std::string text = scene(disorder, polymer, shear_rate, run);
+  const std::string p0 = R"(, "background_pressure": 40)", form = R"("background_pressure_form": "transport")";
+  text.erase(text.find(p0), p0.size());
+  return text.insert(text.find(form) + form.size(), R"(, "shift_rate": )" + std::to_string(shift_rate));
+}
+
 TEST(TransportForm, TakesTheBackgroundPressureOutOfTheEquationOfState) {
   const Simulation sim(parse_scene_text(scene(0.0)));
   const System& s = sim.system();
@@ -104,23 +113,58 @@ TEST(TransportForm, ShiftAndCorrectionsArePlainTranscriptionsAndTheForcePassesGr
 }
 
 TEST(TransportForm, TheBudgetsShiftingPowerIsTheChangeOfTheEnergiesTheShiftMakes) {
+  const std::string polymer = R"(, "polymer": {"viscosity": 1, "relaxation_time": 0.5})";
+  // A rate of 0.5 γ̇ shifts about as much as this P0 at this step, so both leave the same O(δx/dx).
+  for (const std::string& text : {scene(0.3), rate_scene(0.3, 0.5, polymer)}) {
+    Simulation sim(parse_scene_text(text));
+    sim.advance(30);
+    sim.refresh();
+    const double volume = sim.system().box().volume();
+    const EnergyBudget before = observe_fields_and_budget(sim.system()).budget;
+    const ParticleShift shift = particle_shift(sim.system(), sim.time_step());
+    apply_particle_shift(sim.system(), shift);
+    sim.refresh();  // the densities at the shifted positions
+    const EnergyBudget after = observe_fields_and_budget(sim.system()).budget;
+    auto energy = [&](const EnergyBudget& b) { return (b.kinetic + b.compression + b.elastic) * volume; };
+    const double change = energy(after) - energy(before);
+    const double booked = before.shifting_power * volume * sim.time_step();
+    std::printf("shift's energy change %.6e, booked %.6e\n", change, booked);
+    ASSERT_GT(std::abs(booked), 0.0);
+    // P_shift is first order in δx; what is left is relatively O(δx/dx), here about 1e-4
+    // (measured 1.3e-4).
+    EXPECT_NEAR(change, booked, 2e-3 * std::abs(booked));
+  }
+}
+
+// The shift by a rate λ_s is the shift by p_b = ρ0dx²λ_s/Δt: its size per unit time, Δt λ_s/dx
+// per step against Δt² p_b/m, is the same at every step (engine/fluid/particle_shifting.hpp).
+TEST(TransportForm, AShiftRateShiftsAsMuchPerUnitTimeAtEveryStep) {
   Simulation sim(parse_scene_text(scene(0.3)));
   sim.advance(30);
   sim.refresh();
-  const double volume = sim.system().box().volume();
-  const EnergyBudget before = observe_fields_and_budget(sim.system()).budget;
-  const ParticleShift shift = particle_shift(sim.system(), sim.time_step());
-  apply_particle_shift(sim.system(), shift);
-  sim.refresh();  // the densities at the shifted positions
-  const EnergyBudget after = observe_fields_and_budget(sim.system()).budget;
-  auto energy = [&](const EnergyBudget& b) { return (b.kinetic + b.compression + b.elastic) * volume; };
-  const double change = energy(after) - energy(before);
-  const double booked = before.shifting_power * volume * sim.time_step();
-  std::printf("shift's energy change %.6e, booked %.6e\n", change, booked);
-  ASSERT_GT(std::abs(booked), 0.0);
-  // P_shift is first order in δx; what is left is relatively O(δx/dx), here about 1e-4
-  // (measured 1.3e-4).
-  EXPECT_NEAR(change, booked, 2e-3 * std::abs(booked));
+  System& s = sim.system();
+  const double dt = sim.time_step(), dx = 0.2, rate = 10.0 * 2.0;
+  const ParticleShift by_pressure = particle_shift(s, dt);
+  s.shifting->relaxation_rate = rate;
+  s.shifting->spacing = dx;
+  const ParticleShift full = particle_shift(s, dt), half = particle_shift(s, 0.5 * dt);
+  // The factor p_b Δt²/m that the rate replaces by Δt λ_s/dx, with m = ρ0 dx³ here.
+  const double ratio = (dt * rate / dx) / (dt * dt * 40.0 / s.spec.particle_mass());
+  double largest = 0.0, pressure_error = 0.0, step_error = 0.0;
+  for (std::size_t i = 0; i < full.displacement.size(); ++i) {
+    largest = std::max(largest, full.displacement[i].norm());
+    pressure_error = std::max(pressure_error, (full.displacement[i] - ratio * by_pressure.displacement[i]).norm());
+    step_error = std::max(step_error, (half.displacement[i] - 0.5 * full.displacement[i]).norm());
+  }
+  ASSERT_GT(largest, 1e-6 * dx);
+  EXPECT_LT(pressure_error, 1e-12 * largest);
+  EXPECT_LT(step_error, 1e-12 * largest);
+  // The built system takes the key: λ_s = shift_rate·γ̇ and no P0.
+  const Simulation keyed(parse_scene_text(rate_scene(0.3, 10.0)));
+  ASSERT_TRUE(keyed.system().shifting);
+  EXPECT_DOUBLE_EQ(keyed.system().shifting->relaxation_rate, rate);
+  EXPECT_DOUBLE_EQ(keyed.system().shifting->spacing, dx);
+  EXPECT_DOUBLE_EQ(keyed.system().spec.fluid.background_pressure(), 0.0);
 }
 
 TEST(TransportForm, AFluidTranslatingAcrossAPeriodicBoxKeepsItsMomentum) {
@@ -148,15 +192,16 @@ TEST(TransportForm, ADisorderedPureFluidInShearHasTheSetViscosity) {
   // (lattice) against +1.7–2.4 % in the momentum form (results/sound_speed/README.md §10): the
   // disordered fluid within 0.5 % of η_s, plus the window's statistics.
   const std::string run = R"({"strain": 20, "average_from_strain": 2, "sample_every_strain": 0.05})";
-  auto viscosity = [&](double disorder) {
-    Simulation sim(parse_scene_text(scene(disorder, "", 2.0, run)));
-    return sim.run().steady.at("viscosity");
-  };
-  const MeanError lattice = viscosity(0.0), disordered = viscosity(0.3);
-  std::printf("eta: lattice %.5f +/- %.5f, disordered start %.5f +/- %.5f\n", lattice.mean, lattice.stderr_,
-              disordered.mean, disordered.stderr_);
+  auto viscosity = [&](const std::string& text) { return Simulation(parse_scene_text(text)).run().steady.at("viscosity"); };
+  // The disordered start also with the shift at a rate of 10 γ̇ instead of P0 (numerics.shift_rate);
+  // the lattice is not shifted in either.
+  const MeanError lattice = viscosity(scene(0.0, "", 2.0, run)), disordered = viscosity(scene(0.3, "", 2.0, run)),
+                  by_rate = viscosity(rate_scene(0.3, 10.0, "", 2.0, run));
+  std::printf("eta: lattice %.5f +/- %.5f, disordered start %.5f +/- %.5f, with the shift rate %.5f +/- %.5f\n",
+              lattice.mean, lattice.stderr_, disordered.mean, disordered.stderr_, by_rate.mean, by_rate.stderr_);
   EXPECT_NEAR(lattice.mean, 1.0, 5e-3 + 3.0 * lattice.stderr_);
   EXPECT_NEAR(disordered.mean, 1.0, 5e-3 + 3.0 * disordered.stderr_);
+  EXPECT_NEAR(by_rate.mean, 1.0, 5e-3 + 3.0 * by_rate.stderr_);
 }
 
 TEST(TransportForm, ASphereBoxsFluidStartsAtZeroMeanPressure) {

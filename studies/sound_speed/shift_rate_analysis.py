@@ -1,0 +1,137 @@
+#!/usr/bin/python3
+"""The transport form with the shift at a rate of its own (numerics.shift_rate, lambda_s = beta gamma, no
+background pressure): studies/sound_speed/shift_rate_resolution.json (eta_r against beta and a/dx),
+shift_rate_time_step.json (against the time step at a/dx 4.17) and shift_rate_stiffness.json (against the
+sound speed, the first target), beside the shift by P0 (transport_form_resolution.json,
+transport_form_time_step_fine.json, transport_form_sound_speed.json, transport_form_stiffness.json), into
+results/sound_speed/shift_rate.md and shift_rate.png.
+
+Usage: /usr/bin/python3 studies/sound_speed/shift_rate_analysis.py (after
+vesph run studies/sound_speed/STUDY.json --out out/studies/sound_speed/STUDY for each, as
+scripts/sound_speed.sh does)."""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from background_pressure_form_analysis import ETA_GAMMA, RESULTS, sound_speed_table, study_runs  # noqa: E402
+
+
+def spread(means):
+    return 100.0 * (max(means) - min(means)) / (sum(means) / len(means))
+
+
+def cell(v):
+    return "%.4f ± %.4f" % (v["mean"], v["stderr"])
+
+
+def resolution_rows():
+    """{a/dx: {beta: eta_r}} of the rate, {a/dx: {P0/(eta_t gamma): (eta_r, lambda/gamma)}} of the P0 shift."""
+    rate, pressure = {}, {}
+    for par, s in study_runs("shift_rate_resolution"):
+        rate.setdefault(round(1.0 / par["dx"], 2), {})[par["numerics.shift_rate"]] = s["relative_viscosity"]
+    for par, s in study_runs("transport_form_resolution"):
+        # The P0 shift's relaxation rate, lambda = dt P0/(rho0 dx^2), in units of gamma (rho0 = 1).
+        rate_of_p0 = s["time_step"] * par["fluid.background_pressure"] / par["dx"] ** 2 / 1.692
+        pressure.setdefault(round(1.0 / par["dx"], 2), {})[round(par["fluid.background_pressure"] / ETA_GAMMA)] = (
+            s["relative_viscosity"], rate_of_p0)
+    return rate, pressure
+
+
+def resolution_table(rate, pressure):
+    betas = sorted({b for row in rate.values() for b in row})
+    lines = ["", "## eta_r against the shift rate and the resolution (shift_rate_resolution.json)", "",
+             "Oldroyd-B De 0.1 (eta_p/eta_t 0.32, log), K 120, window strain 6-18, beside the shift by P0 "
+             "(transport_form_resolution.json: P0 = 10, 30, 70 eta_t gamma, whose rate lambda = dt P0/(rho0 dx^2) is given "
+             "in units of gamma). Spread: (max - min)/mean.", "",
+             "| a/dx | " + " | ".join("beta = %g" % b for b in betas) + " | spread | P0 = 10, 30, 70 (lambda/gamma) | spread |",
+             "|---|" + "---|" * (len(betas) + 3)]
+    for adx in sorted(rate):
+        values = [rate[adx].get(b) for b in betas]
+        means = [v["mean"] for v in values if v]
+        p = pressure.get(adx, {})
+        p_cells = ", ".join("%.4f (%.1f)" % (p[k][0]["mean"], p[k][1]) for k in sorted(p))
+        lines.append("| %.3g | %s | %s | %s | %s |" % (
+            adx, " | ".join(cell(v) if v else "-" for v in values), "%.2f %%" % spread(means) if len(means) > 1 else "-",
+            p_cells or "-", "%.2f %%" % spread([p[k][0]["mean"] for k in p]) if len(p) > 1 else "-"))
+    return lines
+
+
+def time_step_table():
+    rows = {}
+    for par, s in study_runs("shift_rate_resolution"):
+        if round(1.0 / par["dx"], 2) == 4.17 and par["numerics.shift_rate"] in (10, 40):
+            rows.setdefault(par["numerics.shift_rate"], []).append((s["time_step"], s["relative_viscosity"]))
+    for par, s in study_runs("shift_rate_time_step"):
+        rows.setdefault(par["numerics.shift_rate"], []).append((s["time_step"], s["relative_viscosity"]))
+    lines = ["", "## The rate against the time step, a/dx 4.17 (shift_rate_time_step.json)", "",
+             "The full step is shift_rate_resolution.json's run. The shift by P0 gave 1.1152, 1.1123, 1.1087 at P0 = 70 "
+             "and 1.1059, 1.1042, 1.1026 at P0 = 10 eta_t gamma (transport_form_time_step_fine.json).", "",
+             "| beta | time step | eta_r |", "|---|---|---|"]
+    for beta in sorted(rows):
+        for dt, eta in sorted(rows[beta], key=lambda r: -r[0]):
+            lines.append("| %g | %.5f | %s |" % (beta, dt, cell(eta)))
+        means = [eta["mean"] for _, eta in rows[beta]]
+        lines.append("| %g | spread | %.2f %% |" % (beta, spread(means)))
+    return lines
+
+
+def figure(rate, pressure):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib missing (apt install python3-matplotlib): no figure", file=sys.stderr)
+        return
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.5))
+    for adx in sorted(rate):
+        betas = sorted(rate[adx])
+        line, = left.errorbar(betas, [rate[adx][b]["mean"] for b in betas], [rate[adx][b]["stderr"] for b in betas],
+                              marker="o", capsize=2, label="rate, a/dx %.3g" % adx)[0:1]
+        p = pressure.get(adx, {})
+        if p:
+            left.plot([p[k][1] for k in sorted(p)], [p[k][0]["mean"] for k in sorted(p)], "--", marker="s",
+                      color=line.get_color(), alpha=0.6, label="P0 = 10-70, a/dx %.3g" % adx)
+    left.set_xscale("log")
+    left.set_xlabel("shift rate lambda / gamma (P0 shift: dt P0/(rho0 dx^2 gamma))")
+    left.set_ylabel("eta_r")
+    left.set_title("Oldroyd-B De 0.1, K 120")
+    left.legend(fontsize=7)
+    forms = (("transport_form_sound_speed", "P0 = 30 eta_t gamma held", ":"),
+             ("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2", "--"), ("shift_rate_stiffness", "rate 10 gamma", "-"))
+    colours = {}
+    for study, label, style in forms:
+        rows = {}
+        for par, s in study_runs(study):
+            case = ("held" if par.get("spheres.motion") == "fixed" else "free") + (", De 1" if par.get("fluid.polymer") else "")
+            rows.setdefault(case, []).append((par["fluid.sound_speed"] ** 2 / ETA_GAMMA, s["relative_viscosity"]["mean"]))
+        for case, r in rows.items():
+            r.sort()
+            kwargs = {"color": colours[case]} if case in colours else {}
+            line, = right.plot([k for k, _ in r], [e for _, e in r], style, marker="o", label="%s: %s" % (case, label), **kwargs)
+            colours.setdefault(case, line.get_color())
+    right.set_xscale("log")
+    right.set_xlabel("K = rho0 c_s^2 / (eta_t gamma)")
+    right.set_ylabel("eta_r")
+    right.set_title("a/dx 2.5, window strain 3-15")
+    right.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(RESULTS, "shift_rate.png"), dpi=120)
+
+
+def main():
+    rate, pressure = resolution_rows()
+    lines = ["<!-- written by studies/sound_speed/shift_rate_analysis.py -->",
+             "# The transport form with the shift at a rate of its own (numerics.shift_rate)"]
+    lines += resolution_table(rate, pressure) + time_step_table()
+    lines += sound_speed_table("shift_rate_stiffness", "shift rate 10 gamma, no P0")
+    lines += sound_speed_table("transport_form_sound_speed", "P0 = 30 eta_t gamma held")
+    lines += sound_speed_table("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2 (K/4 eta_t gamma)")
+    with open(os.path.join(RESULTS, "shift_rate.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    figure(rate, pressure)
+
+
+if __name__ == "__main__":
+    main()
