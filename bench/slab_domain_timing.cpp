@@ -29,7 +29,7 @@ std::string scene(int side) {
   return R"({"box": [)" + std::to_string(l) + ", " + std::to_string(l) + ", " + std::to_string(l) +
          R"(], "dx": 1.0, "fluid": {"density": 1.0, "solvent_viscosity": 5.75, "sound_speed": )" +
          std::to_string(0.1 * l) + R"(, "polymer": {"viscosity": 2.71, "deborah": 1.0}},
-         "shear_rate": 0.01, "initial_velocity": "couette", "numerics": {"conformation": "log"},
+         "shear_rate": 0.01, "initial_velocity": "couette", "numerics": {"conformation": "log", "background_pressure_form": "momentum"},
          "run": {"strain": 1.0}})";
 }
 

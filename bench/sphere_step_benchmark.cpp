@@ -17,7 +17,8 @@ vesph::SceneSpec scene(double side_xz, double side_y, int spheres, bool body_pai
   std::string json = "{\"box\": [" + num(side_xz) + ", " + num(side_y) + ", " + num(side_xz) +
                      "], \"dx\": 0.2, \"fluid\": {\"density\": 1, \"solvent_viscosity\": 5.75, \"sound_speed\": 40,"
                      " \"polymer\": {\"viscosity\": 2.71, \"deborah\": 1}}, \"shear_rate\": 1.0,"
-                     " \"initial_velocity\": \"couette\", \"run\": {\"strain\": 1}";
+                     " \"initial_velocity\": \"couette\", \"numerics\": {\"background_pressure_form\": \"momentum\"},"
+                     " \"run\": {\"strain\": 1}";
   if (spheres > 0)
     json += ", \"spheres\": {\"radius\": 1, \"count\": " + std::to_string(spheres) +
             ", \"placement\": \"" + (spheres == 1 ? "center" : "lattice") + "\", \"body_pairs\": " +

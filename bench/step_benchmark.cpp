@@ -35,7 +35,7 @@ vesph::SceneSpec periodic_box(int side, int matrix) {
       "{\"box\": [" + L + ", " + L + ", " + L + "], \"dx\": 0.1, \"cutoff\": 0.4, \"boundaries\": \"periodic\"," +
       "\"fluid\": {\"density\": 1.0, \"solvent_viscosity\": 1.0, \"sound_speed\": 10.0" +
       (matrix != newtonian ? ", \"polymer\": {\"viscosity\": 0.5, \"relaxation_time\": 1.0}" : "") + "}," +
-      "\"numerics\": {\"conformation\": \"" + scheme + "\"}, \"run\": {\"time\": 1.0}}");
+      "\"numerics\": {\"background_pressure_form\": \"momentum\", \"conformation\": \"" + scheme + "\"}, \"run\": {\"time\": 1.0}}");
 }
 
 // Unique pairs (i < j counted once) within the cutoff, as a half-list code counts them.

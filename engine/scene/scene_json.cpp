@@ -46,10 +46,7 @@ std::string resolved_scene_json(const SceneSpec& spec) {
   n["boundary_pressure"] = boundary_pressure_name(spec.numerics.boundary_pressure);
   if (spec.numerics.particle_shifting > 0.0) n["particle_shifting"] = spec.numerics.particle_shifting;
   n["viscous_calibration"] = viscous_calibration_name(spec.numerics.viscous_calibration);
-  // Only where not the paper's form, so that the outputs and checkpoints of scenes from
-  // before the choice existed keep their echo.
-  if (spec.numerics.background_pressure_form != BackgroundPressureForm::momentum)
-    n["background_pressure_form"] = background_pressure_form_name(spec.numerics.background_pressure_form);
+  n["background_pressure_form"] = background_pressure_form_name(spec.numerics.background_pressure_form);
   if (spec.numerics.shift_rate) n["shift_rate"] = *spec.numerics.shift_rate;
   if (const auto& s = spec.spheres) {
     auto& o = j["spheres"];

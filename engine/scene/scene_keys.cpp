@@ -104,13 +104,13 @@ const KeyTable& numerics_keys() {
         "p_b/(ρ0c_s²) of a background pressure that shifts the positions without correcting v or c "
         "(experimental; default 0: none)"},
        {"background_pressure_form", KeyKind::choice,
-        "where P0 acts: \"momentum\" (default; in the equation of state, the paper's) or \"transport\" "
-        "(P0 moves the particles along the transport velocity, v and c advected with it)",
+        "\"transport\" (default: no P0 in the equation of state; the particles move along the transport "
+        "velocity, v and c advected with it) or \"momentum\" (P0 in the equation of state, the paper's)",
         names_of(kBackgroundPressureFormNames)},
        {"shift_rate", KeyKind::positive,
         "transport form: the shift relaxes the packing at this multiple of the shear rate, the same at every "
         "time step, instead of by the background pressure (whose shift per unit time scales with the step); "
-        "default: by the background pressure"},
+        "default 40 in a sheared scene with walls that gives no background pressure, else by the background pressure"},
        {"viscous_calibration", KeyKind::choice,
         "\"sliding_lattice\" (default: the viscous operator divided by its sheared-lattice value, 0.9827 at "
         "r_cut 4dx, so that a pure fluid has the set viscosity) or \"none\" (the paper's operator)",

@@ -226,13 +226,25 @@ SceneSpec parse_scene_json(const nlohmann::json& root) {
                          "not used with numerics.shift_rate: the transport form's P0 only shifts the particles, "
                          "and the shift rate does that instead");
       spec.numerics.shift_rate = numerics->positive("shift_rate");
-      spec.fluid.reference_density = spec.fluid.density;  // P0 = 0: nothing reads one
     }
     if (spec.numerics.background_pressure_form == BackgroundPressureForm::transport &&
         spec.numerics.particle_shifting > 0.0)
       throw SceneError("numerics.particle_shifting",
-                       "not with background_pressure_form \"transport\", whose shift is fluid.background_pressure's");
+                       "not with background_pressure_form \"transport\" (the default), which shifts the particles "
+                       "itself; give background_pressure_form \"momentum\" with it");
     numerics->finish();
+  }
+  // The transport form's shift: by the scene's P0 where it gives one, else at a rate where the
+  // scene is sheared between walls, else by the default P0 (a static or periodic scene has no
+  // γ̇ to scale a rate with).
+  if (spec.numerics.background_pressure_form == BackgroundPressureForm::transport && !spec.numerics.shift_rate &&
+      !background_pressure && !reference_density_given && spec.shear_rate > 0.0 && spec.boundaries == Boundaries::walls)
+    spec.numerics.shift_rate = kDefaultShiftRate;
+  if (spec.numerics.shift_rate) {
+    spec.fluid.reference_density = spec.fluid.density;  // P0 = 0: nothing reads one
+    // The chosen c_s keeps its law, ρ0c_s² ≥ 60 max(η_tγ̇, N1), but no background pressure sets it.
+    if (auto& how = spec.fluid.sound_speed_choice; how && how->limited_by == "background pressure")
+      how->limited_by = "flow stress";
   }
 
   if (auto spheres = scene.optional_object("spheres")) spec.spheres = parse_spheres(*spheres, spec);

@@ -26,7 +26,9 @@ struct PolymerSpec {
 
 // How the engine chose c_s where the scene left it out (engine/scene/sound_speed_choice.hpp).
 struct SoundSpeedChoice {
-  std::string limited_by;  // the clause that set c_s: "background pressure", "given background pressure" or "Mach number"
+  // The clause that set c_s: "background pressure", "given background pressure", "flow stress" (the
+  // same law where a shift rate leaves no P0) or "Mach number".
+  std::string limited_by;
 };
 
 struct FluidSpec {
@@ -63,7 +65,7 @@ inline constexpr BoundaryPressureName kBoundaryPressureNames[] = {{"background",
 // Where the background pressure P0 acts (engine/step/shifting_phase.hpp says how).
 enum class BackgroundPressureForm {
   momentum,   // in the equation of state, P = c_s²(ρ − ρ_ref): the paper's scheme
-  transport,  // P = c_s²(ρ − ρ0) in the momentum equation; P0 drives the transport velocity
+  transport,  // P = c_s²(ρ − ρ_mean) in the momentum equation; P0 or a rate drives the transport velocity (default)
 };
 struct BackgroundPressureFormName {
   const char* name;
@@ -74,7 +76,7 @@ inline constexpr BackgroundPressureFormName kBackgroundPressureFormNames[] = {
 [[nodiscard]] inline const char* background_pressure_form_name(BackgroundPressureForm f) {
   for (const auto& [name, form] : kBackgroundPressureFormNames)
     if (form == f) return name;
-  return "momentum";
+  return "transport";
 }
 
 struct RunSpec {
@@ -85,6 +87,11 @@ struct RunSpec {
   double snapshot_interval = 0.0;    // time between particle snapshots (0: none)
 };
 
+// The shift rate a sheared transport-form scene gets. Around a sphere η_r rises with the rate and
+// levels off from about 40 γ̇ (within 0.1 % up to 80 γ̇ at a/dx 2.5–5); beyond, where λ_sΔt
+// passes about 0.5 a step, it falls again (−0.2 % at 160 γ̇, a/dx 2.5). results/sound_speed/README.md §11.
+inline constexpr double kDefaultShiftRate = 40.0;
+
 struct NumericsSpec {
   ConformationScheme conformation = ConformationScheme::direct;
   double time_step_safety = 1.0;     // multiplies every automatic Δt limit
@@ -94,9 +101,10 @@ struct NumericsSpec {
   double no_slip_floor = 0.25;       // floored: the smallest fluid distance extrapolated from, / dx
   BoundaryPressureForm boundary_pressure = BoundaryPressureForm::background;  // engine/boundary/boundary_pressure.hpp
   double particle_shifting = 0.0;  // p_b/(ρ0c_s²) of the uncorrected shift (engine/step/shifting_phase.hpp); 0: none
-  BackgroundPressureForm background_pressure_form = BackgroundPressureForm::momentum;
+  BackgroundPressureForm background_pressure_form = BackgroundPressureForm::transport;
   // λ_s/γ̇: the transport form's shift relaxes the packing at the rate λ_s instead of by P0
-  // (engine/fluid/particle_shifting.hpp says why); absent: by P0.
+  // (engine/fluid/particle_shifting.hpp says why); absent: by P0. A sheared scene with walls
+  // that gives no P0 gets kDefaultShiftRate.
   std::optional<double> shift_rate;
   ViscousCalibration viscous_calibration = ViscousCalibration::sliding_lattice;  // engine/fluid/viscous_calibration.hpp
 };

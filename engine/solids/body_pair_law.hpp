@@ -21,9 +21,14 @@ struct BodyPairLaw {
   double pressure_term = 0.0;  // 2 P0 / n0²
   double viscous = 0.0;        // 2(D+2) η_s / n0²
 
-  static BodyPairLaw from(const QuinticKernel& kernel, const EquationOfState& eos, const Solvent& solvent) {
+  // `carried_density`: the number density whose pressure the boundary particles carry, n0 in
+  // the momentum form (P0), the fluid's mean d_b in the transport form (zero pressure there:
+  // at n0 it would be c_s²(ρ0 − m d_b), 1.2 % of ρ0c_s² in the single-sphere box, a spurious
+  // repulsion between close bodies). Both weigh the pair at n0, the bodies' own lattice.
+  static BodyPairLaw from(const QuinticKernel& kernel, const EquationOfState& eos, const Solvent& solvent,
+                          double carried_density) {
     const double n0 = eos.rest_number_density();
-    return {kernel, 2.0 * eos.pressure(n0) / (n0 * n0), solvent.pair_coefficient() / (n0 * n0)};
+    return {kernel, 2.0 * eos.pressure(carried_density) / (n0 * n0), solvent.pair_coefficient() / (n0 * n0)};
   }
 
   // Force on particle b from b', r = x_b − x_b' (0 < |r| < r_cut), v = v_b − v_b'.

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """The transport form with the shift at a rate of its own (numerics.shift_rate, lambda_s = beta gamma, no
 background pressure): studies/sound_speed/shift_rate_resolution.json (eta_r against beta and a/dx),
-shift_rate_time_step.json (against the time step at a/dx 4.17) and shift_rate_stiffness.json (against the
-sound speed, the first target), beside the shift by P0 (transport_form_resolution.json,
+shift_rate_strong.json (beta 80 and 160), shift_rate_time_step.json (against the time step at a/dx 4.17),
+shift_rate_pure_fluid.json (a disordered pure fluid) and shift_rate_stiffness.json, shift_rate_stiffness_plateau.json,
+shift_rate_soft.json (against the sound speed at beta 10 and 40, the first target), beside the shift by P0 (transport_form_resolution.json,
 transport_form_time_step_fine.json, transport_form_sound_speed.json, transport_form_stiffness.json), into
 results/sound_speed/shift_rate.md and shift_rate.png.
 
@@ -27,8 +28,9 @@ def cell(v):
 def resolution_rows():
     """{a/dx: {beta: eta_r}} of the rate, {a/dx: {P0/(eta_t gamma): (eta_r, lambda/gamma)}} of the P0 shift."""
     rate, pressure = {}, {}
-    for par, s in study_runs("shift_rate_resolution"):
-        rate.setdefault(round(1.0 / par["dx"], 2), {})[par["numerics.shift_rate"]] = s["relative_viscosity"]
+    for study in ("shift_rate_resolution", "shift_rate_strong"):
+        for par, s in study_runs(study):
+            rate.setdefault(round(1.0 / par["dx"], 2), {})[par["numerics.shift_rate"]] = s["relative_viscosity"]
     for par, s in study_runs("transport_form_resolution"):
         # The P0 shift's relaxation rate, lambda = dt P0/(rho0 dx^2), in units of gamma (rho0 = 1).
         rate_of_p0 = s["time_step"] * par["fluid.background_pressure"] / par["dx"] ** 2 / 1.692
@@ -39,7 +41,7 @@ def resolution_rows():
 
 def resolution_table(rate, pressure):
     betas = sorted({b for row in rate.values() for b in row})
-    lines = ["", "## eta_r against the shift rate and the resolution (shift_rate_resolution.json)", "",
+    lines = ["", "## eta_r against the shift rate and the resolution (shift_rate_resolution.json, shift_rate_strong.json)", "",
              "Oldroyd-B De 0.1 (eta_p/eta_t 0.32, log), K 120, window strain 6-18, beside the shift by P0 "
              "(transport_form_resolution.json: P0 = 10, 30, 70 eta_t gamma, whose rate lambda = dt P0/(rho0 dx^2) is given "
              "in units of gamma). Spread: (max - min)/mean.", "",
@@ -53,6 +55,43 @@ def resolution_table(rate, pressure):
         lines.append("| %.3g | %s | %s | %s | %s |" % (
             adx, " | ".join(cell(v) if v else "-" for v in values), "%.2f %%" % spread(means) if len(means) > 1 else "-",
             p_cells or "-", "%.2f %%" % spread([p[k][0]["mean"] for k in p]) if len(p) > 1 else "-"))
+    return lines
+
+
+def pure_fluid_table():
+    lines = ["", "## A pure fluid from a disordered start (shift_rate_pure_fluid.json)", "",
+             "The same scene without the sphere, started 0.3 dx off the lattice; eta/(eta_s + eta_p) over strain 6-18.", "",
+             "| dx | beta | eta / eta_t |", "|---|---|---|"]
+    for par, s in sorted(study_runs("shift_rate_pure_fluid"), key=lambda r: (-r[0]["dx"], r[0]["numerics.shift_rate"])):
+        v = s["viscosity"]
+        lines.append("| %g | %g | %.4f ± %.4f |" % (par["dx"], par["numerics.shift_rate"], v["mean"] / 8.46, v["stderr"] / 8.46))
+    return lines
+
+
+def plateau_stiffness_table():
+    """eta_r against K at the default rate (40 gamma) from K 20 to 5 120: shift_rate_soft.json and
+    shift_rate_stiffness_plateau.json together, and the change per factor 2 in K, fitted on ln K."""
+    import math
+    rows = {}
+    for study in ("shift_rate_soft", "shift_rate_stiffness_plateau"):
+        for par, s in study_runs(study):
+            case = "held sphere" if par.get("spheres.motion") == "fixed" else "free sphere"
+            if par.get("fluid.polymer"):
+                case += ", Oldroyd-B De 1"
+            rows.setdefault(case, []).append((par["fluid.sound_speed"] ** 2 / ETA_GAMMA, s["relative_viscosity"]))
+    ks = sorted({round(k) for r in rows.values() for k, _ in r})
+    lines = ["", "## eta_r against K at the default shift rate, 40 gamma (shift_rate_soft.json, shift_rate_stiffness_plateau.json)", "",
+             "a/dx 2.5, window strain 3-15. Per factor 2: the least-squares slope of eta_r on log2 K over all six, relative to the "
+             "mean.", "", "| case | " + " | ".join("K = %d" % k for k in ks) + " | spread 80-5120 | per factor 2 in K |",
+             "|---|" + "---|" * (len(ks) + 2)]
+    for case, r in rows.items():
+        r.sort(key=lambda x: x[0])
+        x = [math.log2(k) for k, _ in r]
+        y = [v["mean"] for _, v in r]
+        mx, my = sum(x) / len(x), sum(y) / len(y)
+        slope = sum((a - mx) * (b - my) for a, b in zip(x, y)) / sum((a - mx) ** 2 for a in x)
+        stiff = [v["mean"] for k, v in r if k > 70]
+        lines.append("| %s | %s | %.2f %% | %+.2f %% |" % (case, " | ".join(cell(v) for _, v in r), spread(stiff), 100.0 * slope / my))
     return lines
 
 
@@ -98,7 +137,8 @@ def figure(rate, pressure):
     left.set_title("Oldroyd-B De 0.1, K 120")
     left.legend(fontsize=7)
     forms = (("transport_form_sound_speed", "P0 = 30 eta_t gamma held", ":"),
-             ("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2", "--"), ("shift_rate_stiffness", "rate 10 gamma", "-"))
+             ("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2", "--"), ("shift_rate_stiffness", "rate 10 gamma", "-."),
+             ("shift_rate_stiffness_plateau", "rate 40 gamma", "-"))
     colours = {}
     for study, label, style in forms:
         rows = {}
@@ -123,7 +163,8 @@ def main():
     rate, pressure = resolution_rows()
     lines = ["<!-- written by studies/sound_speed/shift_rate_analysis.py -->",
              "# The transport form with the shift at a rate of its own (numerics.shift_rate)"]
-    lines += resolution_table(rate, pressure) + time_step_table()
+    lines += resolution_table(rate, pressure) + time_step_table() + pure_fluid_table()
+    lines += plateau_stiffness_table()
     lines += sound_speed_table("shift_rate_stiffness", "shift rate 10 gamma, no P0")
     lines += sound_speed_table("transport_form_sound_speed", "P0 = 30 eta_t gamma held")
     lines += sound_speed_table("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2 (K/4 eta_t gamma)")

@@ -20,6 +20,7 @@ test::CouetteCase couette(double mach) {
   c.initial_velocity = "couette";
   c.sound_speed = c.wall_speed() / mach;
   c.reference_density_ratio = 0.0;  // the default
+  c.form = "momentum";              // whose P0 this is (the transport form's shift goes by a rate)
   c.duration = 3.0;
   c.average_from = 1.5;
   return c;

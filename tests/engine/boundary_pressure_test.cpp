@@ -24,7 +24,7 @@ std::string scene(const std::string& form) {
   return R"({"box": [3.2, 3.2, 3.2], "dx": 0.4, "initial_disorder": 0.3,
              "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10},
              "spheres": {"radius": 0.8, "placement": "center", "motion": "fixed"},
-             "numerics": {"boundary_pressure": ")" + form + R"("},
+             "numerics": {"background_pressure_form": "momentum", "boundary_pressure": ")" + form + R"("},
              "run": {"time": 0.01}})";
 }
 

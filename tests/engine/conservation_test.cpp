@@ -17,9 +17,11 @@ std::string periodic_scene(bool polymer) {
   return std::string(R"({"box": [0.8, 0.8, 0.8], "dx": 0.1, "boundaries": "periodic",
     "fluid": {"density": 1.0, "solvent_viscosity": 0.1, "sound_speed": 10.0)") +
          (polymer ? R"(, "polymer": {"viscosity": 0.1, "relaxation_time": 0.05})" : "") +
-         R"(}, "run": {"time": 0.1}})";
+         R"(}, "numerics": {"background_pressure_form": "momentum"}, "run": {"time": 0.1}})";
 }
 
+// The momentum form: a pair sum, so momentum is conserved to round-off. The transport form's
+// velocity correction κδx is not a pair sum (tests/engine/transport_form_test.cpp has what it keeps).
 class PeriodicBox : public ::testing::TestWithParam<bool> {};
 
 TEST_P(PeriodicBox, ConservesTotalMomentumAndDissipatesEnergy) {

@@ -108,7 +108,9 @@ Closure closure_over(double dt, int steps, const std::string& law_keys = "") {
   json.replace(json.find(R"("numerics": {)"), 13, R"("numerics": {"time_step": )" + std::to_string(dt) + ", ");
   Simulation sim(parse_scene_text(json));
   auto total = [](const EnergyBudget& b) { return b.kinetic + b.compression + b.elastic; };
-  auto rates = [](const EnergyBudget& b) { return b.kinetic_rate + b.compression_rate + b.elastic_rate; };
+  // The dynamics' rates, and the transport form's shift, which moves the particles outside them
+  // (P_shift, the energy a step's shift makes per unit time).
+  auto rates = [](const EnergyBudget& b) { return b.kinetic_rate + b.compression_rate + b.elastic_rate + b.shifting_power; };
   const double h = sim.time_step();  // the sample interval's whole fraction nearest dt
   sim.advance(1);
   EnergyBudget before = budget_of(sim.system());

@@ -16,7 +16,7 @@ std::string scene(double disorder, double shifting, double shear_rate = 0.0, dou
   return R"({"box": [1.6, 1.6, 1.6], "dx": 0.2, "shear_rate": )" + std::to_string(shear_rate) + "," +
          (disorder > 0.0 ? R"( "initial_disorder": )" + std::to_string(disorder) + "," : std::string()) +
          R"( "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": )" + std::to_string(sound_speed) + R"(},
-             "numerics": {"particle_shifting": )" + std::to_string(shifting) + R"(},
+             "numerics": {"background_pressure_form": "momentum", "particle_shifting": )" + std::to_string(shifting) + R"(},
              "run": {"time": 0.1}})";
 }
 

@@ -28,6 +28,7 @@ struct CouetteCase {
   double sample_every = 0.01;
   double time_step_safety = 1.0;
   std::string no_slip;  // numerics.no_slip; empty: the scene default
+  std::string form;     // numerics.background_pressure_form; empty: the scene default
   std::string polymer_keys;  // more keys of fluid.polymer, e.g. "\"model\": \"giesekus\", \"mobility\": 0.3"
 
   [[nodiscard]] std::string json() const {
@@ -45,7 +46,8 @@ struct CouetteCase {
            "\", \"run\": {\"time\": " + num(duration) + ", \"average_from_time\": " + num(average_from) +
            ", \"sample_every_time\": " + num(sample_every) + "}, \"numerics\": {\"conformation\": \"" +
            conformation + "\", \"time_step_safety\": " + num(time_step_safety) +
-           (no_slip.empty() ? std::string() : ", \"no_slip\": \"" + no_slip + "\"") + "}}";
+           (no_slip.empty() ? std::string() : ", \"no_slip\": \"" + no_slip + "\"") +
+           (form.empty() ? std::string() : ", \"background_pressure_form\": \"" + form + "\"") + "}}";
   }
   [[nodiscard]] SceneSpec spec() const { return parse_scene_text(json()); }
   [[nodiscard]] double wall_speed() const { return 0.5 * shear_rate * length; }

@@ -206,7 +206,13 @@ TEST(SceneValidation, RejectsBadInputNamingTheKey) {
       {"safety factor above one", [](auto& j) { j["numerics"]["time_step_safety"] = 2; }, "numerics.time_step_safety"},
       {"skin above one cutoff", [](auto& j) { j["numerics"]["neighbour_skin"] = 1.5; }, "numerics.neighbour_skin"},
       {"unknown initial velocity", [](auto& j) { j["initial_velocity"] = "poiseuille"; }, "initial_velocity"},
-      {"a shift rate in the momentum form", [](auto& j) { j["numerics"]["shift_rate"] = 10; }, "numerics.shift_rate"},
+      {"a shift rate in the momentum form",
+       [](auto& j) {
+         j["fluid"].erase("reference_density");
+         j["numerics"]["background_pressure_form"] = "momentum";
+         j["numerics"]["shift_rate"] = 10;
+       },
+       "numerics.shift_rate"},
       {"a shift rate beside a reference density",
        [](auto& j) {
          j["numerics"]["background_pressure_form"] = "transport";

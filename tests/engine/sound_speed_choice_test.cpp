@@ -18,13 +18,15 @@
 namespace vesph {
 namespace {
 
-// The paper's single-sphere box (the scene the choice was measured in), sound speed left out.
+// The paper's single-sphere box (the scene the choice was measured in), sound speed left out,
+// in the momentum form, whose background pressure the choice makes room for.
 nlohmann::json sphere_box() {
   return nlohmann::json::parse(R"({
     "box": [4.8, 3.6, 4.8], "dx": 0.4,
     "fluid": { "density": 1.0, "solvent_viscosity": 8.46 },
     "shear_rate": 1.692, "initial_velocity": "couette",
     "spheres": { "radius": 1.0, "placement": "center" },
+    "numerics": { "background_pressure_form": "momentum" },
     "run": { "strain": 6, "average_from_strain": 3 } })");
 }
 
@@ -48,6 +50,26 @@ TEST(SoundSpeedChoice, TheBackgroundPressureBindsInTheSphereBox) {
   EXPECT_NEAR(background_of(s), 30.0 * 8.46 * 1.692, 1e-9);
   // The Mach number there is well inside its clause: V_w = γ̇ L_z/2 = 4.06 against c_s 29.3.
   EXPECT_LT(s.wall_speed() / s.fluid.sound_speed, kMaxChosenMach);
+}
+
+TEST(SoundSpeedChoice, TheDefaultShiftRateKeepsTheSameChoiceWithoutABackgroundPressure) {
+  // The default transport form shifts at 40 γ̇ and has no P0; c_s follows the same law,
+  // ρ0c_s² = 60 max(η_tγ̇, N1), now named by the flow stress.
+  auto j = sphere_box();
+  j.erase("numerics");
+  const SceneSpec s = parse_scene_text(j.dump());
+  ASSERT_TRUE(s.fluid.sound_speed_choice);
+  EXPECT_EQ(s.fluid.sound_speed_choice->limited_by, "flow stress");
+  EXPECT_NEAR(stiffness_of(s), 60.0, 1e-9);
+  EXPECT_EQ(s.numerics.background_pressure_form, BackgroundPressureForm::transport);
+  ASSERT_TRUE(s.numerics.shift_rate);
+  EXPECT_EQ(*s.numerics.shift_rate, kDefaultShiftRate);
+  EXPECT_EQ(background_of(s), 0.0);
+  EXPECT_TRUE(scene_warnings(s).empty());
+  EXPECT_NE(sound_speed_account(s).find("shift_rate"), std::string::npos) << sound_speed_account(s);
+  // A given P0 keeps the shift by P0, and a static scene has no γ̇ to scale a rate with.
+  j["fluid"]["background_pressure"] = 100.0;
+  EXPECT_FALSE(parse_scene_text(j.dump()).numerics.shift_rate);
 }
 
 TEST(SoundSpeedChoice, AtHighWeissenbergTheNormalStressScalesBoth) {

@@ -149,7 +149,12 @@ std::vector<json> scenes_with_every_key() {
   giesekus["fluid"]["polymer"]["mobility"] = 0.2;
   fene["fluid"]["polymer"]["model"] = "fene-p";
   fene["fluid"]["polymer"]["extensibility"] = 100;
-  return {base, by_time, spinning, translating, giesekus, fene};
+  json shifted_at_a_rate = base;  // the transport form with its own shift rate: no P0 beside it
+  shifted_at_a_rate["fluid"].erase("reference_density");
+  shifted_at_a_rate["numerics"].erase("particle_shifting");
+  shifted_at_a_rate["numerics"]["background_pressure_form"] = "transport";
+  shifted_at_a_rate["numerics"]["shift_rate"] = 20;
+  return {base, by_time, spinning, translating, giesekus, fene, shifted_at_a_rate};
 }
 
 TEST(KeyTable, EverySceneKeyIsDocumentedAndReadByTheParser) {
