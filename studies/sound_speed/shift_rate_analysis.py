@@ -136,13 +136,13 @@ def figure(rate, pressure):
     left.set_ylabel("eta_r")
     left.set_title("Oldroyd-B De 0.1, K 120")
     left.legend(fontsize=7)
-    forms = (("transport_form_sound_speed", "P0 = 30 eta_t gamma held", ":"),
-             ("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2", "--"), ("shift_rate_stiffness", "rate 10 gamma", "-."),
-             ("shift_rate_stiffness_plateau", "rate 40 gamma", "-"))
+    forms = ((("transport_form_sound_speed",), "P0 = 30 eta_t gamma held", ":"),
+             (("transport_form_stiffness",), "P0 = 0.25 rho0 c_s^2", "--"), (("shift_rate_stiffness",), "rate 10 gamma", "-."),
+             (("shift_rate_soft", "shift_rate_stiffness_plateau"), "rate 40 gamma (default)", "-"))
     colours = {}
-    for study, label, style in forms:
+    for studies, label, style in forms:
         rows = {}
-        for par, s in study_runs(study):
+        for par, s in (run for study in studies for run in study_runs(study)):
             case = ("held" if par.get("spheres.motion") == "fixed" else "free") + (", De 1" if par.get("fluid.polymer") else "")
             rows.setdefault(case, []).append((par["fluid.sound_speed"] ** 2 / ETA_GAMMA, s["relative_viscosity"]["mean"]))
         for case, r in rows.items():
