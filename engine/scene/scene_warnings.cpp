@@ -62,21 +62,32 @@ std::vector<std::string> scene_warnings(const SceneSpec& spec) {
     }
   }
   // From K ≈ 1 000 the density noise (its pressure reaches the default P0 near K 2 000) and the
-  // disordered fluid's viscosity, growing with K, bias η_r by 0.3–1 %.
+  // disordered fluid's viscosity, growing with K, bias η_r by 0.3–1 % in the momentum form; with
+  // the shift at a rate η_r rises by a measured fraction per doubling of K, said with its sum.
   if (spec.spheres && spec.shear_rate > 0.0 && spec.boundaries == Boundaries::walls) {
     const double k = compressibility_stiffness(spec, spec.fluid.sound_speed);
     if (k > kHighestAdvisedStiffness) {
-      char b[500];
-      std::snprintf(b, sizeof b,
-                    "fluid.sound_speed: rho0 c_s^2/(eta_t gamma) = %.4g is high; the particles' density noise grows "
-                    "with it and around a sphere biases eta_r by 0.3-1 %% (results/sound_speed/README.md §8); %s",
-                    k, spec.fluid.sound_speed_choice
-                           ? "the engine chose it for the Mach number V_w/c_s <= 0.24: a narrower gap or a slower wall "
-                             "lowers it"
-                           : ("keep it below " + significant(kHighestAdvisedStiffness) + " (c_s " +
-                              significant(spec.fluid.sound_speed * std::sqrt(kHighestAdvisedStiffness / k)) +
-                              " here) or leave sound_speed out for the engine to choose")
-                                 .c_str());
+      const std::string advice =
+          spec.fluid.sound_speed_choice
+              ? "the engine chose it for the Mach number V_w/c_s <= 0.24: a narrower gap or a slower wall lowers it"
+              : "keep it below " + significant(kHighestAdvisedStiffness) + " (c_s " +
+                    significant(spec.fluid.sound_speed * std::sqrt(kHighestAdvisedStiffness / k)) +
+                    " here) or leave sound_speed out for the engine to choose";
+      char b[600];
+      if (spec.numerics.shift_rate) {
+        const double chosen = compressibility_stiffness(spec, choose_sound_speed(spec).sound_speed);
+        std::snprintf(b, sizeof b,
+                      "fluid.sound_speed: rho0 c_s^2/(eta_t gamma) = %.4g is high; around a sphere eta_r rises by up to "
+                      "%.2g %% per factor 2 in it (results/sound_speed/README.md §11), +%.2g %% here against the "
+                      "engine's %.3g; %s",
+                      k, 100.0 * kShiftRateRisePerStiffnessDoubling,
+                      100.0 * kShiftRateRisePerStiffnessDoubling * std::log2(k / chosen), chosen, advice.c_str());
+      } else {
+        std::snprintf(b, sizeof b,
+                      "fluid.sound_speed: rho0 c_s^2/(eta_t gamma) = %.4g is high; the particles' density noise grows "
+                      "with it and around a sphere biases eta_r by 0.3-1 %% (results/sound_speed/README.md §8); %s",
+                      k, advice.c_str());
+      }
       out.emplace_back(b);
     }
   }

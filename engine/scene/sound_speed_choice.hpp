@@ -21,6 +21,10 @@ inline constexpr double kMaxChosenMach = 0.24;
 // Above this K the density noise and the disordered fluid's viscosity bias η_r by 0.3–1 %
 // (results/sound_speed/README.md §8): a given c_s beyond it is warned about.
 inline constexpr double kHighestAdvisedStiffness = 1000.0;
+// With the shift at a rate (the default), a sphere's η_r rises by this fraction per factor 2 in K
+// at every K measured, 20 to 5 120 (0.12–0.18 %, the largest taken; results/sound_speed/README.md
+// §11): a given c_s is warned about with the rise it carries against the engine's choice.
+inline constexpr double kShiftRateRisePerStiffnessDoubling = 0.0018;
 
 // K = ρ0c_s²/(η_tγ̇) of a sheared scene at sound speed c_s.
 [[nodiscard]] double compressibility_stiffness(const SceneSpec& spec, double sound_speed);

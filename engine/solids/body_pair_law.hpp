@@ -4,8 +4,11 @@
 // the bodies' boundary particles would see fluid pressure on every side but the gap's,
 // and the background pressure would push them together. Letting the two bodies'
 // boundary particles interact as fluid at the reference state fills that hole: each
-// carries the background pressure P0 = P(n0) at the number density n0 = ρ0/m of the
-// lattice, and the solvent viscous term of the momentum equation (2.1) acts on the
+// carries the pressure P(n0) of the form's equation of state at the number density n0 = ρ0/m
+// of the lattice (the background pressure P0 in the momentum form; c_s²(ρ0 − m d_b) in the
+// transport form, whose fluid fills its volume at d_b ≤ n0: near 1 % of ρ0c_s² round spheres,
+// and the fluid next to the bodies is above its zero mean too: at zero a sphere started 0.1a
+// from a wall was pushed to 0.004a by strain 12, tests/engine/body_pairs_test.cpp), and the solvent viscous term of the momentum equation (2.1) acts on the
 // difference of their rigid-body velocities. The pair is central, so it conserves
 // linear and angular momentum. The polymer stress of the squeezed-out fluid is not
 // represented (it is what the lubrication model is for).
@@ -21,14 +24,9 @@ struct BodyPairLaw {
   double pressure_term = 0.0;  // 2 P0 / n0²
   double viscous = 0.0;        // 2(D+2) η_s / n0²
 
-  // `carried_density`: the number density whose pressure the boundary particles carry, n0 in
-  // the momentum form (P0), the fluid's mean d_b in the transport form (zero pressure there:
-  // at n0 it would be c_s²(ρ0 − m d_b), 1.2 % of ρ0c_s² in the single-sphere box, a spurious
-  // repulsion between close bodies). Both weigh the pair at n0, the bodies' own lattice.
-  static BodyPairLaw from(const QuinticKernel& kernel, const EquationOfState& eos, const Solvent& solvent,
-                          double carried_density) {
+  static BodyPairLaw from(const QuinticKernel& kernel, const EquationOfState& eos, const Solvent& solvent) {
     const double n0 = eos.rest_number_density();
-    return {kernel, 2.0 * eos.pressure(carried_density) / (n0 * n0), solvent.pair_coefficient() / (n0 * n0)};
+    return {kernel, 2.0 * eos.pressure(n0) / (n0 * n0), solvent.pair_coefficient() / (n0 * n0)};
   }
 
   // Force on particle b from b', r = x_b − x_b' (0 < |r| < r_cut), v = v_b − v_b'.

@@ -91,9 +91,7 @@ System make_system(const SceneSpec& spec) {
     if (sp.repulsion.enabled) s.repulsion = Repulsion(sp.repulsion, a, sp.lubrication.min_gap * a);
   }
   if (spec.spheres && spec.spheres->body_pairs)
-    s.body_pairs = BodyPairLaw::from(s.kernel, s.equation_of_state, s.solvent,
-                                     transport ? s.boundary_pressure.lattice_density
-                                               : s.equation_of_state.rest_number_density());
+    s.body_pairs = BodyPairLaw::from(s.kernel, s.equation_of_state, s.solvent);
   return s;
 }
 

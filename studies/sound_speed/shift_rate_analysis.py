@@ -10,6 +10,7 @@ results/sound_speed/shift_rate.md and shift_rate.png.
 Usage: /usr/bin/python3 studies/sound_speed/shift_rate_analysis.py (after
 vesph run studies/sound_speed/STUDY.json --out out/studies/sound_speed/STUDY for each, as
 scripts/sound_speed.sh does)."""
+import json
 import os
 import sys
 
@@ -95,6 +96,49 @@ def plateau_stiffness_table():
     return lines
 
 
+def members_table():
+    """The paper studies' members of README section 6 in the default form (scripts/shift_rate_paper_members.sh)
+    against their committed momentum-form runs in results/paper/."""
+    import math
+    from paper_members_analysis import MEMBERS, committed
+    base = os.path.join(os.path.dirname(RESULTS), "..", "out", "studies", "sound_speed", "shift_rate_members")
+    lines = ["", "## The paper members in the default form (scripts/shift_rate_paper_members.sh)", "",
+             "Each member run alone with the study's pinned momentum form taken out (transport form, shift rate 40 gamma, "
+             "no P0), against its committed run in results/paper/ (momentum form, P0 = 30 max(eta_t gamma, N1)).", "",
+             "momentum, background: the same member in the momentum form with the background boundary pressure "
+             "(scripts/sound_speed_paper_members.sh, README section 6; fig01 and fig02 were committed with the mirrored one), "
+             "and the change from it.", "",
+             "| study | run | De | eta_r committed | momentum, background | eta_r default form | change from committed | "
+             "in standard errors | change from momentum, background | spin then -> now | "
+             "N1 then -> now | <Tr c> then -> now | drifting now | wall s now |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    found = 0
+    for study, run in MEMBERS:
+        path = os.path.join(base, "%s_%s" % (study, run), "runs", run, "summary.json")
+        if not os.path.exists(path):
+            continue
+        found += 1
+        with open(path) as f:
+            now = json.load(f)
+        par, then = committed(study, run)
+        a, b = then["relative_viscosity"], now["relative_viscosity"]
+        sigma = (b["mean"] - a["mean"]) / math.hypot(a["stderr"], b["stderr"])
+        mean = lambda s, k: s[k]["mean"]
+        section6 = os.path.join(base, "..", "paper_members", "%s_%s" % (study, run), "runs", run, "summary.json")
+        m = None
+        if os.path.exists(section6):
+            with open(section6) as f:
+                m = json.load(f)["relative_viscosity"]
+        lines.append("| %s | %s | %g | %.4f ± %.4f | %s | %.4f ± %.4f | %+.2f %% | %+.1f | %s | %.3f -> %.3f | %.4g -> %.4g | %.4g -> %.4g | %s | %.0f |" % (
+            study, run, par.get("fluid.polymer.deborah"), a["mean"], a["stderr"],
+            "%.4f ± %.4f" % (m["mean"], m["stderr"]) if m else "-", b["mean"], b["stderr"],
+            100 * (b["mean"] / a["mean"] - 1), sigma, "%+.2f %%" % (100 * (b["mean"] / m["mean"] - 1)) if m else "-",
+            mean(then, "mean_spin_over_shear_rate"), mean(now, "mean_spin_over_shear_rate"),
+            mean(then, "first_normal_stress_difference"), mean(now, "first_normal_stress_difference"),
+            mean(then, "mean_trace_c"), mean(now, "mean_trace_c"), ", ".join(now["stationarity"]["drifting"]) or "-",
+            now["wall_seconds"]))
+    return lines if found else []
+
+
 def time_step_table():
     rows = {}
     for par, s in study_runs("shift_rate_resolution"):
@@ -164,7 +208,7 @@ def main():
     lines = ["<!-- written by studies/sound_speed/shift_rate_analysis.py -->",
              "# The transport form with the shift at a rate of its own (numerics.shift_rate)"]
     lines += resolution_table(rate, pressure) + time_step_table() + pure_fluid_table()
-    lines += plateau_stiffness_table()
+    lines += plateau_stiffness_table() + members_table()
     lines += sound_speed_table("shift_rate_stiffness", "shift rate 10 gamma, no P0")
     lines += sound_speed_table("transport_form_sound_speed", "P0 = 30 eta_t gamma held")
     lines += sound_speed_table("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2 (K/4 eta_t gamma)")

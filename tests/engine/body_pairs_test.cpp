@@ -31,7 +31,8 @@ Vec3 viscous_force(const System& s, const Vec3& r, const Vec3& v);
 Vec3 transcribed_force(const System& s, const Vec3& r, const Vec3& v) {
   const double n0 = 1.0 / std::pow(s.spec.dx, 3);
   const double c2 = s.spec.fluid.sound_speed * s.spec.fluid.sound_speed;
-  const double p0 = c2 * (s.spec.fluid.density - s.spec.fluid.reference_density);
+  // P(n0) of the built equation of state: P0 in the momentum form, c_s²(ρ0 − m d_b) in the transport form.
+  const double p0 = c2 * (s.spec.fluid.density - s.equation_of_state.reference_density);
   const double rr = r.norm();
   const Vec3 e = r / rr;
   const double dw = s.kernel.derivative(rr);

@@ -67,7 +67,15 @@ TEST(SoundSpeedChoice, TheDefaultShiftRateKeepsTheSameChoiceWithoutABackgroundPr
   EXPECT_EQ(background_of(s), 0.0);
   EXPECT_TRUE(scene_warnings(s).empty());
   EXPECT_NE(sound_speed_account(s).find("shift_rate"), std::string::npos) << sound_speed_account(s);
-  // A given P0 keeps the shift by P0, and a static scene has no γ̇ to scale a rate with.
+  // A given stiff c_s is warned about with the rise the measured law gives against the engine's
+  // K 60: 0.18 % per doubling, log2(5 120/60) = 6.4 doublings (measured +1.25 % from K 60 to 5 120).
+  auto stiff = j;
+  stiff["fluid"]["sound_speed"] = std::sqrt(5120.0 * 8.46 * 1.692);
+  const auto warnings = scene_warnings(parse_scene_text(stiff.dump()));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind("fluid.sound_speed", 0), 0u) << warnings[0];
+  EXPECT_NE(warnings[0].find("+1.2 % here against the engine's 60"), std::string::npos) << warnings[0];
+  // A given P0 keeps the shift by P0.
   j["fluid"]["background_pressure"] = 100.0;
   EXPECT_FALSE(parse_scene_text(j.dump()).numerics.shift_rate);
 }

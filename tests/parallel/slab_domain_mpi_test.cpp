@@ -134,7 +134,7 @@ SceneSpec walled_oldroyd_b() {
               "polymer": {"viscosity": 2.71, "deborah": 1.0}},
     "shear_rate": 1.692, "initial_velocity": "couette",
     "spheres": {"radius": 1.0, "placement": "explicit", "positions": [[1.2, 4.0, 2.4], [3.6, 2.6667, 2.4]]},
-    "numerics": {"conformation": "log"},
+    "numerics": {"conformation": "log", "background_pressure_form": "momentum"},
     "run": {"strain": 1.0, "sample_every_strain": 0.1}})");
 }
 
@@ -267,6 +267,15 @@ TEST(SlabDomain, TransportFormMatchesTheWholeBox) {
   EXPECT_LE(relative_difference(slabs.walls, whole.walls, "transport form, walls"), 1e-12);
   EXPECT_GT(relative_difference(whole.position, run(walled_oldroyd_b(), kSteps, false).position), 1e-9)
       << "the transport form must move the particles otherwise than the momentum form";
+  // The default: the shift at a rate, no P0 (its factor is the rank's own; the exchanges the same).
+  SceneSpec by_rate = spec;
+  by_rate.numerics.shift_rate = kDefaultShiftRate;
+  by_rate.fluid.reference_density = by_rate.fluid.density;
+  const Record whole_rate = run(by_rate, kSteps, false), slabs_rate = run(by_rate, kSteps, true);
+  EXPECT_LE(relative_difference(slabs_rate.position, whole_rate.position, "shift rate, position"), 1e-12);
+  EXPECT_LE(relative_difference(slabs_rate.velocity, whole_rate.velocity, "shift rate, velocity"), 1e-12);
+  EXPECT_LE(relative_difference(slabs_rate.conformation, whole_rate.conformation, "shift rate, conformation"), 1e-12);
+  EXPECT_GT(relative_difference(whole_rate.position, whole.position), 1e-9) << "the rate must shift otherwise than P0";
 
   SceneSpec observed = walled_run();
   observed.numerics.background_pressure_form = BackgroundPressureForm::transport;

@@ -6,13 +6,16 @@ import math
 
 def small_study(name, sound_speeds):
     """Pure-fluid Couette runs of an 0.8 x 0.8 x 1 box at dx 0.1, one per sound speed (which sets
-    the time step, hence each run's cost)."""
+    the time step, hence each run's cost). The momentum form: the paths are compared statistic by
+    statistic relative to each one's value, and the transport form's compression energy on the
+    lattice is a near cancellation of its two terms, so its round-off is not small against itself."""
     return {
         "study": name,
         "scene": {"box": [0.8, 0.8, 1.0], "dx": 0.1,
                   "fluid": {"density": 1, "solvent_viscosity": 1, "sound_speed": 10,
                             "polymer": {"viscosity": 0.5, "deborah": 0.5}},
                   "shear_rate": 1.0, "initial_velocity": "couette",
+                  "numerics": {"background_pressure_form": "momentum"},
                   "run": {"strain": 0.3, "sample_every_strain": 0.01}},
         "sweep": {"fluid.sound_speed": list(sound_speeds)},
     }
