@@ -6,9 +6,10 @@
 // boundary particles interact as fluid at the reference state fills that hole: each
 // carries the pressure P(n0) of the form's equation of state at the number density n0 = ρ0/m
 // of the lattice (the background pressure P0 in the momentum form; c_s²(ρ0 − m d_b) in the
-// transport form, whose fluid fills its volume at d_b ≤ n0: near 1 % of ρ0c_s² round spheres,
-// and the fluid next to the bodies is above its zero mean too: at zero a sphere started 0.1a
-// from a wall was pushed to 0.004a by strain 12, tests/engine/body_pairs_test.cpp), and the solvent viscous term of the momentum equation (2.1) acts on the
+// transport form, whose fluid fills its volume at d_b ≤ n0: near 1 % of ρ0c_s² round spheres;
+// the fluid next to a body sits above that form's zero mean, and with zero here a sphere
+// started 0.1a from a wall was pushed to 0.004a by strain 12, tests/engine/body_pairs_test.cpp),
+// and the solvent viscous term of the momentum equation (2.1) acts on the
 // difference of their rigid-body velocities. The pair is central, so it conserves
 // linear and angular momentum. The polymer stress of the squeezed-out fluid is not
 // represented (it is what the lubrication model is for).
