@@ -15,7 +15,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from background_pressure_form_analysis import ETA_GAMMA, RESULTS, sound_speed_table, study_runs  # noqa: E402
+from background_pressure_form_analysis import ETA_GAMMA, OUT, RESULTS, sound_speed_table, study_runs, wall_halves  # noqa: E402
 
 
 def spread(means):
@@ -139,6 +139,29 @@ def members_table():
     return lines if found else []
 
 
+def window_table():
+    """The default's windows: the wall viscosity's means over strain 3-9 and 9-15 and the trend test, per run of
+    shift_rate_soft.json and shift_rate_stiffness_plateau.json (run.h5 through h5py)."""
+    lines = ["", "## The default's windows (shift_rate_soft.json, shift_rate_stiffness_plateau.json)", "",
+             "| case | K | wall viscosity 3-9 | 9-15 | change | window drifting |", "|---|---|---|---|---|---|"]
+    for study in ("shift_rate_soft", "shift_rate_stiffness_plateau"):
+        with open(os.path.join(OUT, study, "study.json")) as f:
+            d = json.load(f)
+        for point in d["points"]:
+            par = point["parameters"]
+            case = ("held sphere" if par.get("spheres.motion") == "fixed" else "free sphere") + (
+                ", Oldroyd-B De 1" if par.get("fluid.polymer") else "")
+            for member in point["members"]:
+                halves = wall_halves(os.path.join(OUT, study, "runs", member["id"]))
+                if halves is None:
+                    return ["", "(window table left out: h5py and numpy are needed, apt install python3-h5py)"]
+                drifting = member["summary"]["stationarity"]["quantities"]["relative_viscosity"].get("drifting")
+                lines.append("| %s | %.0f | %.4f | %.4f | %+.2f %% | %s |" % (
+                    case, par["fluid.sound_speed"] ** 2 / ETA_GAMMA, halves[0], halves[1], 100 * (halves[1] / halves[0] - 1),
+                    "yes" if drifting else "no"))
+    return lines
+
+
 def time_step_table():
     rows = {}
     for par, s in study_runs("shift_rate_resolution"):
@@ -208,7 +231,7 @@ def main():
     lines = ["<!-- written by studies/sound_speed/shift_rate_analysis.py -->",
              "# The transport form with the shift at a rate of its own (numerics.shift_rate)"]
     lines += resolution_table(rate, pressure) + time_step_table() + pure_fluid_table()
-    lines += plateau_stiffness_table() + members_table()
+    lines += plateau_stiffness_table() + window_table() + members_table()
     lines += sound_speed_table("shift_rate_stiffness", "shift rate 10 gamma, no P0")
     lines += sound_speed_table("transport_form_sound_speed", "P0 = 30 eta_t gamma held")
     lines += sound_speed_table("transport_form_stiffness", "P0 = 0.25 rho0 c_s^2 (K/4 eta_t gamma)")
